@@ -1,0 +1,406 @@
+"""Case files: YAML in, a validated, defaulted `Case` out, with no Taichi involved.
+
+Every check names the key path, the value and what was expected, and all of them run before
+any particle is made or any kernel is compiled. The schema below is the reference for what a
+case file may hold; `taichisph check case.yaml` runs it alone.
+"""
+from __future__ import annotations
+
+import copy
+import math
+import os
+from types import SimpleNamespace
+
+import yaml
+
+REQUIRED = object()
+
+
+class CaseError(ValueError):
+    """A case file that cannot be run; the message names the key path, the value and the expectation."""
+
+    def __init__(self, path, value, expected):
+        self.path, self.value, self.expected = path, value, expected
+        shown = repr(value) if not isinstance(value, str) or len(value) < 80 else repr(value[:77] + "...")
+        super().__init__(f"case key '{path or '<top>'}': got {shown}, expected {expected}")
+
+
+def _join(path, key):
+    return f"{path}.{key}" if path else str(key)
+
+
+# ---------------------------------------------------------------------------- schema pieces
+class Spec:
+    def __init__(self, default=REQUIRED, doc=""):
+        self.default, self.doc = default, doc
+
+    def check(self, value, path, ctx):
+        raise NotImplementedError
+
+
+class Raw(Spec):
+    """Any value, checked later by code that needs more context (geometry shapes, gauge points)."""
+
+    def check(self, value, path, ctx):
+        return value
+
+
+class Number(Spec):
+    def __init__(self, default=REQUIRED, low=None, high=None, low_open=False, integer=False, doc=""):
+        super().__init__(default, doc)
+        self.low, self.high, self.low_open, self.integer = low, high, low_open, integer
+
+    def describe(self):
+        kind = "an integer" if self.integer else "a number"
+        if self.low is not None:
+            kind += f" {'>' if self.low_open else '>='} {self.low}"
+        if self.high is not None:
+            kind += f" and <= {self.high}"
+        return kind
+
+    def check(self, value, path, ctx):
+        ok_type = isinstance(value, int) if self.integer else isinstance(value, (int, float))
+        if isinstance(value, bool) or not ok_type:
+            raise CaseError(path, value, self.describe())
+        if not math.isfinite(value):
+            raise CaseError(path, value, self.describe() + " (finite)")
+        if self.low is not None and (value < self.low or (self.low_open and value == self.low)):
+            raise CaseError(path, value, self.describe())
+        if self.high is not None and value > self.high:
+            raise CaseError(path, value, self.describe())
+        return value if self.integer else float(value)
+
+
+class Choice(Spec):
+    def __init__(self, choices, default=REQUIRED, doc=""):
+        super().__init__(default, doc)
+        self.choices = list(choices)
+
+    def check(self, value, path, ctx):
+        if value not in self.choices or isinstance(value, bool):
+            raise CaseError(path, value, "one of " + ", ".join(repr(c) for c in self.choices))
+        return value
+
+
+class Text(Spec):
+    def check(self, value, path, ctx):
+        if not isinstance(value, str) or not value.strip():
+            raise CaseError(path, value, "a non-empty string")
+        return value
+
+
+class Flag(Spec):
+    def check(self, value, path, ctx):
+        if not isinstance(value, bool):
+            raise CaseError(path, value, "true or false")
+        return value
+
+
+class Vector(Spec):
+    """A list of `dim` numbers (`offset` shortens it: a vertical line in 3D is given by (x, y))."""
+
+    def __init__(self, default=REQUIRED, offset=0, doc=""):
+        super().__init__(default, doc)
+        self.offset = offset
+
+    def check(self, value, path, ctx):
+        n = ctx["dim"] - self.offset
+        if (not isinstance(value, (list, tuple)) or len(value) != n
+                or any(isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
+                       for v in value)):
+            raise CaseError(path, value, f"a list of {n} finite numbers (dim is {ctx['dim']})")
+        return [float(v) for v in value]
+
+
+class Box(Spec):
+    """{min: [...], max: [...]} with max > min on every axis."""
+
+    def check(self, value, path, ctx):
+        section = Section({"min": Vector(), "max": Vector()}).check(value, path, ctx)
+        for axis, (lo, hi) in enumerate(zip(section.min, section.max)):
+            if hi <= lo:
+                raise CaseError(_join(path, "max"), section.max,
+                                f"max > min on every axis (axis {axis}: {hi} <= {lo})")
+        return section
+
+
+class Faces(Spec):
+    """Open faces of a tank: 'top', 'none', a face name, or a list of face names."""
+
+    def check(self, value, path, ctx):
+        names = face_names(ctx["dim"])
+        items = [value] if isinstance(value, str) else value
+        if not isinstance(items, list) or any(v not in names and v != "none" for v in items):
+            raise CaseError(path, value, "'none' or face names from " + ", ".join(names))
+        return sorted({face_alias(v, ctx["dim"]) for v in items if v != "none"})
+
+
+class Section(Spec):
+    """A mapping with known keys; unknown keys are errors (a typo must not be silently ignored)."""
+
+    def __init__(self, fields, default=REQUIRED, doc=""):
+        super().__init__(default, doc)
+        self.fields = fields
+
+    def check(self, value, path, ctx):
+        if value is None:
+            value = {}
+        if not isinstance(value, dict):
+            raise CaseError(path, value, "a mapping with keys " + ", ".join(self.fields))
+        unknown = [k for k in value if k not in self.fields]
+        if unknown:
+            raise CaseError(_join(path, unknown[0]), value[unknown[0]],
+                            "no such key here; known keys: " + ", ".join(self.fields))
+        out = {}
+        for key, spec in self.fields.items():
+            sub = _join(path, key)
+            if key in value and value[key] is not None:
+                out[key] = spec.check(value[key], sub, ctx)
+            elif spec.default is REQUIRED:
+                raise CaseError(sub, None, "a value (this key is required)")
+            elif isinstance(spec, Section):
+                out[key] = spec.check(copy.deepcopy(spec.default), sub, ctx)  # its own defaults
+            else:
+                out[key] = spec.default(ctx) if callable(spec.default) else copy.deepcopy(spec.default)
+        return SimpleNamespace(**out)
+
+
+class OneOf(Spec):
+    """A mapping that holds exactly one of several keys, each with its own section (a shape)."""
+
+    def __init__(self, options, extra=None, doc=""):
+        super().__init__(REQUIRED, doc)
+        self.options, self.extra = options, extra or {}
+
+    def check(self, value, path, ctx):
+        if not isinstance(value, dict):
+            raise CaseError(path, value, "a mapping with one of " + ", ".join(self.options))
+        chosen = [k for k in self.options if k in value]
+        if len(chosen) != 1:
+            raise CaseError(path, value, "exactly one of " + ", ".join(self.options))
+        kind = chosen[0]
+        rest = {k: v for k, v in value.items() if k != kind}
+        section = Section(self.extra).check(rest, path, ctx)
+        section.kind = kind
+        section.shape = self.options[kind].check(value[kind], _join(path, kind), ctx)
+        return section
+
+
+class ListOf(Spec):
+    def __init__(self, item, default=REQUIRED, min_items=0, doc=""):
+        super().__init__(default, doc)
+        self.item, self.min_items = item, min_items
+
+    def check(self, value, path, ctx):
+        if not isinstance(value, list) or len(value) < self.min_items:
+            raise CaseError(path, value, f"a list of at least {self.min_items} entries")
+        return [self.item.check(v, f"{path}[{i}]", ctx) for i, v in enumerate(value)]
+
+
+def face_names(dim):
+    axes = "xyz"[:dim]
+    return [f"{a}{end}" for a in axes for end in ("min", "max")] + ["top", "bottom"]
+
+
+def face_alias(name, dim):
+    vertical = "xyz"[dim - 1]
+    return {"top": vertical + "max", "bottom": vertical + "min"}.get(name, name)
+
+
+# ---------------------------------------------------------------------------- the schema
+def _default_gravity(ctx):
+    return [0.0] * (ctx["dim"] - 1) + [-9.81]
+
+
+FLUID = OneOf({"box": Box()}, extra={"velocity": Vector(default=None)})
+BOUNDARY = OneOf({"box": Box(), "tank": Box()},
+                 extra={"open": Faces(default=[]), "layers": Number(None, low=1, integer=True)})
+GEOMETRY_ENTRY = Section({
+    "fluid": Raw(default=None), "boundary": Raw(default=None), "name": Text(default=None),
+})
+GAUGE = Section({
+    "type": Choice(["front", "pressure", "velocity", "height", "force"]),
+    "name": Text(),
+    "at": Raw(default=None),
+    "body": Text(default=None),
+})
+
+SCHEMA = Section({
+    "name": Text(default=None),
+    "dim": Raw(),  # checked first, by hand: everything else depends on it
+    "dp": Number(low=0, low_open=True, doc="initial particle spacing [m]"),
+    "domain": Box(),
+    "physics": Section({
+        "gravity": Vector(default=_default_gravity),
+        "rho0": Number(1000.0, low=0, low_open=True),
+        "gamma": Number(7.0, low=1),
+        "coefsound": Number(20.0, low=0, low_open=True),
+        "speed_of_sound": Number(None, low=0, low_open=True, doc="c0 [m/s]; default coefsound*sqrt(g*H)"),
+        "hswl": Number(None, low=0, low_open=True, doc="still-water height [m]; default fluid extent"),
+        "coefh": Number(1.0, low=0.5, high=3.0),
+        "kernel": Choice(["wendland", "cubic"], "wendland"),
+        "viscosity": Section({
+            "type": Choice(["artificial", "laminar"], "artificial"),
+            "alpha": Number(0.1, low=0),
+            "nu": Number(1e-6, low=0),
+            "boundary_factor": Number(1.0, low=0, doc="viscosity on fluid-wall pairs, x this"),
+        }, default={}),
+        "density_diffusion": Section({
+            "type": Choice(["molteni", "fourtakas", "none"], "molteni"),
+            "delta": Number(0.1, low=0, high=1),
+        }, default={}),
+    }, default={}),
+    "solver": Section({
+        "integrator": Choice(["symplectic", "verlet"], "symplectic"),
+        "verlet_euler_every": Number(40, low=1, integer=True),
+        "cfl": Number(0.2, low=0, high=1, low_open=True),
+        "dt": Number(None, low=0, low_open=True, doc="fixed time step [s]; default variable (CFL)"),
+        "cell": Choice(["2h", "h"], "2h"),
+        "arch": Choice(["auto", "cpu", "cuda"], "auto"),
+        "threads": Number(0, low=0, integer=True, doc="CPU threads; 0 = all cores"),
+        "precision": Choice(["f32", "f64"], "f32"),
+    }, default={}),
+    "time": Section({
+        "end": Number(low=0, low_open=True),
+        "output_every": Number(None, low=0, low_open=True),
+        "gauge_every": Number(None, low=0, low_open=True),
+    }),
+    "geometry": ListOf(GEOMETRY_ENTRY, min_items=1),
+    "gauges": ListOf(GAUGE, default=[]),
+    "output": Section({
+        "dir": Text(default=None),
+        "vtk": Flag(True), "hdf5": Flag(True), "frames": Flag(True),
+        "frame_width": Number(800, low=64, high=8192, integer=True),
+        "progress_every": Number(2.0, low=0, doc="seconds of wall time between progress lines"),
+    }, default={}),
+})
+
+MAX_PARTICLES = 200_000_000
+
+
+# ---------------------------------------------------------------------------- loading
+def apply_overrides(raw, overrides):
+    """Set dotted keys ('physics.rho0', 'geometry.0.name') in a nested dict, in place."""
+    for dotted, value in (overrides or {}).items():
+        keys = str(dotted).split(".")
+        node = raw
+        for i, key in enumerate(keys):
+            last = i == len(keys) - 1
+            where = ".".join(keys[: i + 1])
+            if isinstance(node, list):
+                if not key.isdigit() or int(key) >= len(node):
+                    raise CaseError(where, key, f"an index below {len(node)} into the list")
+                key = int(key)
+            elif not isinstance(node, dict):
+                raise CaseError(".".join(keys[:i]), node, "a mapping to set a key in (override " + dotted + ")")
+            if last:
+                node[key] = value
+            else:
+                if isinstance(node, dict) and node.get(key) is None:
+                    node[key] = {}
+                node = node[key]
+    return raw
+
+
+def parse_override(text):
+    """'key=value' from a command line; the value is read as YAML (numbers, lists, true/false)."""
+    if "=" not in text:
+        raise CaseError(text, text, "an override of the form key=value")
+    key, value = text.split("=", 1)
+    return key.strip(), yaml.safe_load(value)
+
+
+def load_case(path, overrides=None):
+    """Read a case file, apply `overrides` (dotted keys), validate it and return a `Case`."""
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"case file not found: {path}")
+    with open(path) as f:
+        try:
+            raw = yaml.safe_load(f)
+        except yaml.YAMLError as err:
+            raise CaseError("<file>", path, f"valid YAML ({err})") from None
+    if not isinstance(raw, dict):
+        raise CaseError("", raw, "a mapping of case keys")
+    raw.setdefault("name", os.path.splitext(os.path.basename(path))[0])
+    return case_from_dict(raw, overrides, source=path)
+
+
+def case_from_dict(raw, overrides=None, source="<dict>"):
+    raw = apply_overrides(copy.deepcopy(raw), overrides)
+    dim = raw.get("dim")
+    if dim not in (2, 3) or isinstance(dim, bool):
+        raise CaseError("dim", dim, "2 or 3")
+    ctx = {"dim": dim}
+    case = SCHEMA.check(raw, "", ctx)
+    case.dim = dim
+    case.name = case.name or "case"
+    case.source = source
+    case.raw = raw
+    case.geometry = [_check_geometry(entry, f"geometry[{i}]", ctx)
+                     for i, entry in enumerate(case.geometry)]
+    _check_gauges(case, ctx)
+    _check_consistency(case)
+    return case
+
+
+def _check_geometry(entry, path, ctx):
+    if (entry.fluid is None) == (entry.boundary is None):
+        raise CaseError(path, {k: v for k, v in vars(entry).items() if v is not None},
+                        "exactly one of the keys 'fluid' or 'boundary'")
+    kind = "fluid" if entry.fluid is not None else "boundary"
+    body = (FLUID if kind == "fluid" else BOUNDARY).check(getattr(entry, kind), _join(path, kind), ctx)
+    body.role, body.path = kind, path
+    body.name = entry.name
+    if kind == "fluid" and body.kind == "tank":
+        raise CaseError(_join(path, "fluid"), "tank", "a box (a tank is a boundary shape)")
+    return body
+
+
+def _check_gauges(case, ctx):
+    seen = set()
+    for i, gauge in enumerate(case.gauges):
+        path = f"gauges[{i}]"
+        if gauge.name in seen:
+            raise CaseError(_join(path, "name"), gauge.name, "a gauge name not used before")
+        seen.add(gauge.name)
+        needs_point = gauge.type in ("pressure", "velocity", "height")
+        if needs_point:
+            offset = 1 if gauge.type == "height" else 0
+            if gauge.at is None:
+                raise CaseError(_join(path, "at"), None, f"a point for a {gauge.type} gauge")
+            gauge.at = Vector(offset=offset).check(gauge.at, _join(path, "at"), ctx)
+        elif gauge.at is not None:
+            raise CaseError(_join(path, "at"), gauge.at, f"no 'at' for a {gauge.type} gauge")
+        if gauge.type == "force":
+            bodies = sorted(g.name for g in case.geometry if g.name and g.role == "boundary")
+            if gauge.body is None or gauge.body not in bodies:
+                raise CaseError(_join(path, "body"), gauge.body,
+                                "the name of a boundary body: " + (", ".join(bodies) or "(none named)"))
+        elif gauge.body is not None:
+            raise CaseError(_join(path, "body"), gauge.body, f"no 'body' for a {gauge.type} gauge")
+
+
+def _check_consistency(case):
+    lo, hi = case.domain.min, case.domain.max
+    for body in case.geometry:
+        if body.role != "fluid":
+            continue
+        for axis in range(case.dim):
+            if body.shape.min[axis] < lo[axis] or body.shape.max[axis] > hi[axis]:
+                raise CaseError(_join(body.path, "fluid.box"),
+                                {"min": body.shape.min, "max": body.shape.max},
+                                f"a fluid box inside the domain {lo} - {hi}")
+    if not any(b.role == "fluid" for b in case.geometry):
+        raise CaseError("geometry", "no fluid", "at least one fluid entry")
+    g = math.sqrt(sum(x * x for x in case.physics.gravity))
+    if case.physics.speed_of_sound is None and g == 0:
+        raise CaseError("physics.speed_of_sound", None, "a value when gravity is zero (c0 = coefsound*sqrt(g H) is 0)")
+    volume = math.prod(h - l for l, h in zip(lo, hi))
+    estimate = volume / case.dp ** case.dim
+    if estimate > MAX_PARTICLES:
+        raise CaseError("dp", case.dp, f"a spacing that gives fewer than {MAX_PARTICLES:.0e} particles "
+                                       f"in the domain (this gives about {estimate:.2e})")
+    t = case.time
+    t.output_every = t.output_every or t.end / 50
+    t.gauge_every = t.gauge_every or t.output_every
+    case.output.dir = case.output.dir or os.path.join("out", case.name)

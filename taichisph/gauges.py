@@ -1,0 +1,140 @@
+"""Gauges: what a case measures at every `time.gauge_every`, one CSV row each time.
+
+- front: the largest x of the fluid particles (the surge front of a dam break).
+- pressure / velocity at a point: kernel interpolation over fluid particles with Shepard
+  normalisation, f(x) = sum_b f_b V_b W(x - x_b) / sum_b V_b W(x - x_b), V_b = m_b/rho_b;
+  0 where no fluid particle is within 2h. DBC keeps the fluid about 1.5h off a wall, so a probe
+  meant to read a wall pressure sits 1.5h inside the fluid (PHYSICS.md).
+- height along a vertical line: the highest point where the fluid fraction sum_b V_b W passes 0.5,
+  sampled every dp/4 and interpolated linearly between samples (the bottom of the line if none).
+- force on a named boundary body: the sum over its particles of the force the fluid exerts on
+  them (pressure and viscous terms of the momentum equation, sph/forces.py).
+"""
+
+import numpy as np
+import taichi as ti
+
+from .sph.cells import FLUID_GROUP
+
+
+@ti.data_oriented
+class Probes:
+    """Kernel sums over fluid neighbours at fixed points: sum V W, sum P V W, sum v V W."""
+
+    def __init__(self, state, grid, forces, points):
+        self.state, self.grid, self.forces = state, grid, forces
+        self.dim = state.dim
+        self.count = len(points)
+        self.n = max(1, self.count)  # a field needs at least one slot
+        self.points = ti.Vector.field(self.dim, state.real, self.n)
+        self.weight = ti.field(state.real, self.n)
+        self.press = ti.field(state.real, self.n)
+        self.vel = ti.Vector.field(self.dim, state.real, self.n)
+        if self.count:
+            self.points.from_numpy(np.asarray(points, dtype=state.np_real))
+
+    @ti.kernel
+    def evaluate(self):
+        s, grid, f = self.state, self.grid, self.forces
+        for k in range(self.n):
+            x = self.points[k]
+            cell = grid.cell_coord(x)
+            weight, press = 0.0, 0.0
+            vel = ti.Vector.zero(s.real, self.dim)
+            for row in range(grid.n_rows):
+                begin, end = grid.row_range(FLUID_GROUP, cell, row)
+                for j in range(begin, end):
+                    r = x - s.pos[j]
+                    r2 = r.dot(r)
+                    if r2 < f.support2:
+                        vw = s.mass[j] / s.rho[j] * f.kernel.w(r2)
+                        weight += vw
+                        press += vw * f.pressure(s.rho[j])
+                        vel += vw * s.vel[j]
+            self.weight[k], self.press[k], self.vel[k] = weight, press, vel
+
+    def read(self):
+        self.evaluate()
+        return self.weight.to_numpy(), self.press.to_numpy(), self.vel.to_numpy()
+
+
+class Gauge:
+    """One gauge: its CSV columns and, from the probe sums and a snapshot, its values."""
+
+    def __init__(self, spec, columns):
+        self.name, self.type, self.columns = spec.name, spec.type, columns
+        self.points = np.zeros((0, 0))  # probe points, if the gauge needs any
+        self.first = 0  # index of its first point in the shared probe list
+
+
+class FrontGauge(Gauge):
+    def __init__(self, spec, case):
+        super().__init__(spec, [spec.name])
+
+    def values(self, sim, probe):
+        n_fluid = sim.state.counts()[1]
+        x = sim.state.pos.to_numpy()[:n_fluid, 0]
+        return [float(x.max()) if n_fluid else float("nan")]
+
+
+class PointGauge(Gauge):
+    def __init__(self, spec, case):
+        axes = "xyz"[:case.dim]
+        cols = [spec.name] if spec.type == "pressure" else [f"{spec.name}_{a}" for a in axes]
+        super().__init__(spec, cols)
+        self.points = np.asarray([spec.at])
+
+    def values(self, sim, probe):
+        weight, press, vel = (a[self.first] for a in probe)
+        if weight <= 0:
+            return [0.0] * len(self.columns)
+        return [press / weight] if self.type == "pressure" else list(vel / weight)
+
+
+class HeightGauge(Gauge):
+    def __init__(self, spec, case):
+        super().__init__(spec, [spec.name])
+        v = case.dim - 1
+        self.z = np.arange(case.domain.min[v], case.domain.max[v] + 0.125 * case.dp, 0.25 * case.dp)
+        self.points = np.column_stack([np.tile(spec.at, (len(self.z), 1)), self.z])
+
+    def values(self, sim, probe):
+        frac = probe[0][self.first:self.first + len(self.z)]
+        return [surface_height(self.z, frac)]
+
+
+def surface_height(z, fraction, level=0.5):
+    """Highest z where `fraction` (sampled at increasing z) crosses `level` from above."""
+    wet = np.nonzero(fraction >= level)[0]
+    if len(wet) == 0:
+        return float(z[0])
+    k = wet[-1]
+    if k == len(z) - 1:
+        return float(z[k])
+    f0, f1 = fraction[k], fraction[k + 1]
+    return float(z[k] + (f0 - level) / (f0 - f1) * (z[k + 1] - z[k]))
+
+
+class ForceGauge(Gauge):
+    def __init__(self, spec, case):
+        super().__init__(spec, [f"{spec.name}_{a}" for a in "xyz"[:case.dim]])
+        self.body_index = next(i for i, b in enumerate(case.geometry) if b.name == spec.body)
+
+    def values(self, sim, probe):
+        force = sim.boundary_forces()
+        return list(force.get(self.body_index, np.zeros(sim.case.dim)))
+
+
+GAUGE_TYPES = {"front": FrontGauge, "pressure": PointGauge, "velocity": PointGauge,
+               "height": HeightGauge, "force": ForceGauge}
+
+
+def make_gauges(case):
+    """The case's gauges, with their probe points laid end to end in one list."""
+    gauges = [GAUGE_TYPES[spec.type](spec, case) for spec in case.gauges]
+    first = 0
+    for g in gauges:
+        g.first = first
+        first += len(g.points)
+    points = [p for g in gauges for p in g.points]
+    return gauges, np.asarray(points, dtype=np.float64).reshape(-1, case.dim)

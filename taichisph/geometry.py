@@ -1,0 +1,153 @@
+"""Geometry entries of a case -> initial particles as numpy arrays (no Taichi).
+
+Lattices are square/cubic with spacing dp. A fluid box holds the points min + (i + 1/2) dp inside it;
+a boundary box (an obstacle) is filled the same way, so its faces lie on the box faces; a tank's walls
+are the layers outside its interior box (the interior is where the fluid goes), so a fluid box that
+touches a tank wall sits dp from the first wall layer, as the particles inside the fluid do.
+Fluid particles that fall inside a boundary solid are removed (a fluid box may contain an obstacle).
+
+The fluid starts at hydrostatic density (DualSPHysics does the same): depth is measured from the top
+of each fluid box, P = rho0 |g| depth, and rho follows from inverting the Tait equation of state.
+A boundary particle under or beside a fluid box (within the kernel support 2h of it horizontally)
+starts at the hydrostatic density of that water column's depth, so the walls carry the column from
+the first step instead of letting it sink into them; elsewhere it starts at rho0.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+FLUID, BOUNDARY = 0, 1
+
+
+@dataclass
+class Particles:
+    pos: np.ndarray     # (N, dim)
+    vel: np.ndarray     # (N, dim)
+    rho: np.ndarray     # (N,)
+    mass: np.ndarray    # (N,)
+    kind: np.ndarray    # (N,) 0 fluid, 1 boundary
+    body: np.ndarray    # (N,) index of the geometry entry that made the particle
+
+    @property
+    def n(self):
+        return len(self.rho)
+
+    @property
+    def n_fluid(self):
+        return int(np.count_nonzero(self.kind == FLUID))
+
+
+def smoothing_length(case):
+    """h = coefh * sqrt(dim) * dp (PHYSICS.md)."""
+    return case.physics.coefh * math.sqrt(case.dim) * case.dp
+
+
+def default_layers(case):
+    """Boundary layers that cover the kernel support 2h."""
+    return max(1, math.ceil(2 * smoothing_length(case) / case.dp - 1e-9))
+
+
+def _lattice(lo, hi, dp):
+    """Points lo + (i + 1/2) dp that lie inside [lo, hi] (a half-cell tolerance on the far side)."""
+    axes = []
+    for a, b in zip(lo, hi):
+        n = max(1, int(math.floor((b - a) / dp + 1e-6)))
+        axes.append(a + (np.arange(n) + 0.5) * dp)
+    grids = np.meshgrid(*axes, indexing="ij")
+    # x varies fastest after the transpose below: ids then follow rows along x, like the cell order
+    return np.stack([g.transpose().ravel() for g in grids], axis=1)
+
+
+def tank_walls(lo, hi, dp, layers, open_faces):
+    """Layers of particles outside the box [lo, hi], without the faces named in `open_faces`."""
+    dim = len(lo)
+    axes = []
+    for a in range(dim):
+        n = max(1, int(math.floor((hi[a] - lo[a]) / dp + 1e-6)))
+        start = -layers if f"{'xyz'[a]}min" not in open_faces else 0
+        stop = n + layers if f"{'xyz'[a]}max" not in open_faces else n
+        axes.append(lo[a] + (np.arange(start, stop) + 0.5) * dp)
+    grids = np.meshgrid(*axes, indexing="ij")
+    pts = np.stack([g.transpose().ravel() for g in grids], axis=1)
+    inside = np.all((pts > np.asarray(lo)) & (pts < np.asarray(hi)), axis=1)
+    return pts[~inside]
+
+
+def inside_solid(points, body):
+    """Points inside a boundary entry's solid region (the box for an obstacle, the walls for a tank)."""
+    lo, hi = np.asarray(body.shape.min), np.asarray(body.shape.max)
+    in_box = np.all((points > lo) & (points < hi), axis=1)
+    return in_box if body.kind == "box" else np.zeros(len(points), bool)
+
+
+def build_particles(case):
+    """All initial particles of a case, fluid first, then boundary, in lattice order."""
+    dp, dim = case.dp, case.dim
+    phys = case.physics
+    g = math.sqrt(sum(x * x for x in phys.gravity))
+    b_eos = eos_stiffness(case)
+    boundaries = [(i, b) for i, b in enumerate(case.geometry) if b.role == "boundary"]
+    parts = []
+    fluids = [b for b in case.geometry if b.role == "fluid"]
+
+    def hydrostatic(depth):
+        return phys.rho0 * (1.0 + phys.rho0 * g * np.maximum(depth, 0.0) / b_eos) ** (1.0 / phys.gamma)
+
+    for index, body in enumerate(case.geometry):
+        if body.role == "fluid":
+            pts = _lattice(body.shape.min, body.shape.max, dp)
+            for _, solid in boundaries:
+                pts = pts[~inside_solid(pts, solid)]
+            rho = hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1])
+            vel = np.tile(np.asarray(body.velocity or [0.0] * dim), (len(pts), 1))
+            parts.append((pts, vel, rho, FLUID, index))
+    reach = 2 * smoothing_length(case)
+    for index, body in boundaries:
+        layers = body.layers or default_layers(case)
+        if body.kind == "tank":
+            pts = tank_walls(body.shape.min, body.shape.max, dp, layers, body.open)
+        else:
+            pts = _lattice(body.shape.min, body.shape.max, dp)
+        depth = np.zeros(len(pts))
+        for fluid in fluids:
+            lo, hi = np.asarray(fluid.shape.min[:-1]), np.asarray(fluid.shape.max[:-1])
+            near = np.all((pts[:, :-1] > lo - reach) & (pts[:, :-1] < hi + reach), axis=1)
+            depth = np.where(near, np.maximum(depth, fluid.shape.max[-1] - pts[:, -1]), depth)
+        parts.append((pts, np.zeros_like(pts), hydrostatic(depth), BOUNDARY, index))
+    parts.sort(key=lambda p: p[3])  # fluid first
+    pos = np.concatenate([p[0] for p in parts])
+    n = len(pos)
+    return Particles(
+        pos=pos,
+        vel=np.concatenate([p[1] for p in parts]),
+        rho=np.concatenate([p[2] for p in parts]),
+        mass=np.full(n, phys.rho0 * dp ** dim),
+        kind=np.concatenate([np.full(len(p[0]), p[3], np.int32) for p in parts]),
+        body=np.concatenate([np.full(len(p[0]), p[4], np.int32) for p in parts]),
+    )
+
+
+def still_water_height(case):
+    """H_swl: the case's `physics.hswl`, or the vertical extent of the initial fluid boxes."""
+    if case.physics.hswl is not None:
+        return case.physics.hswl
+    v = case.dim - 1
+    fluid = [b.shape for b in case.geometry if b.role == "fluid"]
+    return max(s.max[v] for s in fluid) - min(s.min[v] for s in fluid)
+
+
+def sound_speed(case):
+    """c0 = coefsound * sqrt(|g| H_swl), or the case's `physics.speed_of_sound`."""
+    phys = case.physics
+    if phys.speed_of_sound is not None:
+        return phys.speed_of_sound
+    g = math.sqrt(sum(x * x for x in phys.gravity))
+    return phys.coefsound * math.sqrt(g * still_water_height(case))
+
+
+def eos_stiffness(case):
+    """Tait B = c0^2 rho0 / gamma."""
+    return sound_speed(case) ** 2 * case.physics.rho0 / case.physics.gamma

@@ -1,0 +1,18 @@
+"""Writers that observe a run: VTK + .pvd (vtk.py), HDF5 (hdf5.py), PNG frames (frames.py),
+gauge CSV (table.py). Each reads one numpy snapshot per output time, never the kernels."""
+import contextlib
+import os
+
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """Yield a temporary name beside `path`; on success it replaces `path` in one rename, so a
+    reader sees the old complete file or the new complete file, never a torn one."""
+    base, ext = os.path.splitext(path)
+    tmp = f"{base}.partial{os.getpid()}{ext}"
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)

@@ -1,0 +1,159 @@
+"""NL stage: the cell-linked neighbour list (Domínguez et al. 2011; the seed paper, section 2.2).
+
+Every step: each live particle gets a bin key = group * n_cells + cell, group 0 for fluid and 1 for
+boundary (an excluded particle gets the last bin); bins are counted with atomics, an exclusive prefix
+sum gives each bin's first slot, particles are scattered to their bin and, inside a bin, put in
+particle-id order so that the result does not depend on thread timing; then every carried field is
+gathered into that order. Fluid thus occupies [0, n_fluid) and boundary [n_fluid, n_live), and the
+cells of one grid row along x are contiguous, so the neighbours of a particle are found in
+(2R+1)^(dim-1) contiguous slot ranges per group ("ranges instead of cells"), R = 1 for 2h cells
+and R = 2 for h cells.
+"""
+
+import math
+
+import taichi as ti
+
+FLUID_GROUP, BOUNDARY_GROUP = 0, 1
+
+
+@ti.data_oriented
+class CellGrid:
+    def __init__(self, state, params, lo, ncell):
+        self.state = state
+        self.dim = params.dim
+        self.lo = [float(v) for v in lo]
+        self.ncell = [int(v) for v in ncell]
+        self.n_cells = math.prod(self.ncell)
+        self.inv_cs = 1.0 / params.cell_size
+        self.reach = params.cell_reach
+        self.n_rows = (2 * self.reach + 1) ** (self.dim - 1)
+        self.support2 = (2.0 * params.h) ** 2
+        self.n_bins = 2 * self.n_cells + 1
+        self.excluded_bin = 2 * self.n_cells
+        cap = state.capacity
+        self.count = ti.field(ti.i32, self.n_bins)
+        self.start = ti.field(ti.i32, self.n_bins + 1)
+        self.cursor = ti.field(ti.i32, self.n_bins)
+        self.key = ti.field(ti.i32, cap)
+        self.perm = ti.field(ti.i32, cap)
+        self.scratch = {}  # one scratch field per (components, dtype) of the carried fields
+        self._pairs, self._pairs_for = [], -1
+
+    # ------------------------------------------------------------------ helpers used by PI kernels
+    @ti.func
+    def cell_coord(self, p):
+        c = ti.Vector([0] * self.dim)
+        for a in ti.static(range(self.dim)):
+            c[a] = ti.min(ti.max(int(ti.floor((p[a] - self.lo[a]) * self.inv_cs)), 0), self.ncell[a] - 1)
+        return c
+
+    @ti.func
+    def cell_index(self, c):
+        index = c[self.dim - 1]
+        for a in ti.static(range(self.dim - 2, -1, -1)):
+            index = index * self.ncell[a] + c[a]
+        return index
+
+    @ti.func
+    def row_range(self, group, c, row):
+        """Slots [begin, end) of `group` in neighbour row `row` (0 <= row < n_rows) around cell c."""
+        width = 2 * self.reach + 1
+        begin, end = 0, 0
+        y = c[1] + row % width - self.reach
+        inside = 0 <= y < self.ncell[1]
+        z = 0
+        if ti.static(self.dim == 3):
+            z = c[2] + row // width - self.reach
+            inside = inside and 0 <= z < self.ncell[2]
+        if inside:
+            x0 = ti.max(c[0] - self.reach, 0)
+            x1 = ti.min(c[0] + self.reach, self.ncell[0] - 1)
+            base = group * self.n_cells + self.ncell[0] * (y + self.ncell[1] * z)
+            begin = self.start[base + x0]
+            end = self.start[base + x1 + 1]
+        return begin, end
+
+    # ------------------------------------------------------------------ the NL stage
+    def update(self):
+        """Sort the live particles by (group, cell, id), drop the excluded ones, update the counts."""
+        if self._pairs_for != len(self.state.carried):
+            self._pairs = [(f, self._scratch_for(f)) for f in self.state.carried]
+            self._pairs_for = len(self.state.carried)
+        self._sort()
+
+    def _scratch_for(self, field):
+        shape = (getattr(field, "n", None), field.dtype)
+        if shape not in self.scratch:
+            n = self.state.capacity
+            self.scratch[shape] = (ti.Vector.field(shape[0], field.dtype, n) if shape[0]
+                                   else ti.field(field.dtype, n))
+        return self.scratch[shape]
+
+    @ti.kernel
+    def _sort(self):
+        """One launch, its top-level loops run in order: count, scan, scatter, order, gather."""
+        s = self.state
+        n_live, n_fluid = s.n_live[None], s.n_fluid[None]
+        for b in range(self.n_bins):
+            self.count[b] = 0
+        for i in range(n_live):  # bin keys, counted with atomics
+            key = self.excluded_bin
+            if s.excluded[i] == 0:
+                group = FLUID_GROUP if i < n_fluid else BOUNDARY_GROUP
+                key = group * self.n_cells + self.cell_index(self.cell_coord(s.pos[i]))
+            self.key[i] = key
+            ti.atomic_add(self.count[key], 1)
+        ti.loop_config(serialize=True)
+        for b in range(self.n_bins + 1):  # exclusive prefix sum (serial: as fast as blocked here)
+            total = 0
+            if b > 0:
+                total = self.start[b - 1] + self.count[b - 1]
+            self.start[b] = total
+            if b < self.n_bins:
+                self.cursor[b] = total
+        for i in range(n_live):  # scatter into bins (slot order inside a bin: thread timing)
+            slot = ti.atomic_add(self.cursor[self.key[i]], 1)
+            self.perm[slot] = i
+        pid = ti.static(s.pid)
+        for b in range(self.excluded_bin):  # insertion sort by id inside each bin (tens of items)
+            first, last = self.start[b], self.start[b + 1]
+            for k in range(first + 1, last):
+                moving = self.perm[k]
+                moving_id = pid[moving]
+                m = k - 1
+                while m >= first:
+                    if pid[self.perm[m]] <= moving_id:
+                        break
+                    self.perm[m + 1] = self.perm[m]
+                    m -= 1
+                self.perm[m + 1] = moving
+        for field, tmp in ti.static(self._pairs):  # each carried field, through its scratch
+            for k in range(n_live):
+                tmp[k] = field[self.perm[k]]
+            for k in range(n_live):
+                field[k] = tmp[k]
+        s.n_fluid[None] = self.start[self.n_cells]
+        s.n_live[None] = self.start[self.excluded_bin]
+        for k in range(s.capacity):
+            s.excluded[k] = 0
+
+    # ------------------------------------------------------------------ diagnostics
+    @ti.kernel
+    def count_neighbours(self, count: ti.template(), id_sum: ti.template()):
+        """Neighbours within 2h of every live particle (itself excluded), and the sum of their ids:
+        the test against brute force, and the benchmark's neighbours per particle."""
+        s = self.state
+        for i in range(s.n_live[None]):
+            c = self.cell_coord(s.pos[i])
+            n, total = 0, 0
+            for group in ti.static(range(2)):
+                for row in range(self.n_rows):
+                    begin, end = self.row_range(group, c, row)
+                    for j in range(begin, end):
+                        r = s.pos[i] - s.pos[j]
+                        if j != i and r.dot(r) < self.support2:
+                            n += 1
+                            total += s.pid[j]
+            count[i] = n
+            id_sum[i] = total

@@ -1,0 +1,206 @@
+"""PI stage: momentum and continuity over neighbours (PHYSICS.md; Crespo et al. 2015).
+
+As the seed paper does on GPU, fluid particles run one kernel over fluid and boundary neighbours
+(momentum, continuity, density diffusion), and boundary particles a separate, simpler one
+(continuity from fluid neighbours only: DBC, Crespo et al. 2007). Both gather (no atomics on pair
+terms), so a step does not depend on thread timing.
+
+- Momentum: dv_a/dt = -sum_b m_b ((P_a + P_b)/(rho_a rho_b) + Pi_ab) grad_a W_ab
+  (+ the tensile correction of Monaghan 2000 for the cubic spline)
+- Artificial viscosity (Monaghan 1992): Pi_ab = -alpha cbar mu_ab / rhobar for v_ab.r_ab < 0,
+  mu_ab = h v_ab.r_ab / (r^2 + eta^2); or laminar viscosity (Morris et al. 1997):
+  + sum_b m_b 4 nu (r_ab . grad_a W_ab) v_ab / ((rho_a + rho_b)(r^2 + eta^2))
+- Continuity: drho_a/dt = rho_a sum_b (m_b/rho_b) v_ab . grad_a W_ab
+  + 2 delta h c0 sum_b (rho_a - rho_b) (r_ab . grad_a W_ab)/(r^2 + eta^2) m_b/rho_b (Molteni &
+  Colagrossi 2009; fluid-fluid pairs only), optionally less its hydrostatic part (Fourtakas et al. 2019)
+- Tait: P = B ((rho/rho0)^gamma - 1), c = c0 (rho/rho0)^((gamma-1)/2)
+The kernels also reduce max |dv/dt|^2, max |mu_ab| and max |v|^2 for the time step (SU).
+"""
+
+import taichi as ti
+
+from .cells import BOUNDARY_GROUP, FLUID_GROUP
+from .kernels import make_kernel
+
+ACC2, MU, VEL2 = 0, 1, 2  # slots of Interaction.stats
+
+
+@ti.data_oriented
+class Interaction:
+    def __init__(self, state, grid, params):
+        self.state, self.grid, self.p = state, grid, params
+        self.dim = params.dim
+        self.kernel = make_kernel(params.kernel, params.dim, params.h)
+        self.support2 = (2.0 * params.h) ** 2
+        self.h, self.eta2 = params.h, params.eta2
+        self.rho0, self.inv_rho0, self.gamma = params.rho0, 1.0 / params.rho0, params.gamma
+        self.c0, self.eos_b = params.c0, params.eos_b
+        self.alpha = params.alpha if params.viscosity == "artificial" else 0.0
+        self.laminar_4nu = 4.0 * params.nu if params.viscosity == "laminar" else 0.0
+        self.visc_boundary = params.visc_boundary
+        self.diffusion = 2.0 * params.delta * params.h * params.c0
+        self.fourtakas = params.diffusion == "fourtakas"
+        self.rho0_over_c02 = params.rho0 / params.c0 ** 2
+        self.gravity = ti.Vector(list(params.gravity), dt=state.real)
+        self.tensile = params.kernel == "cubic"
+        self.inv_w_dp = 1.0
+        if self.tensile:
+            self.inv_w_dp = 1.0 / self._kernel_value(params.dp ** 2)
+        self.stats = ti.field(state.real, 3)
+
+    def _kernel_value(self, r2):
+        out = ti.field(self.state.real, ())
+        self._eval_w(r2, out)
+        return float(out[None])
+
+    @ti.kernel
+    def _eval_w(self, r2: float, out: ti.template()):
+        out[None] = self.kernel.w(r2)
+
+    # ------------------------------------------------------------------ equation of state
+    @ti.func
+    def density_ratio_power(self, rho, exponent: ti.template()):
+        x = rho * self.inv_rho0
+        value = 0.0
+        if ti.static(self.gamma == 7.0):  # (rho/rho0)^7 and ^3 by multiplication
+            x2 = x * x
+            value = x2 * x if ti.static(exponent == 3) else x2 * x2 * x2 * x
+        else:
+            value = ti.pow(x, (self.gamma - 1.0) * 0.5 if ti.static(exponent == 3) else self.gamma)
+        return value
+
+    @ti.func
+    def pressure(self, rho):
+        return self.eos_b * (self.density_ratio_power(rho, 7) - 1.0)
+
+    @ti.func
+    def sound_speed(self, rho):
+        return self.c0 * self.density_ratio_power(rho, 3)
+
+    @ti.func
+    def density_jump(self, rho_a, rho_b, r):
+        """rho_a - rho_b for Molteni's diffusion; Fourtakas et al. (2019) subtract the hydrostatic
+        part rho^H_a - rho^H_b = rho0 (g . r_ab) / c0^2, the Tait difference to first order in
+        rho0 |g| |r_ab| / B (below 1e-3 at any resolution of a water case), so that still water
+        under gravity gets no spurious flux."""
+        jump = rho_a - rho_b
+        if ti.static(self.fourtakas):
+            jump -= self.rho0_over_c02 * self.gravity.dot(r)
+        return jump
+
+    @ti.func
+    def tensile_term(self, press, rho):
+        """Monaghan (2000) R_a: 0.2|P|/rho^2 in tension, 0.01 P/rho^2 in compression."""
+        return (0.01 if press > 0 else -0.2) * press / (rho * rho)
+
+    # ------------------------------------------------------------------ one pair
+    @ti.func
+    def momentum_pair(self, r, r2, fac, v_ab, rho_a, press_a, c_a, j, visc_scale: ti.template()):
+        """dv_a/dt from neighbour j, and mu_ab (for the time step); `visc_scale` multiplies the
+        viscous term (DualSPHysics' ViscoBoundFactor for fluid-boundary pairs)."""
+        s = self.state
+        rho_b = s.rho[j]
+        press_b = self.pressure(rho_b)
+        vr = v_ab.dot(r)
+        mu = self.h * vr / (r2 + self.eta2)
+        prs = (press_a + press_b) / (rho_a * rho_b)
+        if ti.static(self.tensile):
+            fab = self.kernel.w(r2) * self.inv_w_dp
+            fab = fab * fab
+            prs += fab * fab * (self.tensile_term(press_a, rho_a) + self.tensile_term(press_b, rho_b))
+        visc = 0.0
+        if ti.static(self.alpha > 0):
+            c_b = self.sound_speed(rho_b)
+            visc = -visc_scale * self.alpha * (c_a + c_b) * ti.min(mu, 0.0) / (rho_a + rho_b)  # /2 over /2
+        dv = -s.mass[j] * (prs + visc) * fac * r
+        if ti.static(self.laminar_4nu > 0):
+            dv += visc_scale * s.mass[j] * self.laminar_4nu * fac * r2 / ((rho_a + rho_b) * (r2 + self.eta2)) * v_ab
+        return dv, mu
+
+    # ------------------------------------------------------------------ kernels
+    def compute(self):
+        """Evaluate dv/dt and drho/dt for all live particles."""
+        self._compute()
+
+    @ti.kernel
+    def _compute(self):
+        """Top-level loops are separate parallel tasks (separate kernels on CUDA): fluid
+        particles over all neighbours, then boundary particles over fluid neighbours."""
+        s = self.state
+        for k in range(3):
+            self.stats[k] = 0.0
+        for i in range(s.n_fluid[None]):
+            self.fluid_particle(i)
+        for i in range(s.n_fluid[None], s.n_live[None]):
+            self.boundary_particle(i)
+
+    @ti.func
+    def fluid_particle(self, i):
+        s, grid = self.state, self.grid
+        pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
+        press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
+        cell = grid.cell_coord(pos_i)
+        acc = ti.Vector.zero(s.real, self.dim)
+        drho, mu_max = 0.0, 0.0
+        for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
+            for row in range(grid.n_rows):
+                begin, end = grid.row_range(group, cell, row)
+                for j in range(begin, end):
+                    r = pos_i - s.pos[j]
+                    r2 = r.dot(r)
+                    if r2 < self.support2 and j != i:
+                        fac = self.kernel.grad_factor(r2)
+                        v_ab = vel_i - s.vel[j]
+                        visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
+                        dv, mu = self.momentum_pair(r, r2, fac, v_ab, rho_i, press_i, c_i, j, visc_scale)
+                        acc += dv
+                        mu_max = ti.max(mu_max, ti.abs(mu))
+                        volume_b = s.mass[j] / s.rho[j]
+                        drho += rho_i * volume_b * fac * v_ab.dot(r)
+                        if ti.static(group == FLUID_GROUP and self.diffusion > 0):
+                            drho += (self.diffusion * self.density_jump(rho_i, s.rho[j], r) * fac * r2
+                                     / (r2 + self.eta2) * volume_b)
+        s.acc[i] = acc
+        s.drho[i] = drho
+        ti.atomic_max(self.stats[ACC2], acc.norm_sqr())
+        ti.atomic_max(self.stats[MU], mu_max)
+        ti.atomic_max(self.stats[VEL2], vel_i.norm_sqr())
+
+    @ti.func
+    def boundary_particle(self, i):
+        s, grid = self.state, self.grid
+        pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
+        cell = grid.cell_coord(pos_i)
+        drho = 0.0
+        for row in range(grid.n_rows):
+            begin, end = grid.row_range(FLUID_GROUP, cell, row)
+            for j in range(begin, end):
+                r = pos_i - s.pos[j]
+                r2 = r.dot(r)
+                if r2 < self.support2:
+                    fac = self.kernel.grad_factor(r2)
+                    drho += rho_i * s.mass[j] / s.rho[j] * fac * (vel_i - s.vel[j]).dot(r)
+        s.drho[i] = drho
+
+    @ti.kernel
+    def boundary_forces(self):
+        """Force per unit mass that the fluid exerts on each boundary particle, into `acc`
+        (the momentum equation with a = the boundary particle: Newton's third law of the fluid's
+        own boundary term). Run at gauge times only; PI leaves boundary `acc` alone."""
+        s, grid = self.state, self.grid
+        for i in range(s.n_fluid[None], s.n_live[None]):
+            pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
+            press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
+            cell = grid.cell_coord(pos_i)
+            acc = ti.Vector.zero(s.real, self.dim)
+            for row in range(grid.n_rows):
+                begin, end = grid.row_range(FLUID_GROUP, cell, row)
+                for j in range(begin, end):
+                    r = pos_i - s.pos[j]
+                    r2 = r.dot(r)
+                    if r2 < self.support2:
+                        fac = self.kernel.grad_factor(r2)
+                        dv, _ = self.momentum_pair(r, r2, fac, vel_i - s.vel[j], rho_i, press_i, c_i, j,
+                                                   self.visc_boundary)
+                        acc += dv
+            s.acc[i] = acc

@@ -1,0 +1,191 @@
+"""SU stage: time integration, the variable time step and the exclusion of bad particles.
+
+- Symplectic (Leimkuhler et al. 1996, as in DualSPHysics; PHYSICS.md), two PI evaluations a step:
+  predictor rho, r, v over dt/2 with forces at n; corrector v^{n+1} = v^n + dt a^{n+1/2},
+  r^{n+1} = r^n + dt (v^{n+1} + v^n)/2, rho^{n+1} = rho^n (2 - eps)/(2 + eps),
+  eps = -(drho^{n+1/2}/rho^{n+1/2}) dt.
+- Verlet (Verlet 1967, as in DualSPHysics), one PI a step: r^{n+1} = r^n + dt v^n + dt^2/2 a^n,
+  v^{n+1} = v^{n-1} + 2 dt a^n, rho^{n+1} = rho^{n-1} + 2 dt drho^n; every N_s steps the Euler step
+  v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt drho^n keeps the two sequences coupled.
+- Time step (Monaghan & Kos 1999): dt = CFL min(sqrt(h/max|a|), h/(c + max|mu_ab|)),
+  c = max(c0, 10 v_max); below dt_min = 0.05 h/c0 the run is unstable.
+- Boundary particles do not move; their density follows continuity, kept >= rho0 (DBC).
+- A fluid particle is excluded when it leaves the domain, is not finite, leaves the density window
+  (0.7-1.3 rho0) or moves more than 0.9 of a cell in one step; a boundary particle that is not
+  finite is counted as lost (the run stops).
+"""
+
+import math
+
+import taichi as ti
+
+from .forces import ACC2, MU, VEL2
+
+
+class UnstableRun(RuntimeError):
+    """The simulation cannot go on (time step collapse, lost boundary particles)."""
+
+
+@ti.data_oriented
+class Integrator:
+    """What both schemes share: gravity, the exclusion test, the boundary density rule, dt."""
+
+    def __init__(self, state, params, domain_lo, domain_hi):
+        self.state, self.p = state, params
+        self.dim = params.dim
+        self.gravity = list(params.gravity)
+        self.lo, self.hi = [float(v) for v in domain_lo], [float(v) for v in domain_hi]
+        self.rho0, self.rho_min, self.rho_max = params.rho0, params.rho_min, params.rho_max
+        self.max_move2 = (0.9 * params.cell_size) ** 2
+        self.n_excluded = ti.field(ti.i32, ())
+        self.n_boundary_lost = ti.field(ti.i32, ())
+        self.step_count = 0
+
+    def time_step(self, stats):
+        """dt from the PI maxima (Monaghan & Kos 1999), or the case's fixed dt."""
+        p = self.p
+        if p.dt_fixed is not None:
+            return p.dt_fixed
+        acc2, mu_max, vel2 = (float(v) for v in stats.to_numpy()[[ACC2, MU, VEL2]])
+        if not all(math.isfinite(v) for v in (acc2, mu_max, vel2)):
+            raise UnstableRun(f"non-finite forces or velocities (max|a|^2={acc2}, max|v|^2={vel2})")
+        c = max(p.c0, 10.0 * math.sqrt(vel2))
+        dt_force = math.sqrt(p.h / math.sqrt(acc2)) if acc2 > 0 else math.inf
+        dt_cv = p.h / (c + mu_max)
+        dt = p.cfl * min(dt_force, dt_cv)
+        if dt < p.dt_min:
+            raise UnstableRun(f"time step {dt:.3e} s fell below dt_min = 0.05 h/c0 = {p.dt_min:.3e} s "
+                              f"(max|a| = {math.sqrt(acc2):.3e} m/s^2, max|v| = {math.sqrt(vel2):.3e} m/s)")
+        return dt
+
+    @ti.func
+    def finite(self, x):
+        """x is neither NaN nor infinite (an exponent test: fast-math may drop a plain x == x)."""
+        ok = True
+        if ti.static(self.state.real == ti.f64):
+            ok = (ti.bit_cast(x, ti.i64) & 0x7FF0000000000000) != 0x7FF0000000000000
+        else:
+            ok = (ti.bit_cast(x, ti.i32) & 0x7F800000) != 0x7F800000
+        return ok
+
+    @ti.func
+    def exclude_if_bad(self, i, moved):
+        s = self.state
+        p, rho = s.pos[i], s.rho[i]
+        bad = not (self.finite(rho) and self.rho_min <= rho <= self.rho_max)
+        for a in ti.static(range(self.dim)):
+            bad = bad or not (self.finite(p[a]) and self.lo[a] <= p[a] <= self.hi[a])
+        bad = bad or not (moved.norm_sqr() <= self.max_move2)
+        if bad:
+            s.excluded[i] = 1
+            ti.atomic_add(self.n_excluded[None], 1)
+
+    @ti.func
+    def boundary_density(self, i, rho):
+        s = self.state
+        if not self.finite(rho):
+            ti.atomic_add(self.n_boundary_lost[None], 1)
+        s.rho[i] = ti.max(rho, self.rho0)
+
+    @ti.func
+    def gravity_vector(self):
+        return ti.Vector(self.gravity, dt=self.state.real)
+
+
+@ti.data_oriented
+class Symplectic(Integrator):
+    def __init__(self, state, params, domain_lo, domain_hi):
+        super().__init__(state, params, domain_lo, domain_hi)
+        n, dim, real = state.capacity, params.dim, state.real
+        self.pos_n = ti.Vector.field(dim, real, n)   # values at t^n, set in the predictor
+        self.vel_n = ti.Vector.field(dim, real, n)
+        self.rho_n = ti.field(real, n)
+
+    def step(self, evaluate, stats):
+        """One step; `evaluate` runs PI (and, later, halo refreshes); returns dt."""
+        evaluate()
+        dt = self.time_step(stats)
+        self.predictor(dt)
+        evaluate()
+        self.corrector(dt)
+        self.step_count += 1
+        return dt
+
+    @ti.kernel
+    def predictor(self, dt: float):
+        s = self.state
+        half = 0.5 * dt
+        g = self.gravity_vector()
+        for i in range(s.n_live[None]):
+            self.rho_n[i] = s.rho[i]
+            if i < s.n_fluid[None]:
+                self.pos_n[i], self.vel_n[i] = s.pos[i], s.vel[i]
+                s.pos[i] += half * s.vel[i]
+                s.vel[i] += half * (s.acc[i] + g)
+                s.rho[i] += half * s.drho[i]
+            else:
+                self.boundary_density(i, s.rho[i] + half * s.drho[i])
+
+    @ti.kernel
+    def corrector(self, dt: float):
+        s = self.state
+        g = self.gravity_vector()
+        for i in range(s.n_live[None]):
+            eps = -s.drho[i] / s.rho[i] * dt
+            rho = self.rho_n[i] * (2.0 - eps) / (2.0 + eps)
+            if i < s.n_fluid[None]:
+                vel = self.vel_n[i] + dt * (s.acc[i] + g)
+                moved = dt * 0.5 * (vel + self.vel_n[i])
+                s.pos[i] = self.pos_n[i] + moved
+                s.vel[i] = vel
+                s.rho[i] = rho
+                self.exclude_if_bad(i, moved)
+            else:
+                self.boundary_density(i, rho)
+
+
+@ti.data_oriented
+class Verlet(Integrator):
+    def __init__(self, state, params, domain_lo, domain_hi, euler_every=40):
+        super().__init__(state, params, domain_lo, domain_hi)
+        n, dim, real = state.capacity, params.dim, state.real
+        self.euler_every = euler_every
+        self.vel_prev = ti.Vector.field(dim, real, n)   # v^{n-1}
+        self.rho_prev = ti.field(real, n)               # rho^{n-1}
+        self.vel_prev.copy_from(state.vel)
+        self.rho_prev.copy_from(state.rho)
+        state.add_carried(self.vel_prev, self.rho_prev)
+
+    def step(self, evaluate, stats):
+        evaluate()
+        dt = self.time_step(stats)
+        self.update(dt, int(self.step_count % self.euler_every == 0))
+        self.step_count += 1
+        return dt
+
+    @ti.kernel
+    def update(self, dt: float, euler: ti.i32):
+        s = self.state
+        g = self.gravity_vector()
+        for i in range(s.n_live[None]):
+            rho_base = s.rho[i] if euler else self.rho_prev[i]
+            rho = rho_base + (1.0 if euler else 2.0) * dt * s.drho[i]
+            self.rho_prev[i] = s.rho[i]
+            if i < s.n_fluid[None]:
+                a = s.acc[i] + g
+                vel_base = s.vel[i] if euler else self.vel_prev[i]
+                moved = dt * s.vel[i] + 0.5 * dt * dt * a
+                self.vel_prev[i] = s.vel[i]
+                s.vel[i] = vel_base + (1.0 if euler else 2.0) * dt * a
+                s.pos[i] += moved
+                s.rho[i] = rho
+                self.exclude_if_bad(i, moved)
+            else:
+                self.boundary_density(i, rho)
+
+
+def make_integrator(case, state, params):
+    lo, hi = case.domain.min, case.domain.max
+    if case.solver.integrator == "verlet":
+        return Verlet(state, params, lo, hi, case.solver.verlet_euler_every)
+    return Symplectic(state, params, lo, hi)

@@ -1,0 +1,79 @@
+"""The numbers the stages need, derived once from a case (PHYSICS.md): h, c0, B, eta^2, cell size."""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import geometry
+
+
+@dataclass(frozen=True)
+class SPHParams:
+    dim: int
+    dp: float
+    h: float
+    rho0: float
+    gamma: float
+    c0: float
+    eos_b: float            # Tait B = c0^2 rho0 / gamma
+    gravity: tuple
+    kernel: str
+    viscosity: str          # 'artificial' | 'laminar'
+    alpha: float
+    nu: float
+    visc_boundary: float    # viscosity factor on fluid-boundary pairs (ViscoBoundFactor)
+    delta: float            # delta-SPH coefficient (0: off)
+    diffusion: str          # 'molteni' | 'fourtakas' | 'none'
+    cell_size: float        # 2h or h
+    cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)
+    cfl: float
+    dt_fixed: float | None
+    rho_min: float          # fluid density window: outside it a particle is excluded
+    rho_max: float
+
+    @property
+    def eta2(self):
+        return 0.01 * self.h * self.h
+
+    @property
+    def dt_min(self):
+        """Below this time step the run is unstable (PHYSICS.md: 0.05 h / c0)."""
+        return 0.05 * self.h / self.c0
+
+    def pressure(self, rho):
+        """Tait equation of state, P = B ((rho/rho0)^gamma - 1), on numpy arrays."""
+        return self.eos_b * ((np.asarray(rho, dtype=np.float64) / self.rho0) ** self.gamma - 1.0)
+
+
+def params_from_case(case):
+    phys, solver = case.physics, case.solver
+    h = geometry.smoothing_length(case)
+    delta = phys.density_diffusion.delta if phys.density_diffusion.type != "none" else 0.0
+    return SPHParams(
+        dim=case.dim, dp=case.dp, h=h, rho0=phys.rho0, gamma=phys.gamma,
+        c0=geometry.sound_speed(case), eos_b=geometry.eos_stiffness(case),
+        gravity=tuple(phys.gravity), kernel=phys.kernel,
+        viscosity=phys.viscosity.type, alpha=phys.viscosity.alpha, nu=phys.viscosity.nu,
+        visc_boundary=phys.viscosity.boundary_factor,
+        delta=delta, diffusion=phys.density_diffusion.type,
+        cell_size=2.0 * h if solver.cell == "2h" else h,
+        cell_reach=1 if solver.cell == "2h" else 2,
+        cfl=solver.cfl, dt_fixed=solver.dt,
+        rho_min=0.7 * phys.rho0, rho_max=1.3 * phys.rho0,
+    )
+
+
+def grid_bounds(case, positions, cell_size):
+    """The cell grid covers the domain and every initial particle (walls may lie outside the
+    domain), padded by one cell so that neighbour rows never need a bounds check on the far side."""
+    lo = np.minimum(np.asarray(case.domain.min), positions.min(axis=0)) - cell_size
+    hi = np.maximum(np.asarray(case.domain.max), positions.max(axis=0)) + cell_size
+    ncell = np.maximum(1, np.ceil((hi - lo) / cell_size).astype(int))
+    return lo, ncell
+
+
+def hydrostatic_scale(case):
+    """rho0 |g| H_swl: the pressure scale of a case."""
+    g = math.sqrt(sum(x * x for x in case.physics.gravity))
+    return case.physics.rho0 * g * geometry.still_water_height(case)

@@ -1,0 +1,56 @@
+"""The cell-list neighbour search finds exactly the brute-force neighbours within 2h."""
+import numpy as np
+import taichi as ti
+import pytest
+
+import taichisph as ts
+from taichisph.case import case_from_dict
+
+
+def random_cloud_case(dim, cell, quiet):
+    lo, hi = [0.0] * dim, [1.0] * dim
+    raw = {"dim": dim, "dp": 0.05 if dim == 2 else 0.1, "domain": {"min": lo, "max": hi},
+           "solver": {"cell": cell, "precision": "f64"}, "time": {"end": 0.1},
+           "geometry": [{"fluid": {"box": {"min": lo, "max": [0.6] * dim}}},
+                        {"boundary": {"tank": {"min": lo, "max": hi}}}], "output": {}}
+    return case_from_dict(raw, overrides=quiet)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("cell", ["2h", "h"])
+def test_cell_list_matches_brute_force(dim, cell, quiet):
+    sim = ts.Simulation(random_cloud_case(dim, cell, quiet), outputs=False)
+    state = sim.state
+    n_live, n_fluid = state.counts()
+    rng = np.random.default_rng(7 * dim + len(cell))
+    pos = rng.uniform(-0.1, 1.1, size=(state.capacity, dim))  # every particle scattered at random
+    pos[:n_fluid] = rng.uniform(0.0, 1.0, size=(n_fluid, dim))  # fluid inside the domain
+    state.pos.from_numpy(pos.astype(state.np_real))
+    sim.grid.update()
+    count = ti.field(ti.i32, state.capacity)
+    id_sum = ti.field(ti.i32, state.capacity)
+    sim.grid.count_neighbours(count, id_sum)
+    pos = state.pos.to_numpy()[:n_live].astype(np.float64)
+    pid = state.pid.to_numpy()[:n_live]
+    d2 = ((pos[:, None, :] - pos[None, :, :]) ** 2).sum(-1)
+    support2 = (2 * sim.params.h) ** 2
+    near = (d2 < support2) & ~np.eye(n_live, dtype=bool)
+    # pairs within a rounding error of the support radius could go either way
+    edge = np.abs(d2 - support2) < 1e-9 * support2
+    assert not np.any(edge & near), "a pair sits on the support radius (rounding): change the seed"
+    np.testing.assert_array_equal(count.to_numpy()[:n_live], near.sum(1))
+    np.testing.assert_array_equal(id_sum.to_numpy()[:n_live], (near * pid[None, :]).sum(1))
+    assert near.sum(1).mean() > 10  # the test sees real neighbourhoods
+
+
+def test_sorted_order_is_by_group_cell_then_id(quiet):
+    sim = ts.Simulation(random_cloud_case(2, "2h", quiet), outputs=False)
+    n_live, n_fluid = sim.state.counts()
+    sim.grid.update()
+    pos = sim.state.pos.to_numpy()[:n_live]
+    pid = sim.state.pid.to_numpy()[:n_live]
+    cells = np.floor((pos - sim.grid_lo) / sim.params.cell_size).astype(int)
+    nx = sim.grid.ncell[0]
+    linear = cells[:, 0] + nx * cells[:, 1] + sim.grid.n_cells * (np.arange(n_live) >= n_fluid)
+    order = np.lexsort((pid, linear))
+    np.testing.assert_array_equal(order, np.arange(n_live))
