@@ -4,7 +4,7 @@
 # column of 0.12 x 0.12 m at x = 0.90-1.02 m on the centre line.
 name: dambreak3d
 dim: 3
-dp: 0.0125                                # about 200k particles (38k fluid)
+dp: 0.01                                  # 173k particles (73k fluid, 100k boundary)
 domain: {min: [0, 0, 0], max: [1.6, 0.61, 0.75]}
 physics: {gravity: [0, 0, -9.81], rho0: 1000, coefsound: 20, coefh: 1.0,
           kernel: wendland, viscosity: {type: artificial, alpha: 0.1},

@@ -1,0 +1,53 @@
+"""Bad particles are excluded and counted, never kept silently; a run that cannot go on stops."""
+import numpy as np
+import pytest
+
+import taichisph as ts
+from taichisph.case import case_from_dict
+
+
+def small_tank(quiet, **overrides):
+    raw = {"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.05},
+           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [0.5, 0.5]}}},
+                        {"boundary": {"tank": {"min": [0, 0], "max": [1, 1]}, "open": "top"}}]}
+    return ts.Simulation(case_from_dict(raw, {**quiet, **overrides}), outputs=False)
+
+
+def test_particles_leaving_the_domain_or_going_nan_are_excluded(quiet):
+    sim = small_tank(quiet, **{"solver.dt": 1e-4})
+    pos, vel = sim.state.pos.to_numpy(), sim.state.vel.to_numpy()
+    # three particles set apart, out of reach of the rest (a bad particle spoils its neighbours)
+    pos[0] = [0.75, 1.05]           # above the domain
+    pos[1], vel[1] = [0.75, 0.90], [np.nan, 0.0]     # not finite
+    pos[2], vel[2] = [0.75, 0.70], [2000.0, 0.0]     # 0.2 m in one step: more than 0.9 of a cell
+    sim.state.pos.from_numpy(pos.astype(sim.state.np_real))
+    sim.state.vel.from_numpy(vel.astype(sim.state.np_real))
+    ids = sim.state.pid.to_numpy()[:3]
+    n_fluid = sim.state.counts()[1]
+    sim.step()
+    sim.step()
+    p = sim.particles()
+    assert sim.excluded == 3
+    assert not np.isin(ids, p["id"]).any()
+    assert np.count_nonzero(p["kind"] == 0) == n_fluid - 3
+    assert np.all(np.isfinite(p["pos"]))
+
+
+def test_time_step_collapse_stops_the_run(quiet):
+    sim = small_tank(quiet)
+    vel = sim.state.vel.to_numpy()
+    vel[:] = 0.0
+    vel[5] = [0.0, 1e6]  # a speed no CFL step can follow: dt falls below 0.05 h / c0
+    sim.state.vel.from_numpy(vel.astype(sim.state.np_real))
+    with pytest.raises(ts.UnstableRun, match="dt_min"):
+        sim.step()
+
+
+def test_lost_boundary_particle_stops_the_run(quiet):
+    sim = small_tank(quiet)
+    n_live, n_fluid = sim.state.counts()
+    rho = sim.state.rho.to_numpy()
+    rho[n_fluid] = np.nan
+    sim.state.rho.from_numpy(rho.astype(sim.state.np_real))
+    with pytest.raises(ts.UnstableRun, match="boundary particles lost"):
+        sim.run(until=0.001)
