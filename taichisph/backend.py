@@ -31,7 +31,7 @@ def cuda_available():
 
 
 def init(arch="auto", threads=0, precision="f32"):
-    """(Re)start Taichi; returns (arch name, real type) with the real type ti.f32 or ti.f64."""
+    """(Re)start Taichi; returns (arch name, real type ti.f32 or ti.f64, CPU threads)."""
     import taichi as ti
 
     if arch == "auto":

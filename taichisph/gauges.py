@@ -11,6 +11,8 @@
   them (pressure and viscous terms of the momentum equation, sph/forces.py).
 """
 
+from functools import cached_property
+
 import numpy as np
 import taichi as ti
 
@@ -58,6 +60,26 @@ class Probes:
         return self.weight.to_numpy(), self.press.to_numpy(), self.vel.to_numpy()
 
 
+class Readings:
+    """What the gauges read at one time, each computed at most once (and only if a gauge needs it)."""
+
+    def __init__(self, sim):
+        self.sim = sim
+
+    @cached_property
+    def probe(self):
+        return self.sim.probes.read()
+
+    @cached_property
+    def body_forces(self):
+        return self.sim.boundary_forces()
+
+    @cached_property
+    def fluid_pos(self):
+        n_fluid = self.sim.state.counts()[1]
+        return self.sim.state.pos.to_numpy()[:n_fluid]
+
+
 class Gauge:
     """One gauge: its CSV columns and, from the probe sums and a snapshot, its values."""
 
@@ -71,10 +93,9 @@ class FrontGauge(Gauge):
     def __init__(self, spec, case):
         super().__init__(spec, [spec.name])
 
-    def values(self, sim, probe):
-        n_fluid = sim.state.counts()[1]
-        x = sim.state.pos.to_numpy()[:n_fluid, 0]
-        return [float(x.max()) if n_fluid else float("nan")]
+    def values(self, readings):
+        x = readings.fluid_pos[:, 0]
+        return [float(x.max()) if len(x) else float("nan")]
 
 
 class PointGauge(Gauge):
@@ -84,8 +105,8 @@ class PointGauge(Gauge):
         super().__init__(spec, cols)
         self.points = np.asarray([spec.at])
 
-    def values(self, sim, probe):
-        weight, press, vel = (a[self.first] for a in probe)
+    def values(self, readings):
+        weight, press, vel = (a[self.first] for a in readings.probe)
         if weight <= 0:
             return [0.0] * len(self.columns)
         return [press / weight] if self.type == "pressure" else list(vel / weight)
@@ -98,8 +119,8 @@ class HeightGauge(Gauge):
         self.z = np.arange(case.domain.min[v], case.domain.max[v] + 0.125 * case.dp, 0.25 * case.dp)
         self.points = np.column_stack([np.tile(spec.at, (len(self.z), 1)), self.z])
 
-    def values(self, sim, probe):
-        frac = probe[0][self.first:self.first + len(self.z)]
+    def values(self, readings):
+        frac = readings.probe[0][self.first:self.first + len(self.z)]
         return [surface_height(self.z, frac)]
 
 
@@ -120,9 +141,9 @@ class ForceGauge(Gauge):
         super().__init__(spec, [f"{spec.name}_{a}" for a in "xyz"[:case.dim]])
         self.body_index = next(i for i, b in enumerate(case.geometry) if b.name == spec.body)
 
-    def values(self, sim, probe):
-        force = sim.boundary_forces()
-        return list(force.get(self.body_index, np.zeros(sim.case.dim)))
+    def values(self, readings):
+        force = readings.body_forces.get(self.body_index)
+        return list(force) if force is not None else [0.0] * len(self.columns)
 
 
 GAUGE_TYPES = {"front": FrontGauge, "pressure": PointGauge, "velocity": PointGauge,

@@ -15,7 +15,7 @@ from contextlib import contextmanager
 import numpy as np
 
 from . import __version__, backend
-from .gauges import Probes, make_gauges
+from .gauges import Probes, Readings, make_gauges
 from .geometry import build_particles, still_water_height
 from .output.frames import FrameWriter
 from .output.hdf5 import HDF5Writer
@@ -89,6 +89,7 @@ class Simulation:
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
                       if outputs and self.gauges else None)
         self.n_outputs = 0
+        self.last_output_time = -math.inf
         self.next_output = 0.0
         self.next_gauge = 0.0
         self.grid.update()
@@ -155,10 +156,10 @@ class Simulation:
 
     def gauge_values(self):
         """{column: value} of every gauge now (the neighbour list must be current)."""
-        probe = self.probes.read() if self.probes.count else None
+        readings = Readings(self)
         values = {}
         for g in self.gauges:
-            values.update(zip(g.columns, g.values(self, probe)))
+            values.update(zip(g.columns, g.values(readings)))
         return values
 
     # ------------------------------------------------------------------ internals
@@ -186,7 +187,6 @@ class Simulation:
             w.start()
         if self.table:
             self.table.start()
-        self.last_output_time = -math.inf
 
     def _observe(self, force_output=False):
         with self.timers("output"):

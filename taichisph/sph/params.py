@@ -1,6 +1,5 @@
 """The numbers the stages need, derived once from a case (PHYSICS.md): h, c0, B, eta^2, cell size."""
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -72,8 +71,3 @@ def grid_bounds(case, positions, cell_size):
     ncell = np.maximum(1, np.ceil((hi - lo) / cell_size).astype(int))
     return lo, ncell
 
-
-def hydrostatic_scale(case):
-    """rho0 |g| H_swl: the pressure scale of a case."""
-    g = math.sqrt(sum(x * x for x in case.physics.gravity))
-    return case.physics.rho0 * g * geometry.still_water_height(case)
