@@ -259,6 +259,8 @@ SCHEMA = Section({
         "arch": Choice(["auto", "cpu", "cuda"], "auto"),
         "threads": Number(0, low=0, integer=True, doc="CPU threads; 0 = all cores"),
         "precision": Choice(["f32", "f64"], "f32"),
+        "max_excluded": Number(0.05, low=0, high=1, doc="fraction of the fluid that may be excluded "
+                                                       "before the run stops as unstable"),
     }, default={}),
     "time": Section({
         "end": Number(low=0, low_open=True),
@@ -272,6 +274,7 @@ SCHEMA = Section({
         "vtk": Flag(True), "hdf5": Flag(True), "frames": Flag(True),
         "frame_width": Number(800, low=64, high=8192, integer=True),
         "progress_every": Number(2.0, low=0, doc="seconds of wall time between progress lines"),
+        "checkpoint_every": Number(600.0, low=0, doc="seconds of wall time between checkpoints; 0: off"),
     }, default={}),
 })
 
@@ -307,7 +310,13 @@ def parse_override(text):
     if "=" not in text:
         raise CaseError(text, text, "an override of the form key=value")
     key, value = text.split("=", 1)
-    return key.strip(), yaml.safe_load(value)
+    parsed = yaml.safe_load(value)
+    if isinstance(parsed, str):  # YAML 1.1 reads 1e-3 (no dot) as text
+        try:
+            parsed = float(parsed)
+        except ValueError:
+            pass
+    return key.strip(), parsed
 
 
 def load_case(path, overrides=None):
@@ -319,13 +328,14 @@ def load_case(path, overrides=None):
             raw = yaml.safe_load(f)
         except yaml.YAMLError as err:
             raise CaseError("<file>", path, f"valid YAML ({err})") from None
-    if not isinstance(raw, dict):
-        raise CaseError("", raw, "a mapping of case keys")
-    raw.setdefault("name", os.path.splitext(os.path.basename(path))[0])
+    if isinstance(raw, dict):
+        raw.setdefault("name", os.path.splitext(os.path.basename(path))[0])
     return case_from_dict(raw, overrides, source=path)
 
 
 def case_from_dict(raw, overrides=None, source="<dict>"):
+    if not isinstance(raw, dict):
+        raise CaseError("", raw, "a mapping of case keys")
     raw = apply_overrides(copy.deepcopy(raw), overrides)
     dim = raw.get("dim")
     if dim not in (2, 3) or isinstance(dim, bool):

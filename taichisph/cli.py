@@ -25,7 +25,7 @@ def cmd_run(args):
     from .simulation import Simulation
 
     case = _load(args)
-    sim = Simulation(case)
+    sim = Simulation(case, resume=args.resume, overwrite=args.overwrite)
     sim.run()
     print(f"done: t = {sim.time:.4f} s in {sim.steps} steps, {sim.excluded} particles excluded; "
           f"outputs in {case.output.dir}")
@@ -62,18 +62,30 @@ def main(argv=None):
         p.add_argument("--threads", type=int)
         p.add_argument("--precision", choices=["f32", "f64"])
         p.add_argument("--end", type=float, help="simulated time to stop at [s]")
+        if name == "run":
+            p.add_argument("--resume", action="store_true",
+                           help="continue from the newest valid checkpoint in the output folder")
+            p.add_argument("--overwrite", action="store_true",
+                           help="write into an output folder that holds another case's results")
         p.set_defaults(func=func)
     sub.add_parser("info", help="versions and devices").set_defaults(func=cmd_info)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
+    from .output.checkpoint import CheckpointError
+    from .simulation import OutputDirInUse, RunInterrupted
+    from .sph.integrate import UnstableRun
+
     try:
         args.func(args)
-    except (CaseError, FileNotFoundError) as err:
+    except (CaseError, FileNotFoundError, CheckpointError, OutputDirInUse) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return 130
+    except UnstableRun as err:
+        print(f"unstable: {err}", file=sys.stderr)
+        return 3
+    except RunInterrupted as err:
+        print(f"stopped: {err}", file=sys.stderr)
+        return 128 + err.signum
     return 0
 
 

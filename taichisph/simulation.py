@@ -5,10 +5,13 @@ The stages receive the state and return nothing but dt; PI is handed to the inte
 """
 from __future__ import annotations
 
+import json
 import logging
 import math
 import os
+import signal
 import sys
+import threading
 import time as wallclock
 from contextlib import contextmanager
 
@@ -17,6 +20,7 @@ import numpy as np
 from . import __version__, backend
 from .gauges import Probes, Readings, make_gauges
 from .geometry import build_particles, still_water_height
+from .output import atomic_path, checkpoint, remove_partials
 from .output.frames import FrameWriter
 from .output.hdf5 import HDF5Writer
 from .output.table import GaugeTable
@@ -29,6 +33,7 @@ from .state import ParticleState
 
 log = logging.getLogger("taichisph")
 STAGES = ("NL", "PI", "SU", "output")
+HEALTH_EVERY = 50  # steps between checks of boundary failures and the excluded count
 
 
 class StageTimers:
@@ -63,7 +68,9 @@ class StageTimers:
 class Simulation:
     """A case ready to run. Builds the particles, the Taichi runtime and every stage at once."""
 
-    def __init__(self, case, outputs=True):
+    def __init__(self, case, outputs=True, resume=False, overwrite=False):
+        """`resume`: continue from the newest valid checkpoint in the output folder. `overwrite`:
+        write into an output folder that holds another case's results."""
         import taichi as ti
 
         self.case = case
@@ -88,10 +95,17 @@ class Simulation:
         self.writers = self._make_writers() if outputs else []
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
                       if outputs and self.gauges else None)
-        self.n_outputs = 0
-        self.last_output_time = -math.inf
+        self.output_times = []      # simulated times of the outputs written so far
         self.next_output = 0.0
         self.next_gauge = 0.0
+        self.fingerprint = checkpoint.case_fingerprint(case)
+        self.checkpoint_every = case.output.checkpoint_every
+        self.last_checkpoint = wallclock.perf_counter()
+        self._signal = None
+        if outputs:
+            self._claim_output_dir(overwrite or resume)
+        if resume:
+            self._resume()
         self.grid.update()
         log.info("%s: %d particles (%d fluid, %d boundary), dim %d, dp %g, h %.4g, c0 %.4g m/s, "
                  "arch %s, threads %d, %s", case.name, particles.n, particles.n_fluid,
@@ -114,35 +128,71 @@ class Simulation:
         with self.timers("NL"):
             self.grid.update()
         with self.timers("SU"):
-            dt = self.integrator.step(self._evaluate, self.forces.stats)
+            try:
+                dt = self.integrator.step(self._evaluate, self.forces.stats)
+            except UnstableRun as err:
+                raise UnstableRun(f"{err}, at t = {self.time:.6g} s, step {self.steps}; "
+                                  f"{self._fastest_particle()}") from None
         self.time += dt
         self.steps += 1
         self.dt = dt
         return dt
 
     def run(self, until=None):
-        """Advance to `until` (default the case's time.end), writing outputs and gauges."""
+        """Advance to `until` (default the case's time.end), writing outputs, gauges and
+        checkpoints. SIGINT or SIGTERM: finish the step, write a checkpoint, raise RunInterrupted."""
         until = self.case.time.end if until is None else until
         file_log = self._open_log() if self.outputs else None
         progress = Progress(self, until)
         try:
-            if self.steps == 0:
-                self._start_outputs()
-                self._observe()
-            while self.time < until - 1e-12:
-                self.step()
-                if self.time >= self.next_output - 1e-12 or self.time >= self.next_gauge - 1e-12:
+            with self._signals_caught():
+                if self.steps == 0:
+                    self._start_outputs()
                     self._observe()
-                progress.maybe_print()
-            if self.time > self.last_output_time + 1e-12:
-                self._observe(force_output=True)
+                while self.time < until - 1e-12:
+                    self.step()
+                    if self.time >= self.next_output - 1e-12 or self.time >= self.next_gauge - 1e-12:
+                        self._observe()
+                    elif self.steps % HEALTH_EVERY == 0:
+                        self._check_health()
+                    progress.maybe_print()
+                    if self._signal is not None:
+                        raise RunInterrupted(self._signal, self.write_checkpoint(), self.time)
+                    if self.checkpoint_every and (wallclock.perf_counter() - self.last_checkpoint
+                                                  >= self.checkpoint_every):
+                        self.write_checkpoint()
+                if not self.output_times or self.time > self.output_times[-1] + 1e-12:
+                    self._observe(force_output=True)
+                if self.outputs:
+                    self.write_checkpoint()  # the end state, to extend the run later (--resume)
             progress.done()
             log.info(self.timers.report(self.steps, self.state.counts()[0]))
+        except UnstableRun as err:
+            log.error("unstable: %s", err)
+            if self.outputs:  # leave the state for diagnosis
+                self._record(force_output=True)
+                log.error("final output at t = %.6g s and checkpoint %s written for diagnosis",
+                          self.time, self.write_checkpoint())
+            raise
         finally:
             if file_log is not None:
                 log.removeHandler(file_log)
                 file_log.close()
         return self
+
+    def write_checkpoint(self):
+        """Save the full state (atomically; the newest two are kept); returns the file's path."""
+        self.grid.update()  # clears exclusion flags; the next step's sort gives the same order
+        arrays = self.state.save()
+        arrays.update(
+            time=np.float64(self.time), steps=np.int64(self.steps),
+            step_count=np.int64(self.integrator.step_count), excluded=np.int64(self.excluded),
+            output_times=np.asarray(self.output_times, dtype=np.float64),
+            next_output=np.float64(self.next_output), next_gauge=np.float64(self.next_gauge))
+        path = checkpoint.write(self.case.output.dir, self.fingerprint, arrays, self.steps)
+        self.last_checkpoint = wallclock.perf_counter()
+        log.info("checkpoint at t = %.6g s, step %d: %s", self.time, self.steps, path)
+        return path
 
     def boundary_forces(self):
         """{body index: net force (dim,)} that the fluid exerts on each boundary body now."""
@@ -179,10 +229,63 @@ class Simulation:
             g = math.sqrt(sum(x * x for x in case.physics.gravity))
             scale = math.sqrt(2 * g * still_water_height(case)) if g > 0 else 1.0
             writers.append(FrameWriter(out.dir, case.name, self.view_lo, self.view_hi, case.dim,
-                                       case.dp, scale, out.frame_width))
+                                       case.dp, scale, out.frame_width,
+                                       depth_range=(case.domain.min[1], case.domain.max[1])))
         return writers
 
+    def _resume(self):
+        path, arrays = checkpoint.newest_valid(self.case.output.dir, self.fingerprint)
+        self.state.load(arrays)
+        self.time, self.steps = float(arrays["time"]), int(arrays["steps"])
+        self.integrator.step_count = int(arrays["step_count"])
+        self.integrator.n_excluded[None] = int(arrays["excluded"])
+        self.output_times = [float(t) for t in arrays["output_times"]]
+        self.next_output, self.next_gauge = float(arrays["next_output"]), float(arrays["next_gauge"])
+        if self.outputs:
+            for w in self.writers:
+                w.resume(len(self.output_times), self.output_times)
+            if self.table:
+                self.table.resume(self.time)
+        log.info("resumed from %s at t = %.6g s, step %d", path, self.time, self.steps)
+
+    def _claim_output_dir(self, allow_other):
+        """Refuse to mix this case's results with another case's in one folder (unless asked)."""
+        remove_partials(self.case.output.dir)  # what a killed run's interrupted writes left
+        marker = os.path.join(self.case.output.dir, "run.json")
+        if os.path.exists(marker) and not allow_other:
+            with open(marker) as f:
+                other = json.load(f)
+            if other.get("fingerprint") != self.fingerprint:
+                raise OutputDirInUse(f"output.dir {self.case.output.dir!r} holds results of case "
+                                     f"{other.get('case')!r} (another case or resolution); choose "
+                                     "another output.dir, or overwrite them with --overwrite")
+        with atomic_path(marker) as tmp:
+            with open(tmp, "w") as f:
+                json.dump({"case": self.case.name, "fingerprint": self.fingerprint,
+                           "source": self.case.source, "version": __version__}, f)
+
+    @contextmanager
+    def _signals_caught(self):
+        """SIGINT/SIGTERM set a flag the step loop reads (main thread only; elsewhere, no-op)."""
+        if threading.current_thread() is not threading.main_thread():
+            yield
+            return
+        previous = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+
+        def handler(signum, frame):
+            self._signal = signum
+
+        for sig in previous:
+            signal.signal(sig, handler)
+        try:
+            yield
+        finally:
+            for sig, old in previous.items():
+                signal.signal(sig, old)
+
     def _start_outputs(self):
+        if self.outputs:
+            checkpoint.clear(self.case.output.dir)
         for w in self.writers:
             w.start()
         if self.table:
@@ -191,28 +294,48 @@ class Simulation:
     def _observe(self, force_output=False):
         with self.timers("output"):
             self.grid.update()  # current neighbours for probes; removes newly excluded particles
-            self._check_boundary()
-            t = self.time
-            if self.table and (t >= self.next_gauge - 1e-12 or force_output):
-                values = self.gauge_values()
-                self.table.write(t, [values[c] for c in self.table.columns])
-                self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
-            if t >= self.next_output - 1e-12 or force_output:
-                if self.writers:
-                    snap = self.particles()
-                    for w in self.writers:
-                        w.write(snap, t, self.n_outputs)
-                self.n_outputs += 1
-                self.last_output_time = t
-                self.next_output = _next_multiple(t, self.case.time.output_every)
+            self._check_health()
+            self._record(force_output)
 
-    def _check_boundary(self):
-        lost = int(self.integrator.n_boundary_lost[None])
-        n_live, n_fluid = self.state.counts()
-        if lost or n_live - n_fluid != self.state.n_boundary0:
-            raise UnstableRun(f"boundary particles lost at t = {self.time:.6g} s, step {self.steps} "
-                              f"({lost} non-finite densities, {self.state.n_boundary0 - (n_live - n_fluid)}"
-                              " removed)")
+    def _record(self, force_output):
+        t = self.time
+        if self.table and (t >= self.next_gauge - 1e-12 or force_output):
+            values = self.gauge_values()
+            self.table.write(t, [values[c] for c in self.table.columns])
+            self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
+        if t >= self.next_output - 1e-12 or force_output:
+            if self.writers:
+                snap = self.particles()
+                for w in self.writers:
+                    w.write(snap, t, len(self.output_times))
+            self.output_times.append(t)
+            self.next_output = _next_multiple(t, self.case.time.output_every)
+
+    def _check_health(self):
+        """Stop (UnstableRun) on failed boundary particles or too many excluded fluid particles."""
+        when = f"at t = {self.time:.6g} s, step {self.steps}"
+        failed = int(self.integrator.n_boundary_failed[None])
+        if failed:
+            pid = int(self.integrator.failed_id[None])
+            slot = int(np.nonzero(self.state.pid.to_numpy() == pid)[0][0])
+            where = np.round(self.state.pos.to_numpy()[slot], 4).tolist()
+            raise UnstableRun(f"{failed} boundary particle density updates were not finite or above "
+                              f"{self.params.rho_max:g} kg/m^3 {when}; e.g. boundary particle id {pid} at {where}")
+        limit = self.case.solver.max_excluded * (self.n_initial - self.state.n_boundary0)
+        if self.excluded > limit:
+            raise UnstableRun(f"{self.excluded} fluid particles excluded {when}, more than "
+                              f"solver.max_excluded = {self.case.solver.max_excluded:g} of the fluid "
+                              f"(out of the domain, not finite, density out of "
+                              f"{self.params.rho_min:g}-{self.params.rho_max:g} kg/m^3, or too fast)")
+
+    def _fastest_particle(self):
+        """Where a blow-up starts: the fluid particle with the largest acceleration."""
+        n_fluid = self.state.counts()[1]
+        acc = np.nan_to_num(self.state.acc.to_numpy()[:n_fluid], nan=np.inf)
+        k = int(np.argmax((acc * acc).sum(axis=1)))
+        pos = self.state.pos.to_numpy()[k]
+        return (f"largest acceleration at particle id {self.state.pid.to_numpy()[k]}, "
+                f"position {np.round(pos, 4).tolist()}")
 
     def _open_log(self):
         handler = logging.FileHandler(os.path.join(self.case.output.dir, "run.log"), mode="a")
@@ -221,6 +344,20 @@ class Simulation:
         if log.level == logging.NOTSET or log.level > logging.INFO:
             log.setLevel(logging.INFO)
         return handler
+
+
+class RunInterrupted(RuntimeError):
+    """A run stopped by SIGINT or SIGTERM after writing a checkpoint."""
+
+    def __init__(self, signum, checkpoint_path, time):
+        self.signum, self.checkpoint_path = signum, checkpoint_path
+        name = signal.Signals(signum).name
+        super().__init__(f"{name} at t = {time:.6g} s; checkpoint written to {checkpoint_path}; "
+                         "continue with --resume")
+
+
+class OutputDirInUse(RuntimeError):
+    """The output folder holds another case's results."""
 
 
 def _next_multiple(t, every):

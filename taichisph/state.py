@@ -2,7 +2,8 @@
 
 The live particles are the first `n_live` slots, fluid first: slots [0, n_fluid) are fluid and
 [n_fluid, n_live) boundary, an order the neighbour list (sph/cells.py) restores at every step.
-`carried` lists the fields that the reorder moves with the particles; integrators add theirs.
+`carried` names the fields that the reorder moves with the particles (integrators add theirs):
+together with the counts they are the whole particle state, what a checkpoint saves.
 """
 
 import numpy as np
@@ -27,7 +28,8 @@ class ParticleState:
         self.excluded = ti.field(ti.i32, n)         # set by SU, removed by the next NL
         self.n_live = ti.field(ti.i32, ())
         self.n_fluid = ti.field(ti.i32, ())
-        self.carried = [self.pos, self.vel, self.rho, self.mass, self.pid, self.body]
+        self.carried = {"pos": self.pos, "vel": self.vel, "rho": self.rho, "mass": self.mass,
+                        "pid": self.pid, "body": self.body}
         order = np.argsort(particles.kind, kind="stable")  # fluid (0) before boundary (1)
         self.np_real = np_real = np.float64 if real == ti.f64 else np.float32
         self.pos.from_numpy(particles.pos[order].astype(np_real))
@@ -41,8 +43,26 @@ class ParticleState:
         self.n_fluid[None] = particles.n_fluid
         self.n_boundary0 = n - particles.n_fluid
 
-    def add_carried(self, *fields):
-        self.carried.extend(fields)
+    def add_carried(self, **fields):
+        self.carried.update(fields)
+
+    def save(self):
+        """The live particle state as numpy arrays (in slot order), with the counts."""
+        n_live, n_fluid = self.counts()
+        arrays = {name: field.to_numpy()[:n_live] for name, field in self.carried.items()}
+        arrays.update(n_live=np.int64(n_live), n_fluid=np.int64(n_fluid))
+        return arrays
+
+    def load(self, arrays):
+        """Inverse of `save` (the excluded flags are clear: `save` follows a neighbour-list update)."""
+        n_live = int(arrays["n_live"])
+        for name, field in self.carried.items():
+            full = field.to_numpy()
+            full[:n_live] = arrays[name]
+            field.from_numpy(full)
+        self.excluded.fill(0)
+        self.n_live[None] = n_live
+        self.n_fluid[None] = int(arrays["n_fluid"])
 
     def counts(self):
         return int(self.n_live[None]), int(self.n_fluid[None])

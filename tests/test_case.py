@@ -99,3 +99,12 @@ def test_cli_reports_a_bad_case_without_starting_a_run(tmp_path):
     missing = subprocess.run([sys.executable, "-m", "taichisph", "check", str(tmp_path / "none.yaml")],
                              capture_output=True, text=True, timeout=120)
     assert missing.returncode == 2 and "case file not found" in missing.stderr
+
+
+def test_command_line_overrides_read_yaml_values():
+    from taichisph.case import parse_override
+
+    assert parse_override("dp=1e-3") == ("dp", 0.001)  # YAML 1.1 alone would give the text '1e-3'
+    assert parse_override("output.vtk=false") == ("output.vtk", False)
+    assert parse_override("physics.gravity=[0, -9.81]") == ("physics.gravity", [0, -9.81])
+    assert parse_override("name=run 2") == ("name", "run 2")

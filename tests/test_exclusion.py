@@ -4,13 +4,14 @@ import pytest
 
 import taichisph as ts
 from taichisph.case import case_from_dict
+from taichisph.output import checkpoint
 
 
-def small_tank(quiet, **overrides):
-    raw = {"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.05},
+def small_tank(quiet, outputs=False, **overrides):
+    raw = {"name": "tank", "output": {"frames": False},"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.05},
            "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [0.5, 0.5]}}},
                         {"boundary": {"tank": {"min": [0, 0], "max": [1, 1]}, "open": "top"}}]}
-    return ts.Simulation(case_from_dict(raw, {**quiet, **overrides}), outputs=False)
+    return ts.Simulation(case_from_dict(raw, {**quiet, **overrides}), outputs=outputs)
 
 
 def test_particles_leaving_the_domain_or_going_nan_are_excluded(quiet):
@@ -39,7 +40,7 @@ def test_time_step_collapse_stops_the_run(quiet):
     vel[:] = 0.0
     vel[5] = [0.0, 1e6]  # a speed no CFL step can follow: dt falls below 0.05 h / c0
     sim.state.vel.from_numpy(vel.astype(sim.state.np_real))
-    with pytest.raises(ts.UnstableRun, match="dt_min"):
+    with pytest.raises(ts.UnstableRun, match=r"dt_min .* at t = 0 s, step 0; largest acceleration at particle id"):
         sim.step()
 
 
@@ -49,5 +50,18 @@ def test_lost_boundary_particle_stops_the_run(quiet):
     rho = sim.state.rho.to_numpy()
     rho[n_fluid] = np.nan
     sim.state.rho.from_numpy(rho.astype(sim.state.np_real))
-    with pytest.raises(ts.UnstableRun, match="boundary particles lost"):
+    with pytest.raises(ts.UnstableRun, match=r"boundary particle density .* at t = .* step .* id"):
         sim.run(until=0.001)
+
+
+def test_too_large_a_time_step_stops_with_a_diagnosis_and_leaves_state(quiet, tmp_path):
+    """A fixed dt 20 times the CFL step: the run stops, says what, when and where, and leaves a
+    final output and a checkpoint to look at."""
+    sim = small_tank({**quiet, "output.dir": str(tmp_path / "out")}, outputs=True, **{"solver.dt": 2e-3})
+    with pytest.raises(ts.UnstableRun, match=r"at t = .* s, step \d+") as err:
+        sim.run(until=0.5)
+    assert sim.time < 0.5
+    assert checkpoint.candidates(str(tmp_path / "out"))
+    assert sim.output_times[-1] == sim.time
+    log = (tmp_path / "out" / "run.log").read_text()
+    assert "unstable" in log and str(err.value) in log

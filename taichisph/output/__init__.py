@@ -1,6 +1,7 @@
 """Writers that observe a run: VTK + .pvd (vtk.py), HDF5 (hdf5.py), PNG frames (frames.py),
 gauge CSV (table.py). Each reads one numpy snapshot per output time, never the kernels."""
 import contextlib
+import glob
 import os
 
 
@@ -16,3 +17,9 @@ def atomic_path(path):
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
+
+
+def remove_partials(folder):
+    """Delete what interrupted writes left in `folder` (their temporary names hold '.partial')."""
+    for path in glob.glob(os.path.join(folder, "*.partial*")):
+        os.remove(path)

@@ -1,7 +1,8 @@
 """PNG frames rendered off-screen with Taichi's GUI canvas (no display needed).
 
 2D: the particles in the x-y plane, fluid coloured by speed, boundary grey. 3D: a side view (the
-projection onto x-z), far particles drawn first so the near side shows. The colour scale is fixed
+projection onto x-z), far particles drawn first so the near side shows; walls outside the domain's
+y range (the tank's front and back) are left out so that the water and the structures show. The colour scale is fixed
 for the whole run, 0 to sqrt(2 |g| H_swl) (the free-fall speed over the water depth), so frames
 compare with each other; a colour bar and the time are drawn on every frame.
 """
@@ -11,7 +12,7 @@ import os
 
 import numpy as np
 
-from . import atomic_path
+from . import atomic_path, remove_partials
 
 # A blue-cyan-green-yellow-red ramp (evenly spaced anchors), interpolated linearly.
 RAMP = np.array([[48, 18, 160], [30, 120, 230], [20, 200, 200], [110, 220, 60],
@@ -30,13 +31,14 @@ def colours(values, vmax):
 
 
 class FrameWriter:
-    def __init__(self, out_dir, name, bounds_lo, bounds_hi, dim, dp, speed_scale, width):
+    def __init__(self, out_dir, name, bounds_lo, bounds_hi, dim, dp, speed_scale, width, depth_range=None):
         self.dir = os.path.join(out_dir, "frames")
         self.name, self.dim, self.dp = name, dim, dp
         self.axes = (0, dim - 1)  # screen x, screen y
         self.lo = np.asarray(bounds_lo)[list(self.axes)]
         self.hi = np.asarray(bounds_hi)[list(self.axes)]
         self.speed_scale = speed_scale
+        self.depth_range = depth_range  # 3D: (y_min, y_max) of the boundary particles to draw
         span = self.hi - self.lo
         plot_w = int(width * (1 - MARGIN))
         self.res = (width, max(64, int(plot_w * span[1] / span[0])))
@@ -44,9 +46,14 @@ class FrameWriter:
         self.gui = None
 
     def start(self):
+        self.resume(0, [])
+
+    def resume(self, n_outputs, times):
+        """Keep the first n_outputs frames, drop later ones (a resumed run writes them again)."""
         os.makedirs(self.dir, exist_ok=True)
+        remove_partials(self.dir)
         for f in os.listdir(self.dir):
-            if f.endswith(".png"):
+            if f.endswith(".png") and int(f[-10:-4]) >= n_outputs:
                 os.remove(os.path.join(self.dir, f))
 
     def _canvas(self):
@@ -69,6 +76,9 @@ class FrameWriter:
         radius = max(1.0, 0.5 * self.dp * self.scale)
         order = np.argsort(-pos[:, 1]) if self.dim == 3 else np.arange(len(pos))  # far (large y) first
         solid = order[kind[order] == 1]
+        if self.dim == 3 and self.depth_range is not None:
+            y = pos[solid, 1]
+            solid = solid[(y > self.depth_range[0]) & (y < self.depth_range[1])]
         fluid = order[kind[order] == 0]
         if len(solid):
             gui.circles(self._to_screen(pos[solid]), radius=radius, color=BOUNDARY_GREY)

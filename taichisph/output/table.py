@@ -1,7 +1,11 @@
-"""Gauge time series as CSV: a header `time,<columns...>`, then one row per gauge time."""
-from __future__ import annotations
+"""Gauge time series as CSV: a header `time,<columns...>`, then one row per gauge time.
 
+Each row goes to the file in one write() of one short line, so a killed run leaves whole rows
+only; a resumed run first drops the rows after its checkpoint (rewriting the file atomically).
+"""
 import os
+
+from . import atomic_path
 
 
 class GaugeTable:
@@ -9,10 +13,26 @@ class GaugeTable:
         self.path = os.path.join(out_dir, "gauges.csv")
         self.columns = columns
 
+    def header(self):
+        return ",".join(["time"] + self.columns) + "\n"
+
     def start(self):
-        with open(self.path, "w") as f:
-            f.write(",".join(["time"] + self.columns) + "\n")
+        with atomic_path(self.path) as tmp:
+            with open(tmp, "w") as f:
+                f.write(self.header())
+
+    def resume(self, time):
+        """Keep the rows up to `time` (the checkpoint's), drop later and torn ones."""
+        rows = []
+        if os.path.exists(self.path):
+            with open(self.path) as f:
+                lines = f.readlines()[1:]
+            rows = [ln for ln in lines if ln.endswith("\n") and float(ln.split(",", 1)[0]) <= time * (1 + 1e-12)]
+        with atomic_path(self.path) as tmp:
+            with open(tmp, "w") as f:
+                f.write(self.header() + "".join(rows))
 
     def write(self, time, values):
+        line = ",".join([f"{time:.17g}"] + [f"{v:.9g}" for v in values]) + "\n"
         with open(self.path, "a") as f:
-            f.write(",".join([f"{time:.9g}"] + [f"{v:.9g}" for v in values]) + "\n")
+            f.write(line)

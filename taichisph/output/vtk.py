@@ -8,7 +8,7 @@ from xml.sax.saxutils import quoteattr
 import meshio
 import numpy as np
 
-from . import atomic_path
+from . import atomic_path, remove_partials
 
 
 def as_3d(points):
@@ -26,14 +26,27 @@ class VTKWriter:
         self.entries = []
 
     def start(self):
+        self.resume(0, [])
+
+    def resume(self, n_outputs, times):
+        """Keep the first n_outputs files (at `times`), drop later ones, rewrite the index."""
         os.makedirs(self.dir, exist_ok=True)
+        remove_partials(self.dir)
+        keep = {self._file(i) for i in range(n_outputs)}
         for f in os.listdir(self.dir):
-            if f.endswith(".vtu"):
+            if f.endswith(".vtu") and os.path.join(self.dir, f) not in keep:
                 os.remove(os.path.join(self.dir, f))
-        self.entries = []
+        self.entries = [(t, self._relative(self._file(i))) for i, t in enumerate(times[:n_outputs])]
+        self._write_index()
+
+    def _file(self, index):
+        return os.path.join(self.dir, f"{self.name}_{index:06d}.vtu")
+
+    def _relative(self, file):
+        return os.path.relpath(file, os.path.dirname(self.pvd))
 
     def write(self, snap, time, index):
-        file = os.path.join(self.dir, f"{self.name}_{index:06d}.vtu")
+        file = self._file(index)
         n = len(snap["id"])
         mesh = meshio.Mesh(
             as_3d(snap["pos"].astype(np.float32)),
@@ -51,7 +64,7 @@ class VTKWriter:
         )
         with atomic_path(file) as tmp:
             meshio.write(tmp, mesh, file_format="vtu", binary=True)
-        self.entries.append((time, os.path.relpath(file, os.path.dirname(self.pvd))))
+        self.entries.append((time, self._relative(file)))
         self._write_index()
 
     def _write_index(self):

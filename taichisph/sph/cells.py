@@ -78,7 +78,7 @@ class CellGrid:
     def update(self):
         """Sort the live particles by (group, cell, id), drop the excluded ones, update the counts."""
         if self._pairs_for != len(self.state.carried):
-            self._pairs = [(f, self._scratch_for(f)) for f in self.state.carried]
+            self._pairs = [(f, self._scratch_for(f)) for f in self.state.carried.values()]
             self._pairs_for = len(self.state.carried)
         self._sort()
 

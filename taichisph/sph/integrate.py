@@ -11,8 +11,8 @@
   c = max(c0, 10 v_max); below dt_min = 0.05 h/c0 the run is unstable.
 - Boundary particles do not move; their density follows continuity, kept >= rho0 (DBC).
 - A fluid particle is excluded when it leaves the domain, is not finite, leaves the density window
-  (0.7-1.3 rho0) or moves more than 0.9 of a cell in one step; a boundary particle that is not
-  finite is counted as lost (the run stops).
+  (0.7-1.3 rho0) or moves more than 0.9 of a cell in one step; a boundary particle whose density
+  is not finite or above the window is counted as failed (the run stops).
 """
 
 import math
@@ -38,7 +38,8 @@ class Integrator:
         self.rho0, self.rho_min, self.rho_max = params.rho0, params.rho_min, params.rho_max
         self.max_move2 = (0.9 * params.cell_size) ** 2
         self.n_excluded = ti.field(ti.i32, ())
-        self.n_boundary_lost = ti.field(ti.i32, ())
+        self.n_boundary_failed = ti.field(ti.i32, ())
+        self.failed_id = ti.field(ti.i32, ())  # id of one failed boundary particle (for the message)
         self.step_count = 0
 
     def time_step(self, stats):
@@ -83,8 +84,9 @@ class Integrator:
     @ti.func
     def boundary_density(self, i, rho):
         s = self.state
-        if not self.finite(rho):
-            ti.atomic_add(self.n_boundary_lost[None], 1)
+        if not (self.finite(rho) and rho <= self.rho_max):
+            ti.atomic_add(self.n_boundary_failed[None], 1)
+            self.failed_id[None] = s.pid[i]
         s.rho[i] = ti.max(rho, self.rho0)
 
     @ti.func
@@ -154,7 +156,7 @@ class Verlet(Integrator):
         self.rho_prev = ti.field(real, n)               # rho^{n-1}
         self.vel_prev.copy_from(state.vel)
         self.rho_prev.copy_from(state.rho)
-        state.add_carried(self.vel_prev, self.rho_prev)
+        state.add_carried(vel_prev=self.vel_prev, rho_prev=self.rho_prev)
 
     def step(self, evaluate, stats):
         evaluate()

@@ -1,0 +1,139 @@
+"""Runs that survive: kill a run (SIGTERM, SIGKILL at random moments, often inside a checkpoint
+write), resume it, and get the bits of an uninterrupted run, with outputs free of gaps and
+duplicates; bad checkpoints are refused and the previous one is used."""
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+import taichisph as ts
+from taichisph.output import checkpoint
+from taichisph.simulation import OutputDirInUse
+from conftest import case_path
+
+CASE = case_path("dambreak2d.yaml")
+SETTINGS = {"dp": 0.08, "time.end": 0.25, "time.output_every": 0.05, "time.gauge_every": 0.01,
+            "solver.arch": "cpu", "solver.threads": 2, "output.progress_every": 0,
+            "output.frames": False}
+
+
+def command(out_dir, *extra, every=1e-6):
+    sets = [f"--set={k}={v}" for k, v in {**SETTINGS, "output.dir": out_dir,
+                                           "output.checkpoint_every": every}.items()]
+    return [sys.executable, "-m", "taichisph", "run", CASE, *sets, *extra]
+
+
+def final_frame(out_dir):
+    with h5py.File(os.path.join(out_dir, "dambreak2d.h5"), "r") as f:
+        frames = sorted(f["frames"])
+        last = f["frames"][frames[-1]]
+        return len(frames), last.attrs["time"], {k: last[k][...] for k in ("pos", "vel", "rho", "id")}
+
+
+def wait_for_checkpoint(proc, out_dir, timeout=300):
+    start = time.time()
+    while not checkpoint.candidates(out_dir):
+        assert proc.poll() is None, proc.communicate()
+        assert time.time() - start < timeout, "no checkpoint appeared"
+        time.sleep(0.05)
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory):
+    out = str(tmp_path_factory.mktemp("whole"))
+    run = subprocess.run(command(out, every=0), capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    return out
+
+
+def newest_step(out_dir):
+    files = checkpoint.candidates(out_dir)
+    return int(os.path.basename(files[0])[11:21]) if files else -1
+
+
+def test_killed_runs_resume_to_identical_bits(uninterrupted, tmp_path):
+    out = str(tmp_path / "killed")
+    total_steps = newest_step(uninterrupted)  # the uninterrupted run ends with a checkpoint
+    rng = random.Random(2026)
+    proc = subprocess.Popen(command(out), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_checkpoint(proc, out)
+    proc.send_signal(signal.SIGTERM)  # a polite stop: finish the step, checkpoint, exit
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 128 + signal.SIGTERM and "continue with --resume" in err
+    # then SIGKILL at random steps; a checkpoint is written every step, so a kill often lands
+    # inside a write
+    targets = sorted(rng.sample(range(total_steps // 10, 9 * total_steps // 10), 3))
+    for target in targets:
+        proc = subprocess.Popen(command(out, "--resume"), stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        while newest_step(out) < target and proc.poll() is None:
+            time.sleep(0.01)
+        assert proc.poll() is None, proc.communicate()
+        proc.kill()
+        proc.wait()
+    final = subprocess.run(command(out, "--resume"), capture_output=True, text=True, timeout=600)
+    assert final.returncode == 0, final.stderr
+    n_a, t_a, a = final_frame(uninterrupted)
+    n_b, t_b, b = final_frame(out)
+    assert (n_a, t_a) == (n_b, t_b)
+    for key in a:
+        np.testing.assert_array_equal(a[key], b[key])
+    with open(os.path.join(uninterrupted, "gauges.csv")) as fa, open(os.path.join(out, "gauges.csv")) as fb:
+        assert fa.read() == fb.read()  # no row lost, none twice
+    vtus = sorted(os.listdir(os.path.join(out, "vtk")))
+    assert vtus == sorted(os.listdir(os.path.join(uninterrupted, "vtk")))
+    assert len(checkpoint.candidates(out)) <= checkpoint.KEEP
+
+
+def short_run(tmp_path, **overrides):
+    case = ts.load_case(CASE, overrides={**SETTINGS, "output.dir": str(tmp_path / "out"),
+                                         "output.checkpoint_every": 0, **overrides})
+    return case, ts.Simulation(case)
+
+
+def test_truncated_corrupt_and_foreign_checkpoints_are_refused(tmp_path):
+    case, sim = short_run(tmp_path)
+    sim.run(until=0.01)
+    older = sim.write_checkpoint()
+    steps_older = sim.steps
+    sim.run(until=0.02)  # ends with a checkpoint of its own
+    newest = checkpoint.candidates(case.output.dir)[0]
+    assert newest != older
+    with open(newest, "r+b") as f:
+        f.truncate(os.path.getsize(newest) // 2)
+    path, arrays = checkpoint.newest_valid(case.output.dir, sim.fingerprint)
+    assert path == older and int(arrays["steps"]) == steps_older
+    resumed = ts.Simulation(case, resume=True)
+    assert resumed.steps == steps_older
+    with open(older, "r+b") as f:  # flip bytes inside the particle data: the zip CRC catches it
+        f.seek(os.path.getsize(older) // 2)
+        chunk = f.read(64)
+        f.seek(os.path.getsize(older) // 2)
+        f.write(bytes(b ^ 0xFF for b in chunk))
+    with pytest.raises(checkpoint.CheckpointError, match="no valid checkpoint"):
+        checkpoint.newest_valid(case.output.dir, sim.fingerprint)
+    with pytest.raises(checkpoint.CheckpointError):
+        checkpoint.read(newest, sim.fingerprint)
+
+
+def test_checkpoint_of_another_case_is_refused(tmp_path):
+    case, sim = short_run(tmp_path)
+    sim.run(until=0.005)
+    other = checkpoint.case_fingerprint(ts.load_case(CASE, overrides={**SETTINGS, "dp": 0.1}))
+    with pytest.raises(checkpoint.CheckpointError, match="another case"):
+        checkpoint.newest_valid(case.output.dir, other)
+
+
+def test_output_folder_of_another_case_is_refused_unless_asked(tmp_path):
+    case, sim = short_run(tmp_path)
+    sim.run(until=0.005)
+    finer = ts.load_case(CASE, overrides={**SETTINGS, "dp": 0.06, "output.dir": case.output.dir})
+    with pytest.raises(OutputDirInUse, match="--overwrite"):
+        ts.Simulation(finer)
+    ts.Simulation(finer, overwrite=True).run(until=0.005)
