@@ -72,7 +72,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     from .output.checkpoint import CheckpointError
-    from .simulation import OutputDirInUse, RunInterrupted
+    from .simulation import DiskFull, OutputDirInUse, RunInterrupted
     from .sph.integrate import UnstableRun
 
     try:
@@ -83,6 +83,9 @@ def main(argv=None):
     except UnstableRun as err:
         print(f"unstable: {err}", file=sys.stderr)
         return 3
+    except DiskFull as err:
+        print(f"stopped: {err}", file=sys.stderr)
+        return 4
     except RunInterrupted as err:
         print(f"stopped: {err}", file=sys.stderr)
         return 128 + err.signum

@@ -5,6 +5,7 @@ The stages receive the state and return nothing but dt; PI is handed to the inte
 """
 from __future__ import annotations
 
+import errno
 import json
 import logging
 import math
@@ -82,7 +83,7 @@ class Simulation:
         self.state = ParticleState(particles, self.real)
         self.integrator = make_integrator(case, self.state, self.params)
         lo, ncell = grid_bounds(case, particles.pos, self.params.cell_size)
-        self.grid_lo, self.grid_hi = lo, lo + ncell * self.params.cell_size
+        self.grid_lo = lo
         self.grid = CellGrid(self.state, self.params, lo, ncell)
         self.forces = Interaction(self.state, self.grid, self.params)
         self.gauges, points = make_gauges(case)
@@ -167,6 +168,12 @@ class Simulation:
                     self.write_checkpoint()  # the end state, to extend the run later (--resume)
             progress.done()
             log.info(self.timers.report(self.steps, self.state.counts()[0]))
+        except OSError as err:
+            if err.errno != errno.ENOSPC:
+                raise
+            raise DiskFull(f"disk full while writing outputs at t = {self.time:.6g} s, step {self.steps} "
+                           f"({err.filename or err}); every file written so far is complete "
+                           "(written atomically); free space and continue with --resume") from err
         except UnstableRun as err:
             log.error("unstable: %s", err)
             if self.outputs:  # leave the state for diagnosis
@@ -354,6 +361,10 @@ class RunInterrupted(RuntimeError):
         name = signal.Signals(signum).name
         super().__init__(f"{name} at t = {time:.6g} s; checkpoint written to {checkpoint_path}; "
                          "continue with --resume")
+
+
+class DiskFull(RuntimeError):
+    """The disk filled up; the run stopped with its complete files in place."""
 
 
 class OutputDirInUse(RuntimeError):

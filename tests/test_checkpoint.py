@@ -9,6 +9,7 @@ import sys
 import time
 
 import h5py
+import meshio
 import numpy as np
 import pytest
 
@@ -137,3 +138,29 @@ def test_output_folder_of_another_case_is_refused_unless_asked(tmp_path):
     with pytest.raises(OutputDirInUse, match="--overwrite"):
         ts.Simulation(finer)
     ts.Simulation(finer, overwrite=True).run(until=0.005)
+
+
+def test_a_full_disk_stops_cleanly_and_keeps_complete_files(tmp_path, monkeypatch):
+    import errno
+
+    from taichisph.output import vtk
+    from taichisph.simulation import DiskFull
+
+    case, sim = short_run(tmp_path)
+    real_write = vtk.meshio.write
+    calls = {"n": 0}
+
+    def write_until_full(path, *args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] > 2:  # the third file does not fit
+            real_write(path, *args, **kwargs)  # a partial file exists at the moment of failure
+            raise OSError(errno.ENOSPC, "No space left on device", path)
+        return real_write(path, *args, **kwargs)
+
+    monkeypatch.setattr(vtk.meshio, "write", write_until_full)
+    with pytest.raises(DiskFull, match="disk full .* continue with --resume"):
+        sim.run()
+    files = sorted(os.listdir(os.path.join(case.output.dir, "vtk")))
+    assert files == ["dambreak2d_000000.vtu", "dambreak2d_000001.vtu"]  # no partial file left
+    for f in files:
+        meshio.read(os.path.join(case.output.dir, "vtk", f))

@@ -87,10 +87,12 @@ def test_residual_column_height_falls(dam_break):
 
 
 def test_repeat_runs_give_identical_bits(quiet):
-    """Same case, arch and threads: bit-identical particles, whatever the output frequency."""
+    """Same case and arch: bit-identical particles, whatever the output frequency and, on the CPU,
+    the thread count (every sum runs in the sorted order; the reductions are maxima)."""
     runs = []
-    for every in (0.004, 1.0):
-        case = dam_break_without_obstacle(quiet, **{"time.gauge_every": every, "time.output_every": every})
+    for every, threads in ((0.004, 2), (1.0, 1)):
+        case = dam_break_without_obstacle(quiet, **{"time.gauge_every": every, "time.output_every": every,
+                                                    "solver.threads": threads})
         sim = ts.Simulation(case)
         sim.run(until=0.03)
         runs.append((sim.steps, sim.particles()))

@@ -9,11 +9,14 @@ from conftest import case_path
 RHO0, G, DEPTH, WIDTH = 1000.0, 9.81, 0.5, 1.0
 
 
-@pytest.fixture(scope="module")
-def still_water(tmp_path_factory):
+@pytest.fixture(scope="module", params=[("wendland", "symplectic"), ("cubic", "verlet")],
+                ids=lambda p: "-".join(p))
+def still_water(request, tmp_path_factory):
+    kernel, integrator = request.param
     quiet = {"solver.arch": "cpu", "solver.threads": 2, "output.progress_every": 0,
              "output.dir": str(tmp_path_factory.mktemp("still")), "time.end": 1.0,
-             "output.vtk": False, "output.hdf5": False, "output.frames": False}
+             "output.vtk": False, "output.hdf5": False, "output.frames": False,
+             "physics.kernel": kernel, "solver.integrator": integrator}
     case = ts.load_case(case_path("still_water.yaml"), overrides=quiet)
     sim = ts.Simulation(case)
     sim.run()
@@ -41,6 +44,9 @@ def test_free_surface_stays_put(still_water):
 def test_net_force_on_the_tank_is_the_weight_of_the_water(still_water):
     _, sim, data = still_water
     weight = RHO0 * G * DEPTH * WIDTH  # per metre of tank (2D)
-    assert np.all(np.abs(data["F_tank_y"] + weight) < 0.005 * weight)
+    # on average the weight to 0.3 %; each sample to 1 %: the column still rings acoustically
+    # (period 4H/c0 = 0.045 s), more so with Verlet, whose scheme damps less
+    assert abs(data["F_tank_y"].mean() + weight) < 0.003 * weight
+    assert np.all(np.abs(data["F_tank_y"] + weight) < 0.01 * weight)
     assert np.all(np.abs(data["F_tank_x"]) < 0.001 * weight)
     assert sim.excluded == 0
