@@ -124,6 +124,17 @@ class Box(Spec):
         return section
 
 
+class Axes(Spec):
+    """A list of axis names ('x', 'y', 'z') within dim."""
+
+    def check(self, value, path, ctx):
+        names = list("xyz"[:ctx["dim"]])
+        items = [value] if isinstance(value, str) else value
+        if not isinstance(items, list) or any(v not in names for v in items):
+            raise CaseError(path, value, "a list of axis names from " + ", ".join(names))
+        return sorted(set(items))
+
+
 class Faces(Spec):
     """Open faces of a tank: 'top', 'none', a face name, or a list of face names."""
 
@@ -229,7 +240,7 @@ SCHEMA = Section({
     "name": Text(default=None),
     "dim": Raw(),  # checked first, by hand: everything else depends on it
     "dp": Number(low=0, low_open=True, doc="initial particle spacing [m]"),
-    "domain": Box(),
+    "domain": Section({"min": Vector(), "max": Vector(), "periodic": Axes(default=[])}),
     "physics": Section({
         "gravity": Vector(default=_default_gravity),
         "rho0": Number(1000.0, low=0, low_open=True),
@@ -392,6 +403,21 @@ def _check_gauges(case, ctx):
 
 def _check_consistency(case):
     lo, hi = case.domain.min, case.domain.max
+    for axis, (l, h) in enumerate(zip(lo, hi)):
+        if h <= l:
+            raise CaseError("domain.max", hi, f"max > min on every axis (axis {axis}: {h} <= {l})")
+    for name in case.domain.periodic:
+        a = "xyz".index(name)
+        cells = (hi[a] - lo[a]) / case.dp
+        if abs(cells - round(cells)) > 1e-6 * cells:
+            raise CaseError("domain.periodic", case.domain.periodic,
+                            f"periodic axes whose length is a whole number of dp ({name}: "
+                            f"{hi[a] - lo[a]:g} m is {cells:.4f} dp)")
+        support = 2 * case.physics.coefh * math.sqrt(case.dim) * case.dp
+        if hi[a] - lo[a] < 3 * support:
+            raise CaseError("domain.periodic", case.domain.periodic,
+                            f"periodic axes at least 3 kernel supports long ({name}: {hi[a] - lo[a]:g} m "
+                            f"< {3 * support:g} m)")
     for body in case.geometry:
         if body.role != "fluid":
             continue

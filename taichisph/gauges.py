@@ -46,7 +46,7 @@ class Probes:
             for row in range(grid.n_rows):
                 begin, end = grid.row_range(FLUID_GROUP, cell, row)
                 for j in range(begin, end):
-                    r = x - s.pos[j]
+                    r = grid.separation(x, s.pos[j])
                     r2 = r.dot(r)
                     if r2 < f.support2:
                         vw = s.mass[j] / s.rho[j] * f.kernel.w(r2)

@@ -7,7 +7,7 @@ touches a tank wall sits dp from the first wall layer, as the particles inside t
 Fluid particles that fall inside a boundary solid are removed (a fluid box may contain an obstacle).
 
 The fluid starts at hydrostatic density (DualSPHysics does the same): depth is measured from the top
-of each fluid box, P = rho0 |g| depth, and rho follows from inverting the Tait equation of state.
+of each fluid box, P = rho0 g depth (g the downward component of gravity), and rho follows from inverting the Tait equation of state.
 A boundary particle under or beside a fluid box (within the kernel support 2h of it horizontally)
 starts at the hydrostatic density of that water column's depth, so the walls carry the column from
 the first step instead of letting it sink into them; elsewhere it starts at rho0.
@@ -87,7 +87,7 @@ def build_particles(case):
     """All initial particles of a case, fluid first, then boundary, in lattice order."""
     dp, dim = case.dp, case.dim
     phys = case.physics
-    g = math.sqrt(sum(x * x for x in phys.gravity))
+    g = max(0.0, -phys.gravity[dim - 1])  # the downward part: a body force along x is no weight
     b_eos = eos_stiffness(case)
     boundaries = [(i, b) for i, b in enumerate(case.geometry) if b.role == "boundary"]
     parts = []

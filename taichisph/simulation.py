@@ -82,9 +82,9 @@ class Simulation:
         self.n_initial = particles.n
         self.state = ParticleState(particles, self.real)
         self.integrator = make_integrator(case, self.state, self.params)
-        lo, ncell = grid_bounds(case, particles.pos, self.params.cell_size)
+        lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
         self.grid_lo = lo
-        self.grid = CellGrid(self.state, self.params, lo, ncell)
+        self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
         self.forces = Interaction(self.state, self.grid, self.params)
         self.gauges, points = make_gauges(case)
         self.probes = Probes(self.state, self.grid, self.forces, points)
@@ -124,6 +124,23 @@ class Simulation:
         snap = self.state.snapshot()
         snap["press"] = self.params.pressure(snap["rho"])
         return snap
+
+    def set_fluid(self, velocity=None, pressure=None):
+        """Set the fluid's velocity and/or pressure from functions of the positions (an (N, dim)
+        array) before a run starts; a pressure sets the density through the inverse of the Tait
+        equation, rho = rho0 (1 + P/B)^(1/gamma). For initial fields no box can express (a vortex)."""
+        state, p = self.state, self.params
+        n_fluid = state.counts()[1]
+        pos = state.pos.to_numpy()[:n_fluid].astype(np.float64)
+        if velocity is not None:
+            vel = state.vel.to_numpy()
+            vel[:n_fluid] = velocity(pos)
+            state.vel.from_numpy(vel.astype(state.np_real))
+        if pressure is not None:
+            rho = state.rho.to_numpy()
+            rho[:n_fluid] = p.rho0 * (1.0 + np.asarray(pressure(pos)) / p.eos_b) ** (1.0 / p.gamma)
+            state.rho.from_numpy(rho.astype(state.np_real))
+        self.integrator.restart()
 
     def step(self):
         with self.timers("NL"):

@@ -14,8 +14,9 @@ def small_tank(quiet, outputs=False, **overrides):
     return ts.Simulation(case_from_dict(raw, {**quiet, **overrides}), outputs=outputs)
 
 
-def test_particles_leaving_the_domain_or_going_nan_are_excluded(quiet):
-    sim = small_tank(quiet, **{"solver.dt": 1e-4})
+@pytest.mark.parametrize("precision", ["f32", "f64"])
+def test_particles_leaving_the_domain_or_going_nan_are_excluded(quiet, precision):
+    sim = small_tank(quiet, **{"solver.dt": 1e-4, "solver.precision": precision})
     pos, vel = sim.state.pos.to_numpy(), sim.state.vel.to_numpy()
     # three particles set apart, out of reach of the rest (a bad particle spoils its neighbours)
     pos[0] = [0.75, 1.05]           # above the domain

@@ -54,3 +54,51 @@ def test_sorted_order_is_by_group_cell_then_id(quiet):
     linear = cells[:, 0] + nx * cells[:, 1] + sim.grid.n_cells * (np.arange(n_live) >= n_fluid)
     order = np.lexsort((pid, linear))
     np.testing.assert_array_equal(order, np.arange(n_live))
+
+
+@pytest.mark.parametrize("dim, periodic", [(2, ["x"]), (2, ["x", "y"]), (2, ["y"]), (3, ["x"])])
+@pytest.mark.parametrize("cell", ["2h", "h"])
+def test_periodic_neighbours_match_minimum_image_brute_force(dim, periodic, cell, quiet):
+    hi = [1.0, 1.0] if dim == 2 else [1.0, 0.5, 0.5]
+    raw = {"dim": dim, "dp": 0.05 if dim == 2 else 0.0625,
+           "domain": {"min": [0.0] * dim, "max": hi, "periodic": periodic},
+           "solver": {"cell": cell, "precision": "f64"}, "time": {"end": 0.1},
+           "geometry": [{"fluid": {"box": {"min": [0.0] * dim, "max": hi}}}]}
+    sim = ts.Simulation(case_from_dict(raw, overrides=quiet), outputs=False)
+    state = sim.state
+    n_live = state.counts()[0]
+    rng = np.random.default_rng(3)
+    pos = rng.uniform(0.0, 1.0, size=(n_live, dim)) * np.asarray(hi)
+    state.pos.from_numpy(pos)
+    sim.grid.update()
+    count = ti.field(ti.i32, state.capacity)
+    id_sum = ti.field(ti.i32, state.capacity)
+    sim.grid.count_neighbours(count, id_sum)
+    pos = state.pos.to_numpy()[:n_live]
+    pid = state.pid.to_numpy()[:n_live]
+    r = pos[:, None, :] - pos[None, :, :]
+    for a, name in enumerate("xyz"[:dim]):
+        if name in periodic:
+            r[..., a] -= hi[a] * np.round(r[..., a] / hi[a])
+    d2 = (r ** 2).sum(-1)
+    support2 = (2 * sim.params.h) ** 2
+    near = (d2 < support2) & ~np.eye(n_live, dtype=bool)
+    assert not np.any(np.abs(d2 - support2) < 1e-9 * support2)
+    np.testing.assert_array_equal(count.to_numpy()[:n_live], near.sum(1))
+    np.testing.assert_array_equal(id_sum.to_numpy()[:n_live], (near * pid[None, :]).sum(1))
+
+
+def test_particles_wrap_through_periodic_faces(quiet):
+    raw = {"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1], "periodic": ["x"]},
+           "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 10.0}, "time": {"end": 0.1},
+           "solver": {"dt": 1e-3, "precision": "f64"},
+           "geometry": [{"fluid": {"box": {"min": [0, 0.3], "max": [1, 0.7]}, "velocity": [1.0, 0.0]}}]}
+    sim = ts.Simulation(case_from_dict(raw, overrides=quiet), outputs=False)
+    start = sim.particles()
+    sim.run(until=0.5)  # uniform flow: every particle moves 0.5 m in x, half of them through x = 1
+    end = sim.particles()
+    assert sim.excluded == 0
+    shift = (end["pos"][:, 0] - start["pos"][:, 0]) % 1.0
+    np.testing.assert_allclose(shift, 0.5, atol=1e-9)
+    assert end["pos"][:, 0].min() >= 0.0 and end["pos"][:, 0].max() < 1.0
+    np.testing.assert_allclose(end["vel"][:, 0], 1.0, atol=1e-9)

@@ -19,15 +19,19 @@ FLUID_GROUP, BOUNDARY_GROUP = 0, 1
 
 @ti.data_oriented
 class CellGrid:
-    def __init__(self, state, params, lo, ncell):
+    def __init__(self, state, params, lo, ncell, cell_sizes):
         self.state = state
         self.dim = params.dim
         self.lo = [float(v) for v in lo]
         self.ncell = [int(v) for v in ncell]
         self.n_cells = math.prod(self.ncell)
-        self.inv_cs = 1.0 / params.cell_size
+        self.inv_cs = [1.0 / float(v) for v in cell_sizes]
         self.reach = params.cell_reach
-        self.n_rows = (2 * self.reach + 1) ** (self.dim - 1)
+        self.periodic = list(params.periodic)
+        self.period = [float(n * c) for n, c in zip(ncell, cell_sizes)]
+        # a row spans 2R+1 cells along x, unless x wraps: then each x-cell is a row of its own
+        self.x_split = 2 * self.reach + 1 if self.periodic[0] else 1
+        self.n_rows = (2 * self.reach + 1) ** (self.dim - 1) * self.x_split
         self.support2 = (2.0 * params.h) ** 2
         self.n_bins = 2 * self.n_cells + 1
         self.excluded_bin = 2 * self.n_cells
@@ -45,8 +49,21 @@ class CellGrid:
     def cell_coord(self, p):
         c = ti.Vector([0] * self.dim)
         for a in ti.static(range(self.dim)):
-            c[a] = ti.min(ti.max(int(ti.floor((p[a] - self.lo[a]) * self.inv_cs)), 0), self.ncell[a] - 1)
+            k = int(ti.floor((p[a] - self.lo[a]) * self.inv_cs[a]))
+            if ti.static(self.periodic[a]):
+                c[a] = k % self.ncell[a]  # Python-style modulo: non-negative
+            else:
+                c[a] = ti.min(ti.max(k, 0), self.ncell[a] - 1)
         return c
+
+    @ti.func
+    def separation(self, p, q):
+        """p - q, the nearest image along periodic axes (minimum-image convention)."""
+        r = p - q
+        for a in ti.static(range(self.dim)):
+            if ti.static(self.periodic[a]):
+                r[a] -= self.period[a] * ti.floor(r[a] / self.period[a] + 0.5)
+        return r
 
     @ti.func
     def cell_index(self, c):
@@ -56,19 +73,31 @@ class CellGrid:
         return index
 
     @ti.func
+    def neighbour_cell(self, c, axis: ti.template(), offset):
+        """Cell index c[axis] + offset, wrapped on a periodic axis; -1 when off the grid."""
+        k = c[axis] + offset
+        if ti.static(self.periodic[axis]):
+            k = k % self.ncell[axis]
+        elif k < 0 or k >= self.ncell[axis]:
+            k = -1
+        return k
+
+    @ti.func
     def row_range(self, group, c, row):
         """Slots [begin, end) of `group` in neighbour row `row` (0 <= row < n_rows) around cell c."""
         width = 2 * self.reach + 1
         begin, end = 0, 0
-        y = c[1] + row % width - self.reach
-        inside = 0 <= y < self.ncell[1]
+        rest = row // self.x_split
+        y = self.neighbour_cell(c, 1, rest % width - self.reach)
         z = 0
         if ti.static(self.dim == 3):
-            z = c[2] + row // width - self.reach
-            inside = inside and 0 <= z < self.ncell[2]
-        if inside:
+            z = self.neighbour_cell(c, 2, rest // width - self.reach)
+        if y >= 0 and z >= 0:
             x0 = ti.max(c[0] - self.reach, 0)
             x1 = ti.min(c[0] + self.reach, self.ncell[0] - 1)
+            if ti.static(self.periodic[0]):
+                x0 = self.neighbour_cell(c, 0, row % self.x_split - self.reach)
+                x1 = x0
             base = group * self.n_cells + self.ncell[0] * (y + self.ncell[1] * z)
             begin = self.start[base + x0]
             end = self.start[base + x1 + 1]
@@ -151,7 +180,7 @@ class CellGrid:
                 for row in range(self.n_rows):
                     begin, end = self.row_range(group, c, row)
                     for j in range(begin, end):
-                        r = s.pos[i] - s.pos[j]
+                        r = self.separation(s.pos[i], s.pos[j])
                         if j != i and r.dot(r) < self.support2:
                             n += 1
                             total += s.pid[j]

@@ -146,7 +146,7 @@ class Interaction:
             for row in range(grid.n_rows):
                 begin, end = grid.row_range(group, cell, row)
                 for j in range(begin, end):
-                    r = pos_i - s.pos[j]
+                    r = grid.separation(pos_i, s.pos[j])
                     r2 = r.dot(r)
                     if r2 < self.support2 and j != i:
                         fac = self.kernel.grad_factor(r2)
@@ -175,7 +175,7 @@ class Interaction:
         for row in range(grid.n_rows):
             begin, end = grid.row_range(FLUID_GROUP, cell, row)
             for j in range(begin, end):
-                r = pos_i - s.pos[j]
+                r = grid.separation(pos_i, s.pos[j])
                 r2 = r.dot(r)
                 if r2 < self.support2:
                     fac = self.kernel.grad_factor(r2)
@@ -196,7 +196,7 @@ class Interaction:
             for row in range(grid.n_rows):
                 begin, end = grid.row_range(FLUID_GROUP, cell, row)
                 for j in range(begin, end):
-                    r = pos_i - s.pos[j]
+                    r = grid.separation(pos_i, s.pos[j])
                     r2 = r.dot(r)
                     if r2 < self.support2:
                         fac = self.kernel.grad_factor(r2)

@@ -8,8 +8,10 @@
   v^{n+1} = v^{n-1} + 2 dt a^n, rho^{n+1} = rho^{n-1} + 2 dt drho^n; every N_s steps the Euler step
   v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt drho^n keeps the two sequences coupled.
 - Time step (Monaghan & Kos 1999): dt = CFL min(sqrt(h/max|a|), h/(c + max|mu_ab|)),
-  c = max(c0, 10 v_max); below dt_min = 0.05 h/c0 the run is unstable.
+  c = max(c0, 10 v_max), and with laminar viscosity at most 0.125 h^2/nu (Morris et al. 1997);
+  below dt_min = 0.05 h/c0 the run is unstable.
 - Boundary particles do not move; their density follows continuity, kept >= rho0 (DBC).
+- Along a periodic axis a particle that leaves through one face comes back through the other.
 - A fluid particle is excluded when it leaves the domain, is not finite, leaves the density window
   (0.7-1.3 rho0) or moves more than 0.9 of a cell in one step; a boundary particle whose density
   is not finite or above the window is counted as failed (the run stops).
@@ -37,10 +39,14 @@ class Integrator:
         self.lo, self.hi = [float(v) for v in domain_lo], [float(v) for v in domain_hi]
         self.rho0, self.rho_min, self.rho_max = params.rho0, params.rho_min, params.rho_max
         self.max_move2 = (0.9 * params.cell_size) ** 2
+        self.periodic = list(params.periodic)
         self.n_excluded = ti.field(ti.i32, ())
         self.n_boundary_failed = ti.field(ti.i32, ())
         self.failed_id = ti.field(ti.i32, ())  # id of one failed boundary particle (for the message)
         self.step_count = 0
+
+    def restart(self):
+        """The state was set from outside (initial fields): forget any history."""
 
     def time_step(self, stats):
         """dt from the PI maxima (Monaghan & Kos 1999), or the case's fixed dt."""
@@ -54,6 +60,8 @@ class Integrator:
         dt_force = math.sqrt(p.h / math.sqrt(acc2)) if acc2 > 0 else math.inf
         dt_cv = p.h / (c + mu_max)
         dt = p.cfl * min(dt_force, dt_cv)
+        if p.viscosity == "laminar" and p.nu > 0:
+            dt = min(dt, 0.125 * p.h * p.h / p.nu)  # viscous diffusion limit (Morris et al. 1997)
         if dt < p.dt_min:
             raise UnstableRun(f"time step {dt:.3e} s fell below dt_min = 0.05 h/c0 = {p.dt_min:.3e} s "
                               f"(max|a| = {math.sqrt(acc2):.3e} m/s^2, max|v| = {math.sqrt(vel2):.3e} m/s)")
@@ -64,15 +72,20 @@ class Integrator:
         """x is neither NaN nor infinite (an exponent test: fast-math may drop a plain x == x)."""
         ok = True
         if ti.static(self.state.real == ti.f64):
-            ok = (ti.bit_cast(x, ti.i64) & 0x7FF0000000000000) != 0x7FF0000000000000
+            ok = ((ti.bit_cast(x, ti.u64) >> 52) & 0x7FF) != 0x7FF
         else:
-            ok = (ti.bit_cast(x, ti.i32) & 0x7F800000) != 0x7F800000
+            ok = ((ti.bit_cast(x, ti.u32) >> 23) & 0xFF) != 0xFF
         return ok
 
     @ti.func
     def exclude_if_bad(self, i, moved):
+        """Wrap the position on periodic axes, then exclude the particle if it is bad."""
         s = self.state
         p, rho = s.pos[i], s.rho[i]
+        for a in ti.static(range(self.dim)):
+            if ti.static(self.periodic[a]):
+                p[a] -= (self.hi[a] - self.lo[a]) * ti.floor((p[a] - self.lo[a]) / (self.hi[a] - self.lo[a]))
+        s.pos[i] = p
         bad = not (self.finite(rho) and self.rho_min <= rho <= self.rho_max)
         for a in ti.static(range(self.dim)):
             bad = bad or not (self.finite(p[a]) and self.lo[a] <= p[a] <= self.hi[a])
@@ -154,9 +167,12 @@ class Verlet(Integrator):
         self.euler_every = euler_every
         self.vel_prev = ti.Vector.field(dim, real, n)   # v^{n-1}
         self.rho_prev = ti.field(real, n)               # rho^{n-1}
-        self.vel_prev.copy_from(state.vel)
-        self.rho_prev.copy_from(state.rho)
+        self.restart()
         state.add_carried(vel_prev=self.vel_prev, rho_prev=self.rho_prev)
+
+    def restart(self):
+        self.vel_prev.copy_from(self.state.vel)
+        self.rho_prev.copy_from(self.state.rho)
 
     def step(self, evaluate, stats):
         evaluate()

@@ -26,6 +26,7 @@ class SPHParams:
     diffusion: str          # 'molteni' | 'fourtakas' | 'none'
     cell_size: float        # 2h or h
     cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)
+    periodic: tuple         # per axis: True where the domain wraps around
     cfl: float
     dt_fixed: float | None
     rho_min: float          # fluid density window: outside it a particle is excluded
@@ -37,8 +38,12 @@ class SPHParams:
 
     @property
     def dt_min(self):
-        """Below this time step the run is unstable (PHYSICS.md: 0.05 h / c0)."""
-        return 0.05 * self.h / self.c0
+        """Below this time step the run is unstable (PHYSICS.md: 0.05 h / c0; with laminar
+        viscosity, at most 0.05 of the viscous limit 0.125 h^2/nu too)."""
+        dt = 0.05 * self.h / self.c0
+        if self.viscosity == "laminar" and self.nu > 0:
+            dt = min(dt, 0.05 * 0.125 * self.h * self.h / self.nu)
+        return dt
 
     def pressure(self, rho):
         """Tait equation of state, P = B ((rho/rho0)^gamma - 1), on numpy arrays."""
@@ -58,16 +63,25 @@ def params_from_case(case):
         delta=delta, diffusion=phys.density_diffusion.type,
         cell_size=2.0 * h if solver.cell == "2h" else h,
         cell_reach=1 if solver.cell == "2h" else 2,
+        periodic=tuple("xyz"[a] in case.domain.periodic for a in range(case.dim)),
         cfl=solver.cfl, dt_fixed=solver.dt,
         rho_min=0.7 * phys.rho0, rho_max=1.3 * phys.rho0,
     )
 
 
 def grid_bounds(case, positions, cell_size):
-    """The cell grid covers the domain and every initial particle (walls may lie outside the
-    domain), padded by one cell so that neighbour rows never need a bounds check on the far side."""
+    """(lo, cells per axis, cell size per axis). The grid covers the domain and every initial
+    particle (walls may lie outside the domain), padded by one cell so that neighbour rows never
+    need a bounds check on the far side; along a periodic axis it spans the period exactly, with
+    cells a little larger than asked so that a whole number of them fits."""
     lo = np.minimum(np.asarray(case.domain.min), positions.min(axis=0)) - cell_size
     hi = np.maximum(np.asarray(case.domain.max), positions.max(axis=0)) + cell_size
     ncell = np.maximum(1, np.ceil((hi - lo) / cell_size).astype(int))
-    return lo, ncell
-
+    sizes = np.full(case.dim, float(cell_size))
+    for a, name in enumerate("xyz"[:case.dim]):
+        if name in case.domain.periodic:
+            length = case.domain.max[a] - case.domain.min[a]
+            lo[a] = case.domain.min[a]
+            ncell[a] = int(np.floor(length / cell_size + 1e-9))
+            sizes[a] = length / ncell[a]
+    return lo, ncell, sizes
