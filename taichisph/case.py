@@ -270,6 +270,12 @@ SCHEMA = Section({
         "arch": Choice(["auto", "cpu", "cuda"], "auto"),
         "threads": Number(0, low=0, integer=True, doc="CPU threads; 0 = all cores"),
         "precision": Choice(["f32", "f64"], "f32"),
+        "shifting": Section({
+            "coef": Number(0.0, high=0, doc="A in dr = A h |v| dt grad C (Lind et al. 2012; "
+                                           "DualSPHysics uses -2); 0: off"),
+            "free_surface": Number(0.0, low=0, doc="no shifting where div r is below this "
+                                                  "(1.5 in 2D, 2.75 in 3D); 0: no free surface"),
+        }, default={}),
         "max_excluded": Number(0.05, low=0, high=1, doc="fraction of the fluid that may be excluded "
                                                        "before the run stops as unstable"),
     }, default={}),

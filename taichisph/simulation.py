@@ -80,7 +80,7 @@ class Simulation:
         self.params = params_from_case(case)
         particles = build_particles(case)
         self.n_initial = particles.n
-        self.state = ParticleState(particles, self.real)
+        self.state = ParticleState(particles, self.real, shifting=self.params.shift_coef != 0)
         self.integrator = make_integrator(case, self.state, self.params)
         lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
         self.grid_lo = lo

@@ -14,7 +14,7 @@ from .geometry import BOUNDARY, FLUID
 
 @ti.data_oriented
 class ParticleState:
-    def __init__(self, particles, real):
+    def __init__(self, particles, real, shifting=False):
         n, dim = particles.n, particles.pos.shape[1]
         self.capacity, self.dim, self.real = n, dim, real
         self.pos = ti.Vector.field(dim, real, n)
@@ -26,6 +26,9 @@ class ParticleState:
         self.acc = ti.Vector.field(dim, real, n)   # PI output: dv/dt without gravity
         self.drho = ti.field(real, n)              # PI output: drho/dt
         self.excluded = ti.field(ti.i32, n)         # set by SU, removed by the next NL
+        if shifting:  # PI output for particle shifting: grad C and div r (Lind et al. 2012)
+            self.grad_c = ti.Vector.field(dim, real, n)
+            self.div_r = ti.field(real, n)
         self.n_live = ti.field(ti.i32, ())
         self.n_fluid = ti.field(ti.i32, ())
         self.carried = {"pos": self.pos, "vel": self.vel, "rho": self.rho, "mass": self.mass,

@@ -14,6 +14,8 @@ terms), so a step does not depend on thread timing.
   + 2 delta h c0 sum_b (rho_a - rho_b) (r_ab . grad_a W_ab)/(r^2 + eta^2) m_b/rho_b (Molteni &
   Colagrossi 2009; fluid-fluid pairs only), optionally less its hydrostatic part (Fourtakas et al. 2019)
 - Tait: P = B ((rho/rho0)^gamma - 1), c = c0 (rho/rho0)^((gamma-1)/2)
+- With particle shifting on, also grad C_a = sum_b V_b grad_a W_ab and div r_a = -sum_b V_b
+  r_ab . grad_a W_ab (over fluid and boundary neighbours) for SU.
 The kernels also reduce max |dv/dt|^2, max |mu_ab| and max |v|^2 for the time step (SU).
 """
 
@@ -38,6 +40,7 @@ class Interaction:
         self.alpha = params.alpha if params.viscosity == "artificial" else 0.0
         self.laminar_4nu = 4.0 * params.nu if params.viscosity == "laminar" else 0.0
         self.visc_boundary = params.visc_boundary
+        self.shifting = params.shift_coef != 0
         self.diffusion = 2.0 * params.delta * params.h * params.c0
         self.fourtakas = params.diffusion == "fourtakas"
         self.rho0_over_c02 = params.rho0 / params.c0 ** 2
@@ -141,7 +144,8 @@ class Interaction:
         press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
         cell = grid.cell_coord(pos_i)
         acc = ti.Vector.zero(s.real, self.dim)
-        drho, mu_max = 0.0, 0.0
+        grad_c = ti.Vector.zero(s.real, self.dim)
+        drho, mu_max, div_r = 0.0, 0.0, 0.0
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
             for row in range(grid.n_rows):
                 begin, end = grid.row_range(group, cell, row)
@@ -160,8 +164,14 @@ class Interaction:
                         if ti.static(group == FLUID_GROUP and self.diffusion > 0):
                             drho += (self.diffusion * self.density_jump(rho_i, s.rho[j], r) * fac * r2
                                      / (r2 + self.eta2) * volume_b)
+                        if ti.static(self.shifting):
+                            grad_c += volume_b * fac * r
+                            div_r -= volume_b * fac * r2
         s.acc[i] = acc
         s.drho[i] = drho
+        if ti.static(self.shifting):
+            s.grad_c[i] = grad_c
+            s.div_r[i] = div_r
         ti.atomic_max(self.stats[ACC2], acc.norm_sqr())
         ti.atomic_max(self.stats[MU], mu_max)
         ti.atomic_max(self.stats[VEL2], vel_i.norm_sqr())

@@ -10,6 +10,7 @@
 - Time step (Monaghan & Kos 1999): dt = CFL min(sqrt(h/max|a|), h/(c + max|mu_ab|)),
   c = max(c0, 10 v_max), and with laminar viscosity at most 0.125 h^2/nu (Morris et al. 1997);
   below dt_min = 0.05 h/c0 the run is unstable.
+- Optional particle shifting (Lind et al. 2012): dr = A h |v| dt grad C added to the position update.
 - Boundary particles do not move; their density follows continuity, kept >= rho0 (DBC).
 - Along a periodic axis a particle that leaves through one face comes back through the other.
 - A fluid particle is excluded when it leaves the domain, is not finite, leaves the density window
@@ -40,6 +41,8 @@ class Integrator:
         self.rho0, self.rho_min, self.rho_max = params.rho0, params.rho_min, params.rho_max
         self.max_move2 = (0.9 * params.cell_size) ** 2
         self.periodic = list(params.periodic)
+        self.shift_coef = params.shift_coef * params.h
+        self.shift_free_surface = params.shift_free_surface
         self.n_excluded = ti.field(ti.i32, ())
         self.n_boundary_failed = ti.field(ti.i32, ())
         self.failed_id = ti.field(ti.i32, ())  # id of one failed boundary particle (for the message)
@@ -93,6 +96,17 @@ class Integrator:
         if bad:
             s.excluded[i] = 1
             ti.atomic_add(self.n_excluded[None], 1)
+
+    @ti.func
+    def shift(self, i, vel, dt):
+        """Particle shifting (Lind et al. 2012, as in DualSPHysics): dr = A h |v| dt grad C, none
+        at the free surface (div r below the threshold); keeps the particles evenly spread."""
+        dr = ti.Vector.zero(self.state.real, self.dim)
+        if ti.static(self.shift_coef != 0):
+            s = self.state
+            if s.div_r[i] >= self.shift_free_surface:
+                dr = self.shift_coef * vel.norm() * dt * s.grad_c[i]
+        return dr
 
     @ti.func
     def boundary_density(self, i, rho):
@@ -150,7 +164,7 @@ class Symplectic(Integrator):
             rho = self.rho_n[i] * (2.0 - eps) / (2.0 + eps)
             if i < s.n_fluid[None]:
                 vel = self.vel_n[i] + dt * (s.acc[i] + g)
-                moved = dt * 0.5 * (vel + self.vel_n[i])
+                moved = dt * 0.5 * (vel + self.vel_n[i]) + self.shift(i, vel, dt)
                 s.pos[i] = self.pos_n[i] + moved
                 s.vel[i] = vel
                 s.rho[i] = rho
@@ -192,7 +206,7 @@ class Verlet(Integrator):
             if i < s.n_fluid[None]:
                 a = s.acc[i] + g
                 vel_base = s.vel[i] if euler else self.vel_prev[i]
-                moved = dt * s.vel[i] + 0.5 * dt * dt * a
+                moved = dt * s.vel[i] + 0.5 * dt * dt * a + self.shift(i, s.vel[i], dt)
                 self.vel_prev[i] = s.vel[i]
                 s.vel[i] = vel_base + (1.0 if euler else 2.0) * dt * a
                 s.pos[i] += moved

@@ -27,6 +27,8 @@ class SPHParams:
     cell_size: float        # 2h or h
     cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)
     periodic: tuple         # per axis: True where the domain wraps around
+    shift_coef: float       # particle shifting coefficient A (0: off)
+    shift_free_surface: float  # div r threshold below which a particle is at the free surface
     cfl: float
     dt_fixed: float | None
     rho_min: float          # fluid density window: outside it a particle is excluded
@@ -64,6 +66,7 @@ def params_from_case(case):
         cell_size=2.0 * h if solver.cell == "2h" else h,
         cell_reach=1 if solver.cell == "2h" else 2,
         periodic=tuple("xyz"[a] in case.domain.periodic for a in range(case.dim)),
+        shift_coef=solver.shifting.coef, shift_free_surface=solver.shifting.free_surface,
         cfl=solver.cfl, dt_fixed=solver.dt,
         rho_min=0.7 * phys.rho0, rho_max=1.3 * phys.rho0,
     )
