@@ -1,0 +1,39 @@
+"""Gauges read back known fields exactly: a constant field anywhere in the fluid (Shepard
+normalisation), a linear pressure field at points where the lattice is symmetric, the free surface
+of a block to within a quarter spacing, and the front of a block at its last particle row."""
+import numpy as np
+import pytest
+
+import taichisph as ts
+from taichisph.case import case_from_dict
+
+
+def block(quiet, gauges):
+    raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.1},
+           "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 1000.0}, "solver": {"precision": "f64"},
+           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [1, 0.6]}}}], "gauges": gauges}
+    return ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+
+
+def test_gauges_read_known_fields(quiet):
+    gauges = [{"type": "pressure", "name": "P_lattice", "at": [0.5, 0.3]},      # midway between rows
+              {"type": "pressure", "name": "P_off", "at": [0.4137, 0.2291]},
+              {"type": "velocity", "name": "U", "at": [0.4137, 0.2291]},
+              {"type": "height", "name": "H", "at": [0.5]},
+              {"type": "front", "name": "front"}]
+    sim = block(quiet, gauges)
+    state, params = sim.state, sim.params
+    n_fluid = state.counts()[1]
+    pos = state.pos.to_numpy()[:n_fluid]
+    # constant velocity, linear pressure p = 100 + 2000 (x - 0.5) + 3000 (y - 0.3)
+    vel = np.tile([0.3, -0.2], (n_fluid, 1))
+    press = 100 + 2000 * (pos[:, 0] - 0.5) + 3000 * (pos[:, 1] - 0.3)
+    sim.set_fluid(velocity=lambda p: vel, pressure=lambda p: press)
+    values = sim.gauge_values()
+    # symmetric neighbourhood: exact but for the volumes m/rho (1e-5 apart at this stiffness)
+    assert values["P_lattice"] == pytest.approx(100.0, abs=1e-2)
+    assert values["P_off"] == pytest.approx(100 + 2000 * (0.4137 - 0.5) + 3000 * (0.2291 - 0.3), rel=0.02)
+    assert values["U_x"] == pytest.approx(0.3, rel=1e-9) and values["U_y"] == pytest.approx(-0.2, rel=1e-9)
+    assert values["H"] == pytest.approx(0.6, abs=0.25 * 0.02)
+    assert values["front"] == pytest.approx(1.0 - 0.01, rel=1e-12)
+    assert params.pressure(state.rho.to_numpy()[:n_fluid]) == pytest.approx(press, rel=1e-9, abs=1e-6)
