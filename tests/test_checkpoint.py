@@ -164,3 +164,47 @@ def test_a_full_disk_stops_cleanly_and_keeps_complete_files(tmp_path, monkeypatc
     assert files == ["dambreak2d_000000.vtu", "dambreak2d_000001.vtu"]  # no partial file left
     for f in files:
         meshio.read(os.path.join(case.output.dir, "vtk", f))
+
+
+KILL_INSIDE_WRITE = """
+import io, os, signal, sys
+import numpy as np
+from taichisph.cli import main
+from taichisph.output import checkpoint
+
+real_savez, calls = np.savez, [0]
+
+def savez_then_die(file, **arrays):  # the K-th checkpoint: half its bytes, then SIGKILL
+    calls[0] += 1
+    if calls[0] < int(os.environ["KILL_AT"]):
+        return real_savez(file, **arrays)
+    buffer = io.BytesIO()
+    real_savez(buffer, **arrays)
+    file.write(buffer.getvalue()[: len(buffer.getvalue()) // 2])
+    file.flush()
+    os.kill(os.getpid(), signal.SIGKILL)
+
+checkpoint.np.savez = savez_then_die
+sys.exit(main(sys.argv[1:]))
+"""
+
+
+def test_kill_inside_a_checkpoint_write_resumes_to_identical_bits(uninterrupted, tmp_path):
+    """A real SIGKILL halfway through writing a checkpoint (the process kills itself there)."""
+    out = str(tmp_path / "torn")
+    args = command(out)[3:]  # after `python -m taichisph`
+    env = {**os.environ, "KILL_AT": str(random.Random(7).randint(20, 200))}
+    killed = subprocess.run([sys.executable, "-c", KILL_INSIDE_WRITE, *args], env=env,
+                            capture_output=True, text=True, timeout=600)
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
+    folder = checkpoint.checkpoint_dir(out)
+    assert [f for f in os.listdir(folder) if ".partial" in f], "the kill left no torn file"
+    final = subprocess.run(command(out, "--resume"), capture_output=True, text=True, timeout=600)
+    assert final.returncode == 0, final.stderr
+    assert not [f for f in os.listdir(folder) if ".partial" in f]
+    _, _, a = final_frame(uninterrupted)
+    _, _, b = final_frame(out)
+    for key in a:
+        np.testing.assert_array_equal(a[key], b[key])
+    with open(os.path.join(uninterrupted, "gauges.csv")) as fa, open(os.path.join(out, "gauges.csv")) as fb:
+        assert fa.read() == fb.read()
