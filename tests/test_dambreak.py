@@ -15,7 +15,8 @@ import yaml
 
 import taichisph as ts
 from taichisph.case import case_from_dict
-from conftest import case_path, read_reference
+from taichisph.references import front_error, read_csv
+from conftest import case_path
 
 G = 9.81
 T_END = 3.05  # on the Martin & Moyce axis
@@ -32,15 +33,8 @@ def dam_break_without_obstacle(quiet, **overrides):
     return case_from_dict(raw, settings)
 
 
-def front_error(gauges_csv):
-    """Largest relative error of Z over 1 <= T <= 3, at the best gate shift in [0, 0.2]."""
-    data = np.genfromtxt(gauges_csv, delimiter=",", names=True)
-    T = data["time"] * math.sqrt(2 * G / 1.0)
-    mm = read_reference("mm1952_n2eq2_front_table.csv")
-    sel = (mm["T"] >= 1.0) & (mm["T"] <= 3.0)
-    errors = [np.max(np.abs(np.interp(mm["T"][sel] - shift, T, data["front"]) - mm["Z"][sel]) / mm["Z"][sel])
-              for shift in np.linspace(0.0, 0.2, 21)]
-    return min(errors)
+def gauge_table(case):
+    return np.genfromtxt(f"{case.output.dir}/gauges.csv", delimiter=",", names=True)
 
 
 @pytest.fixture(scope="module", params=["symplectic", "verlet"])
@@ -56,7 +50,9 @@ def dam_break(request, tmp_path_factory):
 
 def test_surge_front_follows_martin_and_moyce(dam_break):
     case, sim, _ = dam_break
-    assert front_error(f"{case.output.dir}/gauges.csv") < 0.05
+    data = gauge_table(case)
+    error, _ = front_error(data["time"], data["front"])
+    assert error < 0.05
 
 
 def test_mass_is_conserved_and_no_particle_is_lost(dam_break):
@@ -78,9 +74,9 @@ def test_residual_column_height_falls(dam_break):
     """The column height at the back wall falls with time, as in Martin & Moyce's Table 6 (the
     residual height H = eta/(2L) against tau = t sqrt(g/L)); within 10 % up to tau = 1.5."""
     case, _, _ = dam_break
-    data = np.genfromtxt(f"{case.output.dir}/gauges.csv", delimiter=",", names=True)
+    data = gauge_table(case)
     tau = data["time"] * math.sqrt(G / 1.0)
-    ref = read_reference("mm1952_n2eq2_height_table.csv")
+    ref = read_csv("mm1952_n2eq2_height_table.csv")
     sel = ref["tau"] <= 1.5
     sim_h = np.interp(ref["tau"][sel], tau, data["H0"]) / 2.0
     np.testing.assert_allclose(sim_h, ref["Hs"][sel], rtol=0.10)

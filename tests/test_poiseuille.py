@@ -11,18 +11,10 @@ import numpy as np
 import pytest
 
 import taichisph as ts
+from taichisph.references import poiseuille_velocity
 from conftest import case_path
 
 NU, F, L = 1e-6, 2e-4, 1e-3
-
-
-def series(y, t, width, terms=60):
-    u = F / (2 * NU) * y * (width - y)
-    for n in range(terms):
-        k = 2 * n + 1
-        u -= (4 * F * width ** 2 / (NU * np.pi ** 3 * k ** 3) * np.sin(np.pi * y * k / width)
-              * np.exp(-k ** 2 * np.pi ** 2 * NU * t / width ** 2))
-    return u
 
 
 def test_poiseuille_profile_follows_the_series_solution(quiet):
@@ -36,7 +28,7 @@ def test_poiseuille_profile_follows_the_series_solution(quiet):
         fluid = p["kind"] == 0
         y = p["pos"][fluid, 1] + case.dp / 2
         u = p["vel"][fluid, 0]
-        assert np.abs(u - series(y, sim.time, width)).max() < 0.05 * u_steady, t
+        assert np.abs(u - poiseuille_velocity(y, sim.time, width, NU, F)).max() < 0.05 * u_steady, t
         assert np.abs(p["vel"][fluid, 1]).max() < 0.01 * u_steady
     assert sim.excluded == 0
     assert u.max() == pytest.approx(u_steady, rel=0.05)

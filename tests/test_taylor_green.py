@@ -9,28 +9,22 @@ import numpy as np
 import pytest
 
 import taichisph as ts
+from taichisph.references import taylor_green_pressure, taylor_green_velocity
 from taichisph.case import case_from_dict
 from conftest import case_path
 
 U, RE = 1.0, 100.0
 
 
-def vortex(pos, t=0.0):
-    x, y = 2 * np.pi * pos[:, 0], 2 * np.pi * pos[:, 1]
-    decay = math.exp(-8 * np.pi ** 2 * t / RE)
-    return U * decay * np.column_stack([-np.cos(x) * np.sin(y), np.sin(x) * np.cos(y)])
-
-
 def test_taylor_green_vortex_decays_at_the_viscous_rate(quiet):
     case = ts.load_case(case_path("validation/taylor_green.yaml"), overrides=quiet)
     sim = ts.Simulation(case, outputs=False)
-    sim.set_fluid(velocity=vortex,
-                  pressure=lambda p: -1000 * U ** 2 / 4 * (np.cos(4 * np.pi * p[:, 0]) + np.cos(4 * np.pi * p[:, 1])))
+    sim.set_fluid(velocity=taylor_green_velocity, pressure=taylor_green_pressure)
     for t in (0.1, 0.2, 0.3, 0.4, 0.5):
         sim.run(until=t)
         p = sim.particles()
         speed = np.linalg.norm(p["vel"], axis=1)
-        exact = vortex(p["pos"], sim.time)
+        exact = taylor_green_velocity(p["pos"], sim.time)
         assert speed.max() == pytest.approx(U * math.exp(-8 * np.pi ** 2 * sim.time / RE), rel=0.03), t
         l2 = np.sqrt(((p["vel"] - exact) ** 2).sum(1).mean() / (exact ** 2).sum(1).mean())
         assert l2 < 0.05, t
