@@ -1,7 +1,8 @@
 """Geometry entries of a case -> initial particles as numpy arrays (no Taichi).
 
 Lattices are square/cubic with spacing dp. A fluid box holds the points min + (i + 1/2) dp inside it;
-a boundary box (an obstacle) is filled the same way, so its faces lie on the box faces; a tank's walls
+a boundary box (an obstacle) is filled the same way, so its faces lie on the box faces (with
+`layers`, only its outer rows: a hollow obstacle); a tank's walls
 are the layers outside its interior box (the interior is where the fluid goes), so a fluid box that
 touches a tank wall sits dp from the first wall layer, as the particles inside the fluid do.
 Fluid particles that fall inside a boundary solid are removed (a fluid box may contain an obstacle).
@@ -62,18 +63,23 @@ def _lattice(lo, hi, dp):
 
 
 def tank_walls(lo, hi, dp, layers, open_faces):
-    """Layers of particles outside the box [lo, hi], without the faces named in `open_faces`."""
-    dim = len(lo)
-    axes = []
-    for a in range(dim):
+    """Layers of particles outside the box [lo, hi], without the faces named in `open_faces`.
+    Lower walls are aligned to lo and upper walls to hi (lo - (k + 1/2) dp and hi + (k + 1/2) dp),
+    so a tank whose size is not a whole number of dp still gets every wall whole."""
+    axes, outside = [], []
+    for a in range(len(lo)):
         n = max(1, int(math.floor((hi[a] - lo[a]) / dp + 1e-6)))
-        start = -layers if f"{'xyz'[a]}min" not in open_faces else 0
-        stop = n + layers if f"{'xyz'[a]}max" not in open_faces else n
-        axes.append(lo[a] + (np.arange(start, stop) + 0.5) * dp)
+        k = np.arange(layers) + 0.5
+        lower = lo[a] - k * dp if f"{'xyz'[a]}min" not in open_faces else np.zeros(0)
+        upper = hi[a] + k * dp if f"{'xyz'[a]}max" not in open_faces else np.zeros(0)
+        inner = lo[a] + (np.arange(n) + 0.5) * dp
+        axes.append(np.concatenate([lower[::-1], inner, upper]))
+        outside.append(np.concatenate([np.ones(len(lower), bool), np.zeros(n, bool), np.ones(len(upper), bool)]))
     grids = np.meshgrid(*axes, indexing="ij")
+    flags = np.meshgrid(*outside, indexing="ij")
     pts = np.stack([g.transpose().ravel() for g in grids], axis=1)
-    inside = np.all((pts > np.asarray(lo)) & (pts < np.asarray(hi)), axis=1)
-    return pts[~inside]
+    wall = np.any(np.stack([f.transpose().ravel() for f in flags], axis=1), axis=1)
+    return pts[wall]
 
 
 def inside_solid(points, body):
@@ -111,6 +117,10 @@ def build_particles(case):
             pts = tank_walls(body.shape.min, body.shape.max, dp, layers, body.open)
         else:
             pts = _lattice(body.shape.min, body.shape.max, dp)
+            if body.layers:  # a hollow obstacle: only the outer `layers` rows of particles
+                lo, hi = np.asarray(body.shape.min), np.asarray(body.shape.max)
+                depth = np.minimum(pts - lo, hi - pts).min(axis=1)
+                pts = pts[depth < body.layers * dp]
         depth = np.zeros(len(pts))
         for fluid in fluids:
             lo, hi = np.asarray(fluid.shape.min[:-1]), np.asarray(fluid.shape.max[:-1])

@@ -1,0 +1,29 @@
+"""Geometry: tank walls whole on every face whatever dp, hollow obstacles, fluid carved out of solids."""
+import numpy as np
+
+from taichisph.case import case_from_dict
+from taichisph.geometry import build_particles, tank_walls
+
+
+def test_tank_walls_are_whole_when_the_tank_is_not_a_multiple_of_dp():
+    dp, layers = 0.1, 2
+    walls = tank_walls([0.0, 0.0], [1.0, 0.67], dp, layers, open_faces=[])
+    for axis, (lo, hi) in enumerate(((0.0, 1.0), (0.0, 0.67))):
+        below = np.unique(np.round(walls[walls[:, axis] < lo, axis], 9))
+        above = np.unique(np.round(walls[walls[:, axis] > hi, axis], 9))
+        np.testing.assert_allclose(below, lo - (np.arange(layers)[::-1] + 0.5) * dp)
+        np.testing.assert_allclose(above, hi + (np.arange(layers) + 0.5) * dp)
+    assert not np.any(np.all((walls > 0) & (walls < [1.0, 0.67]), axis=1))  # none inside
+
+
+def test_open_face_and_hollow_obstacle_and_carved_fluid():
+    raw = {"dim": 2, "dp": 0.1, "domain": {"min": [0, 0], "max": [2, 2]}, "time": {"end": 1},
+           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2, 1]}}},
+                        {"boundary": {"tank": {"min": [0, 0], "max": [2, 2]}, "open": "top", "layers": 2}},
+                        {"boundary": {"box": {"min": [0.5, 0], "max": [1.5, 0.8]}, "layers": 1}}]}
+    p = build_particles(case_from_dict(raw))
+    tank, block, fluid = p.pos[p.body == 1], p.pos[p.body == 2], p.pos[p.kind == 0]
+    assert tank[:, 1].max() < 2.0  # no lid
+    assert len(block) == 10 * 8 - 8 * 6  # the outer ring of a 10 x 8 lattice
+    inside_block = np.all((fluid > [0.5, 0.0]) & (fluid < [1.5, 0.8]), axis=1)
+    assert not inside_block.any() and len(fluid) == 20 * 10 - 10 * 8
