@@ -4,17 +4,13 @@ Fourtakas et al. (2019) leave a hydrostatic density field alone."""
 import numpy as np
 import pytest
 
-import taichisph as ts
-from taichisph.case import case_from_dict
+from conftest import fluid_block
 
 
 def block(quiet, diffusion, gravity):
-    raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.1},
-           "physics": {"gravity": gravity, "speed_of_sound": 20.0,
-                       "density_diffusion": {"type": diffusion, "delta": 0.1}},
-           "solver": {"precision": "f64"},
-           "geometry": [{"fluid": {"box": {"min": [0.2, 0.2], "max": [0.8, 0.8]}}}]}
-    return ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+    return fluid_block(quiet, (0.2, 0.2), (0.8, 0.8),
+                       physics={"gravity": gravity, "speed_of_sound": 20.0,
+                                "density_diffusion": {"type": diffusion, "delta": 0.1}})
 
 
 def drho(sim, rho):

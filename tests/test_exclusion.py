@@ -8,7 +8,7 @@ from taichisph.output import checkpoint
 
 
 def small_tank(quiet, outputs=False, **overrides):
-    raw = {"name": "tank", "output": {"frames": False},"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.05},
+    raw = {"name": "tank", "output": {"frames": False}, "dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.05},
            "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [0.5, 0.5]}}},
                         {"boundary": {"tank": {"min": [0, 0], "max": [1, 1]}, "open": "top"}}]}
     return ts.Simulation(case_from_dict(raw, {**quiet, **overrides}), outputs=outputs)

@@ -4,15 +4,11 @@ of a block to within a quarter spacing, and the front of a block at its last par
 import numpy as np
 import pytest
 
-import taichisph as ts
-from taichisph.case import case_from_dict
+from conftest import fluid_block
 
 
 def block(quiet, gauges):
-    raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.1},
-           "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 1000.0}, "solver": {"precision": "f64"},
-           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [1, 0.6]}}}], "gauges": gauges}
-    return ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+    return fluid_block(quiet, box_max=(1.0, 0.6), physics={"speed_of_sound": 1000.0}, gauges=gauges)
 
 
 def test_gauges_read_known_fields(quiet):

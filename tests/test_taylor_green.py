@@ -10,8 +10,7 @@ import pytest
 
 import taichisph as ts
 from taichisph.references import taylor_green_pressure, taylor_green_velocity
-from taichisph.case import case_from_dict
-from conftest import case_path
+from conftest import case_path, fluid_block
 
 U, RE = 1.0, 100.0
 
@@ -32,11 +31,8 @@ def test_taylor_green_vortex_decays_at_the_viscous_rate(quiet):
 
 
 def test_free_surface_indicator(quiet):
-    raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.1},
-           "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 10.0},
-           "solver": {"precision": "f64", "shifting": {"coef": -2, "free_surface": 1.5}},
-           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [1, 0.5]}}}]}
-    sim = ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+    sim = fluid_block(quiet, box_max=(1.0, 0.5),
+                      solver={"shifting": {"coef": -2, "free_surface": 1.5}})
     sim.forces.compute()
     n_fluid = sim.state.counts()[1]
     pos = sim.state.pos.to_numpy()[:n_fluid]

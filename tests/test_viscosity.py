@@ -4,19 +4,14 @@ du/dt = 2 nu and a linear shear u = (y, 0) gives none, away from the free surfac
 import numpy as np
 import pytest
 
-import taichisph as ts
-from taichisph.case import case_from_dict
+from conftest import fluid_block
 
 NU = 1e-2
 
 
 def lattice(quiet, kernel):
-    raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.1},
-           "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 10.0, "kernel": kernel,
-                       "viscosity": {"type": "laminar", "nu": NU}, "density_diffusion": {"type": "none"}},
-           "solver": {"precision": "f64"},
-           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [1, 1]}}}]}
-    return ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+    return fluid_block(quiet, physics={"kernel": kernel, "viscosity": {"type": "laminar", "nu": NU},
+                                       "density_diffusion": {"type": "none"}})
 
 
 def acceleration(sim, vel):
