@@ -15,7 +15,7 @@ geometry:
   - {boundary: {box: {min: [2.0, 0], max: [2.2, 0.2]}}, name: obstacle}
 gauges:
   - {type: front, name: front}                    # largest x of fluid particles
-  - {type: pressure, name: P1, at: [3.98, 0.05]}  # 1.5h off the right wall (DBC gap, PHYSICS.md)
+  - {type: pressure, name: P1, at: [4.0, 0.05], wall_normal: [-1, 0]}  # a sensor on the right wall
   - {type: height, name: H1, at: [3.0]}           # free-surface height along x = 3 m
   - {type: force, name: F_obstacle, body: obstacle}
 output:  {dir: out/dambreak2d, vtk: true, hdf5: true, frames: true}

@@ -233,6 +233,7 @@ GAUGE = Section({
     "type": Choice(["front", "pressure", "velocity", "height", "force"]),
     "name": Text(),
     "at": Raw(default=None),
+    "wall_normal": Raw(default=None),
     "body": Text(default=None),
 })
 
@@ -398,6 +399,8 @@ def _check_gauges(case, ctx):
             gauge.at = Vector(offset=offset).check(gauge.at, _join(path, "at"), ctx)
         elif gauge.at is not None:
             raise CaseError(_join(path, "at"), gauge.at, f"no 'at' for a {gauge.type} gauge")
+        if gauge.wall_normal is not None:
+            _check_wall_normal(gauge, _join(path, "wall_normal"), ctx)
         if gauge.type == "force":
             bodies = sorted(g.name for g in case.geometry if g.name and g.role == "boundary")
             if gauge.body is None or gauge.body not in bodies:
@@ -405,6 +408,17 @@ def _check_gauges(case, ctx):
                                 "the name of a boundary body: " + (", ".join(bodies) or "(none named)"))
         elif gauge.body is not None:
             raise CaseError(_join(path, "body"), gauge.body, f"no 'body' for a {gauge.type} gauge")
+
+
+def _check_wall_normal(gauge, path, ctx):
+    """A sensor on a wall: `at` on the wall face, `wall_normal` pointing into the fluid."""
+    if gauge.type not in ("pressure", "velocity"):
+        raise CaseError(path, gauge.wall_normal, f"no 'wall_normal' for a {gauge.type} gauge")
+    normal = Vector().check(gauge.wall_normal, path, ctx)
+    length = math.sqrt(sum(v * v for v in normal))
+    if length == 0:
+        raise CaseError(path, gauge.wall_normal, "a non-zero vector pointing from the wall into the fluid")
+    gauge.wall_normal = [v / length for v in normal]
 
 
 def _check_consistency(case):

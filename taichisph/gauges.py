@@ -3,8 +3,9 @@
 - front: the largest x of the fluid particles (the surge front of a dam break).
 - pressure / velocity at a point: kernel interpolation over fluid particles with Shepard
   normalisation, f(x) = sum_b f_b V_b W(x - x_b) / sum_b V_b W(x - x_b), V_b = m_b/rho_b;
-  0 where no fluid particle is within 2h. DBC keeps the fluid about 1.5h off a wall, so a probe
-  meant to read a wall pressure sits 1.5h inside the fluid (PHYSICS.md).
+  0 where no fluid particle is within 2h. DBC keeps the fluid about 1.5h off a wall, so a sensor
+  on a wall is given by its point on the wall face and `wall_normal` (towards the fluid): the probe
+  then sits 1.5h along the normal, whatever the resolution (PHYSICS.md).
 - height along a vertical line: the highest point where the fluid fraction sum_b V_b W passes 0.5,
   sampled every dp/4 and interpolated linearly between samples (the bottom of the line if none).
 - force on a named boundary body: the sum over its particles of the force the fluid exerts on
@@ -16,7 +17,10 @@ from functools import cached_property
 import numpy as np
 import taichi as ti
 
+from .geometry import smoothing_length
 from .sph.cells import FLUID_GROUP
+
+WALL_PROBE_OFFSET = 1.5  # probe distance from a wall face, in h: where DBC keeps the fluid
 
 
 @ti.data_oriented
@@ -104,6 +108,8 @@ class PointGauge(Gauge):
         cols = [spec.name] if spec.type == "pressure" else [f"{spec.name}_{a}" for a in axes]
         super().__init__(spec, cols)
         self.points = np.asarray([spec.at])
+        if spec.wall_normal is not None:
+            self.points = self.points + WALL_PROBE_OFFSET * smoothing_length(case) * np.asarray(spec.wall_normal)
 
     def values(self, readings):
         weight, press, vel = (a[self.first] for a in readings.probe)

@@ -50,6 +50,9 @@ def broken(**changes):
      "the name of a boundary body"),
     ({"gauges/1": {"type": "pressure", "name": "P1", "at": [1.0]}}, "gauges[1].at", "a list of 2"),
     ({"gauges/1": {"type": "pressure", "name": "front"}}, "gauges[1].name", "not used before"),
+    ({"gauges/2/wall_normal": [-1, 0]}, "gauges[2].wall_normal", "no 'wall_normal' for a height gauge"),
+    ({"gauges/1/wall_normal": [0, 0]}, "gauges[1].wall_normal", "a non-zero vector"),
+    ({"gauges/1/wall_normal": [-1]}, "gauges[1].wall_normal", "a list of 2"),
     ({"output/vtk": "yes"}, "output.vtk", "true or false"),
     ({"physics/rho0": float("nan")}, "physics.rho0", "finite"),
 ])

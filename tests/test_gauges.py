@@ -1,6 +1,9 @@
 """Gauges read back known fields exactly: a constant field anywhere in the fluid (Shepard
 normalisation), a linear pressure field at points where the lattice is symmetric, the free surface
-of a block to within a quarter spacing, and the front of a block at its last particle row."""
+of a block to within a quarter spacing, the front of a block at its last particle row, and a wall
+sensor (`wall_normal`) at its probe point 1.5h into the fluid."""
+import math
+
 import numpy as np
 import pytest
 
@@ -33,3 +36,16 @@ def test_gauges_read_known_fields(quiet):
     assert values["H"] == pytest.approx(0.6, abs=0.25 * 0.02)
     assert values["front"] == pytest.approx(1.0 - 0.01, rel=1e-12)
     assert params.pressure(state.rho.to_numpy()[:n_fluid]) == pytest.approx(press, rel=1e-9, abs=1e-6)
+
+
+def test_wall_sensor_probes_one_and_a_half_h_into_the_fluid(quiet):
+    h = math.sqrt(2) * 0.02  # coefh 1, dp 0.02
+    gauges = [{"type": "pressure", "name": "P_wall", "at": [1.0, 0.3], "wall_normal": [-2.0, 0.0]},
+              {"type": "pressure", "name": "P_probe", "at": [1.0 - 1.5 * h, 0.3]}]
+    sim = block(quiet, gauges)
+    n_fluid = sim.state.counts()[1]
+    pos = sim.state.pos.to_numpy()[:n_fluid]
+    sim.set_fluid(pressure=lambda p: 100 + 2000 * pos[:, 0])
+    values = sim.gauge_values()
+    assert values["P_wall"] == pytest.approx(values["P_probe"], rel=1e-12)
+    assert values["P_wall"] == pytest.approx(100 + 2000 * (1.0 - 1.5 * h), rel=0.01)

@@ -3,6 +3,8 @@ import os
 import subprocess
 import sys
 
+import numpy as np
+
 from conftest import ROOT
 
 
@@ -21,3 +23,21 @@ def test_bench_prints_particle_steps_per_second():
     assert "p-steps/s" in run.stdout and "PI ms" in run.stdout
     last = run.stdout.strip().splitlines()[-1].split()
     assert int(last[0]) > 4000 and float(last[3].replace(",", "")) > 0
+
+
+def test_lobovsky_measures_on_a_known_signal():
+    """The wall-pressure measures of tools/validate.py on a signal with known answers: a ramp keeps
+    its value under the running mean away from the ends, a spike one sample wide is averaged over
+    the window, the impact is the first sample at P* >= 0.2."""
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import validate
+
+    t = np.linspace(0, 7, 7001)  # dT* = 0.001
+    ramp = 0.1 * t
+    smooth = validate.running_mean(t, ramp, 0.05)
+    np.testing.assert_allclose(smooth[100:-100], ramp[100:-100], rtol=1e-9)
+    spike = np.where(np.arange(len(t)) == 3000, 51.0, 0.0)
+    assert validate.running_mean(t, spike, 0.05).max() == 1.0  # 51 samples in the window
+    impact, peak, mean = validate.pressure_measures(t, ramp, smooth)
+    assert abs(impact - 2.0) <= 0.001 and abs(mean - 0.4) < 1e-9
+    assert abs(peak - 0.7) < 0.002  # at the end the window is one-sided: 0.1 (7 - 0.0125)

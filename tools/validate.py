@@ -6,12 +6,16 @@ Markdown table of error measures (each with its definition) and a PNG plot per c
     python tools/validate.py --quick --out report/   # where the report goes (default out/validation)
 
 Plots need matplotlib (`pip install -e ".[validate]"`); without it the tables are still written.
-Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (three resolutions). The reference data
-are read from ../shared/validation (TAICHISPH_VALIDATION_DIR overrides).
+Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (front and residual height at three
+resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velocity; no data
+shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped).
+The reference data are read from ../shared/validation (TAICHISPH_VALIDATION_DIR overrides).
+The full runs take hours (spheric2 about half a day on 2 cores); --quick about 15 minutes.
 """
 import argparse
 import math
 import os
+import shutil
 import sys
 import time
 
@@ -31,15 +35,20 @@ QUIET = {"solver.arch": "auto", "output.progress_every": 0, "output.vtk": False,
 
 
 class Result:
-    """One case's table rows (measure, simulated, reference, error) and what to plot."""
+    """One case's table rows (measure, simulated, reference, error) and its plot panels."""
 
     def __init__(self, name, title, definition):
         self.name, self.title, self.definition = name, title, definition
-        self.rows, self.curves = [], []  # curves: (label, x, y, style)
-        self.axes = ("", "")
+        self.rows, self.panels = [], []  # panels: (title, xlabel, ylabel, ylim, [(label, x, y, style)])
 
-    def row(self, measure, simulated, reference, error):
+    def row(self, measure, simulated, reference=None, error=None):
         self.rows.append((measure, simulated, reference, error))
+
+    def panel(self, xlabel, ylabel, title=None, ylim=None):
+        self.panels.append((title, xlabel, ylabel, ylim, []))
+
+    def curve(self, label, x, y, style="-"):
+        self.panels[-1][4].append((label, x, y, style))
 
 
 def run_case(path, out, overrides):
@@ -54,6 +63,7 @@ def gauges(case):
 def hydrostatic(quick, out):
     r = Result("hydrostatic", "Hydrostatic tank (cases/still_water.yaml)",
                "error = |mean P over t >= 0.5 s - rho0 g depth| / (rho0 g depth)")
+    r.panel("t [s]", "P [Pa]")
     case, sim = run_case(os.path.join(CASES, "still_water.yaml"), out,
                          {"time.end": 1.0} if quick else {"dp": 0.01, "time.end": 2.0})
     sim.run()
@@ -65,9 +75,8 @@ def hydrostatic(quick, out):
             expected = 1000 * 9.81 * depth
             mean = float(data[g.name.replace(".", "")][late].mean())
             r.row(f"P at depth {depth:.2f} m [Pa]", mean, expected, abs(mean - expected) / expected)
-            r.curves.append((f"depth {depth:.2f} m", data["time"], data[g.name.replace(".", "")], "-"))
-            r.curves.append((None, data["time"], np.full(len(data), expected), "k:"))
-    r.axes = ("t [s]", "P [Pa]")
+            r.curve(f"depth {depth:.2f} m", data["time"], data[g.name.replace(".", "")])
+            r.curve(None, data["time"], np.full(len(data), expected), "k:")
     return r
 
 
@@ -79,6 +88,7 @@ def poiseuille(quick, out):
     case, sim = run_case(os.path.join(CASES, "validation", "poiseuille.yaml"), out,
                          {} if quick else {"dp": 2.5e-5})
     w = width + case.dp
+    r.panel("u [um/s]", "y [mm]")
     u_max = force * w ** 2 / (8 * nu)
     for t in (0.0225, 0.045, 0.1125, 0.225, 1.0):
         sim.run(until=t)
@@ -89,10 +99,9 @@ def poiseuille(quick, out):
         exact = ref.poiseuille_velocity(y, sim.time, w, nu, force)
         r.row(f"u(y) at t = {sim.time:.4f} s", float(u.max()), float(exact.max()), float(np.abs(u - exact).max() / u_max))
         order = np.argsort(y)
-        r.curves.append((f"t = {t:g} s", u[order] * 1e6, y[order] * 1e3, "o"))
+        r.curve(f"t = {t:g} s", u[order] * 1e6, y[order] * 1e3, "o")
         yy = np.linspace(0, w, 100)
-        r.curves.append((None, ref.poiseuille_velocity(yy, sim.time, w, nu, force) * 1e6, yy * 1e3, "k-"))
-    r.axes = ("u [um/s]", "y [mm]")
+        r.curve(None, ref.poiseuille_velocity(yy, sim.time, w, nu, force) * 1e6, yy * 1e3, "k-")
     return r
 
 
@@ -110,19 +119,24 @@ def taylor_green(quick, out):
         exact = math.exp(-8 * math.pi ** 2 * sim.time / 100)
         r.row(f"max speed at t = {sim.time:.2f} s", speeds[-1], exact, abs(speeds[-1] - exact) / exact)
     tt = np.linspace(0, case.time.end, 100)
-    r.curves = [("taichisph", np.array(times), np.array(speeds), "o"),
-                ("exp(-8 pi^2 t/Re)", tt, np.exp(-8 * math.pi ** 2 * tt / 100), "k-")]
-    r.axes = ("t [s]", "max|u| [m/s]")
+    r.panel("t [s]", "max|u| [m/s]")
+    r.curve("taichisph", np.array(times), np.array(speeds), "o")
+    r.curve("exp(-8 pi^2 t/Re)", tt, np.exp(-8 * math.pi ** 2 * tt / 100), "k-")
     return r
 
 
 def dambreak2d(quick, out):
     r = Result("dambreak2d", "2D dam break, n^2 = 2, against Martin & Moyce (1952)",
-               "error = largest |Z - Z_MM| / Z_MM over 1 <= T <= 3 at the best gate shift dT in [0, 0.2]; "
-               "Z = x_front/L, T = t sqrt(2g/L); the obstacle of cases/dambreak2d.yaml removed")
+               "front error = largest |Z - Z_MM| / Z_MM over 1 <= T <= 3 at the best gate shift dT in [0, 0.2], "
+               "Z = x_front/L, T = t sqrt(2g/L); height error = largest |H - H_MM| / H_MM over tau <= 1.5, "
+               "H = height at x = 0.1 L over 2L, tau = t sqrt(g/L); the obstacle of cases/dambreak2d.yaml removed")
     raw = yaml.safe_load(open(os.path.join(CASES, "dambreak2d.yaml")))
     raw["geometry"] = [g for g in raw["geometry"] if g.get("name") != "obstacle"]
-    raw["gauges"] = [{"type": "front", "name": "front"}]
+    raw["gauges"] = [{"type": "front", "name": "front"}, {"type": "height", "name": "H0", "at": [0.1]}]
+    mm_height = ref.read_csv("mm1952_n2eq2_height_table.csv")
+    early = mm_height["tau"] <= 1.5
+    r.panel("T = t sqrt(2g/L)", "Z = x/L", "surge front")
+    heights = []
     for dp in ((0.08, 0.04, 0.02) if quick else (0.02, 0.01, 0.005)):
         case = case_from_dict(raw, {**QUIET, "dp": dp, "time.gauge_every": 0.005,
                                     "output.dir": os.path.join(out, f"dp{dp:g}")})
@@ -131,16 +145,147 @@ def dambreak2d(quick, out):
         data = gauges(case)
         error, shift = ref.front_error(data["time"], data["front"])
         r.row(f"front, dp = L/{1 / dp:.0f} (shift dT = {shift:.2f})", float(data["front"][-1]), None, error)
-        r.curves.append((f"dp = L/{1 / dp:.0f}", data["time"] * math.sqrt(2 * 9.81), data["front"], "-"))
+        r.curve(f"dp = L/{1 / dp:.0f}", data["time"] * math.sqrt(2 * 9.81), data["front"])
+        tau = data["time"] * math.sqrt(9.81)
+        height = np.interp(mm_height["tau"][early], tau, data["H0"]) / 2.0
+        height_error = np.abs(height / mm_height["Hs"][early] - 1)
+        r.row(f"residual height at tau = {mm_height['tau'][early][np.argmax(height_error)]:.2f}, dp = L/{1 / dp:.0f}",
+              float(height[np.argmax(height_error)]), float(mm_height["Hs"][early][np.argmax(height_error)]),
+              float(height_error.max()))
+        heights.append((f"dp = L/{1 / dp:.0f}", tau, data["H0"] / 2.0))
     mm = ref.read_csv("mm1952_n2eq2_front_table.csv")
     ko = ref.read_csv("ko1996_front_exp_digitised_pysph.csv")
-    r.curves += [("Martin & Moyce 1952", mm["T"], mm["Z"], "ks"), ("Koshizuka & Oka 1996", ko["T"], ko["Z"], "k^")]
-    r.axes = ("T = t sqrt(2g/L)", "Z = x/L")
+    r.curve("Martin & Moyce 1952", mm["T"], mm["Z"], "ks")
+    r.curve("Koshizuka & Oka 1996", ko["T"], ko["Z"], "k^")
+    r.panel("tau = t sqrt(g/L)", "H = height / 2L", "residual column height")
+    for label, tau, height in heights:
+        r.curve(label, tau, height)
+    r.curve("Martin & Moyce 1952", mm_height["tau"], mm_height["Hs"], "ks")
+    return r
+
+
+LOBOVSKY_SMOOTHING = 0.05
+
+
+def running_mean(t, values, window):
+    """Mean of `values` over [t - window/2, t + window/2] at each sample (uniform or not)."""
+    cumulative = np.concatenate([[0.0], np.cumsum(values)])
+    half = window / 2 * (1 + 1e-9)  # both ends in, whatever the rounding of the sample times
+    lo = np.searchsorted(t, t - half, side="left")
+    hi = np.searchsorted(t, t + half, side="right")
+    return (cumulative[hi] - cumulative[lo]) / (hi - lo)
+
+
+def pressure_measures(t_star, p_star, smooth):
+    """(impact T*, peak of the smoothed P*, mean P* over 3 <= T* <= 5), as lobovsky2d defines them."""
+    hit = np.nonzero(p_star >= 0.2)[0]
+    impact = float(t_star[hit[0]]) if len(hit) else float("nan")
+    late = (t_star >= 3) & (t_star <= 5)
+    return impact, float(smooth.max()), float(p_star[late].mean())
+
+
+def first_time(t, values, level):
+    """The first sample time where `values` reaches `level`; None if it never does."""
+    above = np.nonzero(values >= level)[0]
+    return float(t[above[0]]) if len(above) else None
+
+
+def lobovsky2d(quick, out):
+    r = Result("lobovsky2d", "2D dam break, H = 300 mm, wall pressure against Lobovsky et al. (2014)",
+               "T* = t sqrt(g/H), P* = p/(rho0 g H). impact: first T* with P* >= 0.2 (error |dT*|/T*_exp); "
+               f"peak: largest P* after a running mean over dT* = {LOBOVSKY_SMOOTHING} (the digitised data "
+               "resolve no finer; the raw SPH peak is acoustic noise); mean: P* averaged over 3 <= T* <= 5, "
+               "the run-up after the impact. Sensor 2 (z = 15 mm) has no shipped data.")
+    height, g = 0.3, 9.81
+    case, sim = run_case(os.path.join(CASES, "validation", "lobovsky2d.yaml"), out,
+                         {"dp": 0.01} if quick else {})
+    sim.run()
+    data = gauges(case)
+    t_star = data["time"] * math.sqrt(g / height)
+    for gauge in (g for g in case.gauges if g.type == "pressure"):
+        sensor = gauge.name[1:]
+        z_mm = gauge.at[1] * 1000
+        p_star = data[gauge.name] / (case.physics.rho0 * g * height)
+        smooth = running_mean(t_star, p_star, LOBOVSKY_SMOOTHING)
+        name = f"sensor {sensor} (z = {z_mm:g} mm)"
+        sim_measures = pressure_measures(t_star, p_star, smooth)
+        data_file = f"lobovsky2014_H300_sensor{sensor}_digitised_pysph.csv"
+        shipped = os.path.exists(os.path.join(ref.VALIDATION_DIR, data_file))
+        exp = ref.read_csv(data_file) if shipped else None
+        top = 1.3 * max(smooth.max(), exp["Pstar"].max() if exp is not None else 0)
+        r.panel("T* = t sqrt(g/H)", "P* = p/(rho g H)", f"sensor {sensor}, z = {z_mm:g} mm "
+                "(raw peaks clipped)", ylim=(-0.2 * top, top))
+        r.curve(f"taichisph, dp = {case.dp * 1000:g} mm", t_star, p_star, "-")
+        r.curve(f"running mean dT* = {LOBOVSKY_SMOOTHING}", t_star, smooth, "-")
+        if exp is None:
+            for what, value in zip(("impact T*", "peak P*", "mean P*"), sim_measures):
+                r.row(f"{name}: {what}", value)
+            continue
+        r.curve("Lobovsky et al. 2014", exp["Tstar"], exp["Pstar"], "k.")
+        exp_measures = pressure_measures(exp["Tstar"], exp["Pstar"], exp["Pstar"])
+        for what, value, expected in zip(("impact T*", "peak P*", "mean P*"), sim_measures, exp_measures):
+            r.row(f"{name}: {what}", value, expected, abs(value - expected) / expected)
+    return r
+
+
+def yeh_petroff3d(quick, out):
+    r = Result("yeh_petroff3d", "3D dam break on a column (Yeh & Petroff; cases/dambreak3d.yaml)",
+               "The measurements are not shipped: the model's own figures. impact: first t where F_x "
+               "exceeds 5 % of its peak; arrival: first t where |u_x| at (0.814, 0.305, 0.026) m "
+               "exceeds 0.1 m/s.")
+    case, sim = run_case(os.path.join(CASES, "dambreak3d.yaml"), out,
+                         {"dp": 0.03, "time.end": 0.8} if quick else {})
+    sim.run()
+    data = gauges(case)
+    t, force, u = data["time"], data["F_structure_x"], data["U1_x"]
+    r.row("impact time [s]", first_time(t, force, 0.05 * force.max()))
+    r.row("peak force F_x [N]", float(force.max()))
+    r.row("time of peak force [s]", float(t[np.argmax(force)]))
+    r.row("arrival of the front at the velocity gauge [s]", first_time(t, np.abs(u), 0.1))
+    r.row("peak velocity u_x [m/s]", float(u.max()))
+    r.panel("t [s]", "F_x [N]", f"net force on the column, dp = {case.dp:g} m")
+    r.curve("taichisph", t, force)
+    r.panel("t [s]", "u_x [m/s]", "velocity at (0.814, 0.305, 0.026) m")
+    r.curve("taichisph", t, u)
+    return r
+
+
+def spheric2(quick, out):
+    r = Result("spheric2", "SPHERIC test 2: 3D dam break with a box (Kleefsman et al. 2005)",
+               "The measurements are not shipped: the model's own figures. arrival: first t where H "
+               "exceeds 0.02 m; impact: first t where P exceeds 2 kPa. The gauges are in "
+               "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
+    case, sim = run_case(os.path.join(CASES, "validation", "spheric2_kleefsman.yaml"), out,
+                         {"dp": 0.05, "time.end": 2.0} if quick else {})
+    sim.run()
+    data = gauges(case)
+    t = data["time"]
+    report_dir = os.path.dirname(os.path.dirname(out))
+    shutil.copyfile(os.path.join(case.output.dir, "gauges.csv"), os.path.join(report_dir, "spheric2_gauges.csv"))
+    force = data["F_box_x"]
+    r.row(f"largest force on the box F_x [N] (at t = {t[np.argmax(force)]:.2f} s)", float(force.max()))
+    r.panel("t [s]", "H [m]", f"water height, dp = {case.dp:g} m")
+    for gauge in (g for g in case.gauges if g.type == "height"):
+        h = data[gauge.name]
+        if h[0] < 0.02:
+            arrival = first_time(t, h, 0.02)
+            r.row(f"{gauge.name} (x = {gauge.at[0]:g} m): arrival [s]" +
+                  ("" if arrival is not None else f" (dry to t = {t[-1]:.2f} s)"), arrival)
+        r.row(f"{gauge.name}: largest H [m] (at t = {t[np.argmax(h)]:.2f} s)", float(h.max()))
+        r.curve(gauge.name, t, h)
+    r.panel("t [s]", "P [kPa]", "pressure on the box")
+    for gauge in (g for g in case.gauges if g.type == "pressure"):
+        p = data[gauge.name]
+        impact = first_time(t, p, 2000.0)
+        r.row(f"{gauge.name}: impact [s]" + ("" if impact is not None else " (below 2 kPa throughout)"), impact)
+        r.row(f"{gauge.name}: peak P [kPa] (at t = {t[np.argmax(p)]:.2f} s)", float(p.max()) / 1000)
+        r.curve(gauge.name, t, p / 1000)
     return r
 
 
 VALIDATIONS = {"hydrostatic": hydrostatic, "poiseuille": poiseuille, "taylor_green": taylor_green,
-               "dambreak2d": dambreak2d}
+               "dambreak2d": dambreak2d, "lobovsky2d": lobovsky2d, "yeh_petroff3d": yeh_petroff3d,
+               "spheric2": spheric2}
 
 
 def plot(result, path):
@@ -151,13 +296,23 @@ def plot(result, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=120)
-    for label, x, y, style in result.curves:
-        ax.plot(x, y, style, label=label, markersize=3)
-    ax.set_xlabel(result.axes[0])
-    ax.set_ylabel(result.axes[1])
-    ax.set_title(result.title, fontsize=9)
-    ax.legend(fontsize=7)
+    n = len(result.panels)
+    cols = min(n, 2)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.4 * cols, 4.2 * rows), dpi=110, squeeze=False)
+    for ax, (title, xlabel, ylabel, ylim, curves) in zip(axes.flat, result.panels):
+        for label, x, y, style in curves:
+            ax.plot(x, y, style, label=label, markersize=3, linewidth=1)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        if title:
+            ax.set_title(title, fontsize=9)
+        if ylim:
+            ax.set_ylim(*ylim)
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[n:]:
+        ax.set_visible(False)
+    fig.suptitle(result.title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -166,9 +321,10 @@ def plot(result, path):
 
 def markdown(result, image):
     fmt = lambda v: "" if v is None else f"{v:.5g}"  # noqa: E731
+    pct = lambda e: "" if e is None else f"{100 * e:.2f} %"  # noqa: E731
     lines = [f"## {result.title}", "", result.definition, "",
              "| measure | taichisph | reference | error |", "|---|---|---|---|"]
-    lines += [f"| {m} | {fmt(s)} | {fmt(rf)} | {100 * e:.2f} % |" for m, s, rf, e in result.rows]
+    lines += [f"| {m} | {fmt(s)} | {fmt(rf)} | {pct(e)} |" for m, s, rf, e in result.rows]
     if image:
         lines += ["", f"![{result.name}]({os.path.basename(image)})"]
     return "\n".join(lines) + "\n"

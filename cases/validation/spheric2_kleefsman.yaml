@@ -1,0 +1,34 @@
+# SPHERIC benchmark test 2 (Kleefsman, Fekken, Veldman, Iwanowski & Buchner 2005, J. Comput. Phys.
+# 206:363-393; experiment at MARIN): a 3D dam break against a box. Tank 3.22 x 1.0 x 1.0 m with an
+# open roof; a water column 1.228 m long (x from 1.992 m), full width, 0.55 m deep; a box
+# 0.161 x 0.403 x 0.161 m on the floor. Water-height gauges H1-H4 on the centre line at x = 0.496,
+# 0.992, 1.488 and 2.638 m (H4 in the reservoir); pressure sensors P1-P4 on the box's face towards
+# the water (z = 21 to 141 mm), P5-P8 on its top (from the front edge back), all at y = 0.471 m.
+name: spheric2_kleefsman
+dim: 3
+dp: 0.02                                  # 84k fluid particles
+domain: {min: [0, 0, 0], max: [3.22, 1.0, 1.5]}
+physics: {gravity: [0, 0, -9.81], rho0: 1000, coefsound: 20, coefh: 1.0,
+          kernel: wendland, viscosity: {type: artificial, alpha: 0.1},
+          density_diffusion: {type: fourtakas, delta: 0.1}}
+solver:  {integrator: symplectic, cfl: 0.2, precision: f32}
+time:    {end: 6.0, output_every: 0.05, gauge_every: 0.005}
+geometry:
+  - {fluid: {box: {min: [1.992, 0, 0], max: [3.22, 1.0, 0.55]}}, name: water}
+  - {boundary: {tank: {min: [0, 0, 0], max: [3.22, 1.0, 1.0]}, open: top, layers: 2}, name: tank}
+  - {boundary: {box: {min: [0.6635, 0.295, 0], max: [0.8245, 0.698, 0.161]}}, name: box}
+gauges:
+  - {type: height, name: H1, at: [0.496, 0.5]}
+  - {type: height, name: H2, at: [0.992, 0.5]}
+  - {type: height, name: H3, at: [1.488, 0.5]}
+  - {type: height, name: H4, at: [2.638, 0.5]}
+  - {type: pressure, name: P1, at: [0.8245, 0.471, 0.021], wall_normal: [1, 0, 0]}
+  - {type: pressure, name: P2, at: [0.8245, 0.471, 0.061], wall_normal: [1, 0, 0]}
+  - {type: pressure, name: P3, at: [0.8245, 0.471, 0.101], wall_normal: [1, 0, 0]}
+  - {type: pressure, name: P4, at: [0.8245, 0.471, 0.141], wall_normal: [1, 0, 0]}
+  - {type: pressure, name: P5, at: [0.8035, 0.471, 0.161], wall_normal: [0, 0, 1]}
+  - {type: pressure, name: P6, at: [0.7635, 0.471, 0.161], wall_normal: [0, 0, 1]}
+  - {type: pressure, name: P7, at: [0.7235, 0.471, 0.161], wall_normal: [0, 0, 1]}
+  - {type: pressure, name: P8, at: [0.6835, 0.471, 0.161], wall_normal: [0, 0, 1]}
+  - {type: force, name: F_box, body: box}
+output:  {dir: out/validation/spheric2_kleefsman, frames: true}
