@@ -7,7 +7,7 @@ domain: {min: [0, 0], max: [4.0, 3.0]}    # fluid particles leaving it are exclu
 physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, coefh: 1.0,
           kernel: wendland, viscosity: {type: artificial, alpha: 0.1},
           density_diffusion: {type: molteni, delta: 0.1}}
-solver:  {integrator: symplectic, cfl: 0.2, cell: 2h, arch: auto, threads: 0, precision: f32}
+solver:  {integrator: symplectic, cfl: 0.2, cell: h, arch: auto, threads: 0, precision: f32}
 time:    {end: 1.0, output_every: 0.02}
 geometry:
   - {fluid: {box: {min: [0, 0], max: [1, 2]}}, name: column}

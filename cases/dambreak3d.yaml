@@ -9,7 +9,7 @@ domain: {min: [0, 0, 0], max: [1.6, 0.61, 0.75]}
 physics: {gravity: [0, 0, -9.81], rho0: 1000, coefsound: 20, coefh: 1.0,
           kernel: wendland, viscosity: {type: artificial, alpha: 0.1},
           density_diffusion: {type: molteni, delta: 0.1}}
-solver:  {integrator: symplectic, cfl: 0.2, cell: 2h, precision: f32}
+solver:  {integrator: symplectic, cfl: 0.2, cell: h, precision: f32}
 time:    {end: 1.5, output_every: 0.02, gauge_every: 0.005}
 geometry:
   - {fluid: {box: {min: [0, 0, 0], max: [0.4, 0.61, 0.3]}}, name: column}

@@ -267,9 +267,14 @@ SCHEMA = Section({
         "verlet_euler_every": Number(40, low=1, integer=True),
         "cfl": Number(0.2, low=0, high=1, low_open=True),
         "dt": Number(None, low=0, low_open=True, doc="fixed time step [s]; default variable (CFL)"),
-        "cell": Choice(["2h", "h"], "2h"),
+        "cell": Choice(["h", "2h"], "h", doc="neighbour-list cell size (h measured 20-35 % faster in 3D)"),
+        "cell_order": Choice(["x", "id"], "x", doc="order inside a cell: by x then id (faster), or by id"),
+        "pairs": Choice(["gather", "symmetric"], "gather",
+                        doc="each particle gathers its pairs (bit-reproducible), or each pair once with atomics"),
         "arch": Choice(["auto", "cpu", "cuda"], "auto"),
         "threads": Number(0, low=0, integer=True, doc="CPU threads; 0 = all cores"),
+        "block_dim": Number(0, low=0, high=1024, integer=True,
+                            doc="CUDA threads per block of the interaction loops; 0 = Taichi's choice"),
         "precision": Choice(["f32", "f64"], "f32"),
         "shifting": Section({
             "coef": Number(0.0, high=0, doc="A in dr = A h |v| dt grad C (Lind et al. 2012; "

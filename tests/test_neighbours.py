@@ -43,17 +43,25 @@ def test_cell_list_matches_brute_force(dim, cell, quiet):
     assert near.sum(1).mean() > 10  # the test sees real neighbourhoods
 
 
-def test_sorted_order_is_by_group_cell_then_id(quiet):
-    sim = ts.Simulation(random_cloud_case(2, "2h", quiet), outputs=False)
+@pytest.mark.parametrize("cell_order", ["x", "id"])
+def test_sorted_order_is_by_group_cell_then_x_and_id(quiet, cell_order):
+    """NL's order: group, cell, then (solver.cell_order) x and id, or id alone; x ties (the
+    initial lattice has many) go by id."""
+    sim = ts.Simulation(random_cloud_case(2, "2h", {**quiet, "solver.cell_order": cell_order}), outputs=False)
     n_live, n_fluid = sim.state.counts()
+    pos = sim.state.pos.to_numpy()
+    rng = np.random.default_rng(5)
+    half = n_fluid // 2  # half the fluid scattered, half still on the lattice (x ties)
+    pos[:half] = rng.uniform(0.0, 1.0, size=(half, 2))
+    sim.state.pos.from_numpy(pos)
     sim.grid.update()
     pos = sim.state.pos.to_numpy()[:n_live]
     pid = sim.state.pid.to_numpy()[:n_live]
     cells = np.floor((pos - sim.grid_lo) / sim.params.cell_size).astype(int)
     nx = sim.grid.ncell[0]
     linear = cells[:, 0] + nx * cells[:, 1] + sim.grid.n_cells * (np.arange(n_live) >= n_fluid)
-    order = np.lexsort((pid, linear))
-    np.testing.assert_array_equal(order, np.arange(n_live))
+    keys = (pid, pos[:, 0], linear) if cell_order == "x" else (pid, linear)
+    np.testing.assert_array_equal(np.lexsort(keys), np.arange(n_live))
 
 
 @pytest.mark.parametrize("dim, periodic", [(2, ["x"]), (2, ["x", "y"]), (2, ["y"]), (3, ["x"])])

@@ -5,6 +5,12 @@ per stage (NL, PI, SU). Speed is measured here, never asserted in tests.
     python tools/bench.py                      # ~100k and ~300k particles, 1 and 2 threads
     python tools/bench.py --sizes 50000 --threads 2 --steps 10
     python tools/bench.py --case cases/bench/dambreak3d_dsph.yaml --sizes 0   # the case's own dp
+    python tools/bench.py --study --steps 5    # every optimisation variant at 4 sizes, PNG plots
+
+Columns: particles (all, fluid and boundary), particle-steps per second (all particles over the
+wall time of the steps), neighbours per fluid particle within 2h, pairs/s (fluid neighbour pairs
+per second of PI, each ordered pair counted, so symmetric and gather compare as work done),
+the time per stage, and the bytes per particle of every stage's fields.
 
 The first steps (kernel compilation, first touches) are run before the clock starts. Compare
 variants as ratios within one run: the machines are shared and noisy.
@@ -47,6 +53,33 @@ def neighbours_per_particle(sim):
     return float(count.to_numpy()[:n_fluid].mean())
 
 
+def field_bytes(obj, seen=None):
+    """Bytes held by the Taichi fields reachable from `obj`'s attributes (dicts and lists too)."""
+    import taichi as ti
+
+    sizes = {ti.f32: 4, ti.f64: 8, ti.i32: 4, ti.i64: 8, ti.i8: 1, ti.u8: 1}
+    seen = set() if seen is None else seen
+    total = 0
+    values = obj.values() if isinstance(obj, dict) else obj if isinstance(obj, (list, tuple)) else vars(obj).values()
+    for value in values:
+        if id(value) in seen:
+            continue
+        seen.add(id(value))
+        if isinstance(value, ti.Field):
+            components = value.n * value.m if isinstance(value, ti.MatrixField) else 1
+            total += int(np.prod(value.shape)) * components * sizes[value.dtype]
+        elif isinstance(value, (dict, list, tuple)):
+            total += field_bytes(value, seen)
+    return total
+
+
+def bytes_per_particle(sim):
+    """The memory of every stage's fields (state, integrator, neighbour list, PI) per particle."""
+    seen = set()  # a field reachable from two stages counts once
+    parts = [sim.state, sim.integrator, sim.grid, sim.forces]
+    return sum(field_bytes(p, seen) for p in parts) / sim.state.capacity
+
+
 def measure(dp, threads, steps, overrides, path=CASE):
     case = ts.load_case(path, {**overrides, "dp": dp, "solver.threads": threads})
     sim = ts.Simulation(case, outputs=False)
@@ -66,34 +99,117 @@ def measure(dp, threads, steps, overrides, path=CASE):
         "particle_steps_per_s": n_live * steps / wall,
         "neighbours": nbrs,
         "pairs_per_s": n_fluid * nbrs * evaluations * steps / (sim.timers.seconds["PI"] or 1e-12),
+        "bytes_per_particle": bytes_per_particle(sim),
         "ms_per_step": 1e3 * wall / steps, **{f"{k}_ms": v for k, v in per_step.items()},
     }
+
+
+HEADER = (f"{'particles':>10} {'fluid':>8} {'thr':>3} {'p-steps/s':>11} {'nbrs':>6} {'pairs/s':>9} "
+          f"{'ms/step':>8} {'NL ms':>7} {'PI ms':>8} {'SU ms':>7} {'B/part':>6}")
+
+
+def row_text(r):
+    return (f"{r['particles']:>10} {r['fluid']:>8} {r['threads']:>3} {r['particle_steps_per_s']:>11,.0f} "
+            f"{r['neighbours']:>6.1f} {r['pairs_per_s'] / 1e6:>8.1f}M {r['ms_per_step']:>8.1f} "
+            f"{r['NL_ms']:>7.1f} {r['PI_ms']:>8.1f} {r['SU_ms']:>7.1f} {r['bytes_per_particle']:>6.0f}")
+
+
+# The study's variants (the seed paper's sections 2-3): the first is the unoptimised version that
+# the speedups are relative to; the last is the default path.
+STUDY_VARIANTS = {
+    "unoptimised: 2h cells, id order": {"solver.cell": "2h", "solver.cell_order": "id"},
+    "2h cells, x order": {"solver.cell": "2h", "solver.cell_order": "x"},
+    "h cells, id order": {"solver.cell": "h", "solver.cell_order": "id"},
+    "h cells, symmetric pairs": {"solver.cell": "h", "solver.cell_order": "x", "solver.pairs": "symmetric"},
+    "h cells, x order (default)": {"solver.cell": "h", "solver.cell_order": "x"},
+}
+STUDY_SIZES = [4_000, 30_000, 100_000, 300_000]
+
+
+def study(args, overrides):
+    """Every variant at every size and thread count: a table, a CSV and two PNG plots (time per
+    step against particles; speedup over the unoptimised version on one thread)."""
+    os.makedirs(args.out, exist_ok=True)
+    results = []
+    print(f"{'variant':<34} " + HEADER)
+    for size in args.sizes or STUDY_SIZES:
+        dp = spacing_for(size, overrides, args.case)
+        for name, variant in STUDY_VARIANTS.items():
+            for threads in args.threads:
+                r = measure(dp, threads, args.steps, {**overrides, **variant}, args.case)
+                r["variant"] = name
+                results.append(r)
+                print(f"{name:<34} " + row_text(r), flush=True)
+    base = {r["particles"]: r["ms_per_step"] for r in results
+            if r["variant"] == next(iter(STUDY_VARIANTS)) and r["threads"] == min(args.threads)}
+    for r in results:
+        r["speedup"] = base[r["particles"]] / r["ms_per_step"]
+    keys = ["variant", "threads", "particles", "fluid", "particle_steps_per_s", "ms_per_step", "NL_ms", "PI_ms",
+            "SU_ms", "neighbours", "pairs_per_s", "bytes_per_particle", "speedup"]
+    with open(os.path.join(args.out, "study.csv"), "w") as f:
+        f.write(",".join(keys) + "\n")
+        for r in results:
+            f.write(",".join(str(r[k]) for k in keys) + "\n")
+    print(f"\nspeedup over '{next(iter(STUDY_VARIANTS))}' on {min(args.threads)} thread(s), same size:")
+    for r in results:
+        print(f"  {r['variant']:<34} {r['threads']} thr {r['particles']:>8} particles: {r['speedup']:.2f}x")
+    plot_study(results, args.out)
+
+
+def plot_study(results, out):
+    try:
+        import matplotlib
+    except ImportError:
+        print("(no matplotlib: no plots; pip install -e '.[validate]')")
+        return
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12.8, 4.6), dpi=110)
+    for name in STUDY_VARIANTS:
+        for threads in sorted({r["threads"] for r in results}):
+            rows = sorted((r for r in results if r["variant"] == name and r["threads"] == threads),
+                          key=lambda r: r["particles"])
+            n = [r["particles"] for r in rows]
+            style = "-o" if threads > 1 else "--s"
+            left.plot(n, [r["ms_per_step"] for r in rows], style, label=f"{name}, {threads} thr", markersize=3)
+            right.plot(n, [r["speedup"] for r in rows], style, label=f"{name}, {threads} thr", markersize=3)
+    left.set(xscale="log", yscale="log", xlabel="particles", ylabel="ms per step",
+             title="runtime per step (3D dam break)")
+    right.set(xscale="log", xlabel="particles", ylabel="speedup", title="speedup over the unoptimised version")
+    right.legend(fontsize=6)
+    fig.tight_layout()
+    path = os.path.join(out, "study.png")
+    fig.savefig(path)
+    plt.close(fig)
+    print(f"plots: {path}")
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--case", default=CASE, help="the case file (default: the 3D dam break)")
-    parser.add_argument("--sizes", type=int, nargs="+", default=[100_000, 300_000],
-                        help="target particle counts; 0: the case's own dp")
+    parser.add_argument("--sizes", type=int, nargs="+", default=None,
+                        help="target particle counts; 0: the case's own dp (default 100k 300k; "
+                             "with --study 4k 30k 100k 300k)")
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--steps", type=int, default=20)
     parser.add_argument("--arch", default="cpu", choices=["cpu", "cuda", "auto"])
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="case overrides, e.g. --set solver.cell=h")
+    parser.add_argument("--study", action="store_true", help="the optimisation study: every variant, plots")
+    parser.add_argument("--out", default=os.path.join("out", "bench"), help="where --study writes")
     args = parser.parse_args(argv)
     overrides = {"solver.arch": args.arch}
     overrides.update(dict(parse_override(s) for s in args.set))
-    header = (f"{'particles':>10} {'fluid':>8} {'thr':>3} {'p-steps/s':>11} {'nbrs':>6} {'pairs/s':>9} "
-              f"{'ms/step':>8} {'NL ms':>7} {'PI ms':>8} {'SU ms':>7}")
     print(f"{args.case}, {args.steps} steps, overrides {overrides}")
-    print(header)
-    for size in args.sizes:
+    if args.study:
+        study(args, overrides)
+        return
+    print(HEADER)
+    for size in args.sizes or [100_000, 300_000]:
         dp = spacing_for(size, overrides, args.case)
         for threads in args.threads:
-            r = measure(dp, threads, args.steps, overrides, args.case)
-            print(f"{r['particles']:>10} {r['fluid']:>8} {r['threads']:>3} {r['particle_steps_per_s']:>11,.0f} "
-                  f"{r['neighbours']:>6.1f} {r['pairs_per_s'] / 1e6:>8.1f}M {r['ms_per_step']:>8.1f} "
-                  f"{r['NL_ms']:>7.1f} {r['PI_ms']:>8.1f} {r['SU_ms']:>7.1f}", flush=True)
+            print(row_text(measure(dp, threads, args.steps, overrides, args.case)), flush=True)
 
 
 if __name__ == "__main__":

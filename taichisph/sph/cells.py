@@ -3,7 +3,7 @@
 Every step: each live particle gets a bin key = group * n_cells + cell, group 0 for fluid and 1 for
 boundary (an excluded particle gets the last bin); bins are counted with atomics, an exclusive prefix
 sum gives each bin's first slot, particles are scattered to their bin and, inside a bin, put in
-particle-id order so that the result does not depend on thread timing; then every carried field is
+(x, particle id) order: spatial, and independent of thread timing; then every carried field is
 gathered into that order. Fluid thus occupies [0, n_fluid) and boundary [n_fluid, n_live), and the
 cells of one grid row along x are contiguous, so the neighbours of a particle are found in
 (2R+1)^(dim-1) contiguous slot ranges per group ("ranges instead of cells"), R = 1 for 2h cells
@@ -27,6 +27,7 @@ class CellGrid:
         self.n_cells = math.prod(self.ncell)
         self.inv_cs = [1.0 / float(v) for v in cell_sizes]
         self.reach = params.cell_reach
+        self.by_x = params.cell_order == "x"
         self.periodic = list(params.periodic)
         self.period = [float(n * c) for n, c in zip(ncell, cell_sizes)]
         # a row spans 2R+1 cells along x, unless x wraps: then each x-cell is a row of its own
@@ -103,9 +104,23 @@ class CellGrid:
             end = self.start[base + x1 + 1]
         return begin, end
 
+    @ti.func
+    def comes_after(self, a, b):
+        """The order inside a cell: by x, then by particle id (solver.cell_order: x), or by id
+        alone (cell_order: id, the plain counting sort's order made deterministic). By x, the slots
+        then run in x order, so the r < 2h test changes outcome rarely (branch prediction;
+        TAICHI.md measured 1.4x for a spatial order over an arbitrary one); the id makes the
+        order, and so every sum, independent of thread timing."""
+        s = self.state
+        after = s.pid[a] > s.pid[b]
+        if ti.static(self.by_x):
+            xa, xb = s.pos[a][0], s.pos[b][0]
+            after = xa > xb or (xa == xb and after)
+        return after
+
     # ------------------------------------------------------------------ the NL stage
     def update(self):
-        """Sort the live particles by (group, cell, id), drop the excluded ones, update the counts."""
+        """Sort the live particles by (group, cell, x, id), drop the excluded ones, update the counts."""
         if self._pairs_for != len(self.state.carried):
             self._pairs = [(f, self._scratch_for(f)) for f in self.state.carried.values()]
             self._pairs_for = len(self.state.carried)
@@ -144,15 +159,13 @@ class CellGrid:
         for i in range(n_live):  # scatter into bins (slot order inside a bin: thread timing)
             slot = ti.atomic_add(self.cursor[self.key[i]], 1)
             self.perm[slot] = i
-        pid = ti.static(s.pid)
-        for b in range(self.excluded_bin):  # insertion sort by id inside each bin (tens of items)
+        for b in range(self.excluded_bin):  # insertion sort by (x, id) inside each bin (tens of items)
             first, last = self.start[b], self.start[b + 1]
             for k in range(first + 1, last):
                 moving = self.perm[k]
-                moving_id = pid[moving]
                 m = k - 1
                 while m >= first:
-                    if pid[self.perm[m]] <= moving_id:
+                    if not self.comes_after(self.perm[m], moving):
                         break
                     self.perm[m + 1] = self.perm[m]
                     m -= 1

@@ -3,7 +3,11 @@
 As the seed paper does on GPU, fluid particles run one kernel over fluid and boundary neighbours
 (momentum, continuity, density diffusion), and boundary particles a separate, simpler one
 (continuity from fluid neighbours only: DBC, Crespo et al. 2007). Both gather (no atomics on pair
-terms), so a step does not depend on thread timing.
+terms), so a step does not depend on thread timing: `solver.pairs: gather`, the default.
+`solver.pairs: symmetric` evaluates each fluid-fluid pair once, from its lower slot, and adds the
+partner's share with atomics (the seed paper's symmetric CPU evaluation, section 3; the fluid's
+share on a boundary particle, its continuity term, likewise): half the pair work, but sums in
+thread-timing order, so not bit-reproducible.
 
 - Momentum: dv_a/dt = -sum_b m_b ((P_a + P_b)/(rho_a rho_b) + Pi_ab) grad_a W_ab
   (+ the tensile correction of Monaghan 2000 for the cubic spline)
@@ -50,6 +54,8 @@ class Interaction:
         if self.tensile:
             self.inv_w_dp = 1.0 / self._kernel_value(params.dp ** 2)
         self.stats = ti.field(state.real, 3)
+        self.symmetric = params.pairs == "symmetric"
+        self.block_dim = params.block_dim or None  # CUDA only: CPU loops chunk adaptively (TAICHI.md)
 
     def _kernel_value(self, r2):
         out = ti.field(self.state.real, ())
@@ -121,9 +127,21 @@ class Interaction:
         return dv, mu
 
     # ------------------------------------------------------------------ kernels
+    @ti.func
+    def continuity_pair(self, rho_a, rho_b, volume_b, fac, v_ab, r, r2, diffusion: ti.template()):
+        """drho_a/dt from neighbour b: rho_a V_b v_ab . grad W, plus the density diffusion term
+        on fluid-fluid pairs."""
+        drho = rho_a * volume_b * fac * v_ab.dot(r)
+        if ti.static(diffusion and self.diffusion > 0):
+            drho += self.diffusion * self.density_jump(rho_a, rho_b, r) * fac * r2 / (r2 + self.eta2) * volume_b
+        return drho
+
     def compute(self):
         """Evaluate dv/dt and drho/dt for all live particles."""
-        self._compute()
+        if self.symmetric:
+            self._compute_symmetric()
+        else:
+            self._compute()
 
     @ti.kernel
     def _compute(self):
@@ -132,8 +150,10 @@ class Interaction:
         s = self.state
         for k in range(3):
             self.stats[k] = 0.0
+        ti.loop_config(block_dim=self.block_dim)
         for i in range(s.n_fluid[None]):
             self.fluid_particle(i)
+        ti.loop_config(block_dim=self.block_dim)
         for i in range(s.n_fluid[None], s.n_live[None]):
             self.boundary_particle(i)
 
@@ -160,10 +180,8 @@ class Interaction:
                         acc += dv
                         mu_max = ti.max(mu_max, ti.abs(mu))
                         volume_b = s.mass[j] / s.rho[j]
-                        drho += rho_i * volume_b * fac * v_ab.dot(r)
-                        if ti.static(group == FLUID_GROUP and self.diffusion > 0):
-                            drho += (self.diffusion * self.density_jump(rho_i, s.rho[j], r) * fac * r2
-                                     / (r2 + self.eta2) * volume_b)
+                        drho += self.continuity_pair(rho_i, s.rho[j], volume_b, fac, v_ab, r, r2,
+                                                     group == FLUID_GROUP)
                         if ti.static(self.shifting):
                             grad_c += volume_b * fac * r
                             div_r -= volume_b * fac * r2
@@ -189,8 +207,77 @@ class Interaction:
                 r2 = r.dot(r)
                 if r2 < self.support2:
                     fac = self.kernel.grad_factor(r2)
-                    drho += rho_i * s.mass[j] / s.rho[j] * fac * (vel_i - s.vel[j]).dot(r)
+                    drho += self.continuity_pair(rho_i, s.rho[j], s.mass[j] / s.rho[j], fac, vel_i - s.vel[j],
+                                                 r, r2, False)
         s.drho[i] = drho
+
+    @ti.kernel
+    def _compute_symmetric(self):
+        """`solver.pairs: symmetric`: each fluid particle takes its fluid neighbours in later
+        slots (every fluid-fluid pair once) and all its boundary neighbours; the partner's share
+        goes by atomics. dv_b = -(m_a/m_b) dv_a; drho_b = rho_b V_a v_ab . grad_a W (+ diffusion
+        with a and b swapped)."""
+        s = self.state
+        for k in range(3):
+            self.stats[k] = 0.0
+        for i in range(s.n_live[None]):
+            s.acc[i] = ti.Vector.zero(s.real, self.dim)
+            s.drho[i] = 0.0
+            if ti.static(self.shifting):
+                s.grad_c[i] = ti.Vector.zero(s.real, self.dim)
+                s.div_r[i] = 0.0
+        ti.loop_config(block_dim=self.block_dim)
+        for i in range(s.n_fluid[None]):
+            self.fluid_particle_symmetric(i)
+        for i in range(s.n_fluid[None]):
+            ti.atomic_max(self.stats[ACC2], s.acc[i].norm_sqr())
+            ti.atomic_max(self.stats[VEL2], s.vel[i].norm_sqr())
+
+    @ti.func
+    def fluid_particle_symmetric(self, i):
+        s, grid = self.state, self.grid
+        pos_i, vel_i, rho_i, mass_i = s.pos[i], s.vel[i], s.rho[i], s.mass[i]
+        press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
+        volume_i = mass_i / rho_i
+        cell = grid.cell_coord(pos_i)
+        acc = ti.Vector.zero(s.real, self.dim)
+        grad_c = ti.Vector.zero(s.real, self.dim)
+        drho, mu_max, div_r = 0.0, 0.0, 0.0
+        for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
+            for row in range(grid.n_rows):
+                begin, end = grid.row_range(group, cell, row)
+                if ti.static(group == FLUID_GROUP):
+                    begin = ti.max(begin, i + 1)
+                for j in range(begin, end):
+                    r = grid.separation(pos_i, s.pos[j])
+                    r2 = r.dot(r)
+                    if r2 < self.support2:
+                        fac = self.kernel.grad_factor(r2)
+                        v_ab = vel_i - s.vel[j]
+                        rho_j = s.rho[j]
+                        visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
+                        dv, mu = self.momentum_pair(r, r2, fac, v_ab, rho_i, press_i, c_i, j, visc_scale)
+                        acc += dv
+                        mu_max = ti.max(mu_max, ti.abs(mu))
+                        volume_j = s.mass[j] / rho_j
+                        fluid_pair = ti.static(group == FLUID_GROUP)
+                        drho += self.continuity_pair(rho_i, rho_j, volume_j, fac, v_ab, r, r2, fluid_pair)
+                        ti.atomic_add(s.drho[j], self.continuity_pair(rho_j, rho_i, volume_i, fac, -v_ab, -r, r2,
+                                                                      fluid_pair))
+                        if ti.static(fluid_pair):
+                            ti.atomic_add(s.acc[j], -dv * (mass_i / s.mass[j]))
+                        if ti.static(self.shifting):
+                            grad_c += volume_j * fac * r
+                            div_r -= volume_j * fac * r2
+                            if ti.static(fluid_pair):
+                                ti.atomic_add(s.grad_c[j], -volume_i * fac * r)
+                                ti.atomic_add(s.div_r[j], -volume_i * fac * r2)
+        ti.atomic_add(s.acc[i], acc)
+        ti.atomic_add(s.drho[i], drho)
+        if ti.static(self.shifting):
+            ti.atomic_add(s.grad_c[i], grad_c)
+            ti.atomic_add(s.div_r[i], div_r)
+        ti.atomic_max(self.stats[MU], mu_max)
 
     @ti.kernel
     def boundary_forces(self):

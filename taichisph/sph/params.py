@@ -26,6 +26,9 @@ class SPHParams:
     diffusion: str          # 'molteni' | 'fourtakas' | 'none'
     cell_size: float        # 2h or h
     cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)
+    cell_order: str         # 'x': by x then id inside a cell; 'id': by id only
+    pairs: str              # 'gather' (each particle sums its pairs) or 'symmetric' (each pair once)
+    block_dim: int          # CUDA block size of the PI loops (0: Taichi's default)
     periodic: tuple         # per axis: True where the domain wraps around
     shift_coef: float       # particle shifting coefficient A (0: off)
     shift_free_surface: float  # div r threshold below which a particle is at the free surface
@@ -65,6 +68,9 @@ def params_from_case(case):
         delta=delta, diffusion=phys.density_diffusion.type,
         cell_size=2.0 * h if solver.cell == "2h" else h,
         cell_reach=1 if solver.cell == "2h" else 2,
+        cell_order=solver.cell_order,
+        pairs=solver.pairs,
+        block_dim=solver.block_dim,
         periodic=tuple("xyz"[a] in case.domain.periodic for a in range(case.dim)),
         shift_coef=solver.shifting.coef, shift_free_surface=solver.shifting.free_surface,
         cfl=solver.cfl, dt_fixed=solver.dt,

@@ -1,0 +1,86 @@
+"""GPU check, one prepared script for a CUDA machine (under 5 minutes on one H100):
+
+1. CPU and CUDA agree: the comparison case (cases/bench/dambreak3d_dsph.yaml, 171k particles) run
+   for the same number of steps on both, f32; the largest position difference must stay below
+   1e-3 dp and the largest density difference below 1e-4 rho0 (only rounding differs: both sum
+   the neighbours in the same sorted order).
+2. Speed: particle-steps per second on CUDA at about 1M and 4M particles (the same case, finer dp),
+   for each CUDA block size of the interaction loops (solver.block_dim), and the bytes per particle.
+
+    python tools/gpu_check.py                  # prints a table; writes gpu_check.json to $OUT if set
+    python tools/gpu_check.py --sizes 1000000 --blocks 0 128 --steps 10
+
+Exit status 1 when CPU and CUDA disagree, 2 when CUDA is not available.
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+TOOLS = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, TOOLS)
+sys.path.insert(0, os.path.dirname(TOOLS))
+
+import bench  # noqa: E402
+import taichisph as ts  # noqa: E402
+from taichisph.backend import cuda_available  # noqa: E402
+
+CASE = os.path.join(os.path.dirname(TOOLS), "cases", "bench", "dambreak3d_dsph.yaml")
+
+
+def short_run(arch, steps):
+    case = ts.load_case(CASE, {"solver.arch": arch, "solver.precision": "f32"})
+    sim = ts.Simulation(case, outputs=False)
+    for _ in range(steps):
+        sim.step()
+    return case, sim.particles(), sim.time
+
+
+def agreement(steps):
+    case, cpu, t_cpu = short_run("cpu", steps)
+    _, gpu, t_gpu = short_run("cuda", steps)
+    same_ids = bool(np.array_equal(cpu["id"], gpu["id"]))
+    dx = float(np.abs(cpu["pos"] - gpu["pos"]).max()) / case.dp if same_ids else float("inf")
+    drho = float(np.abs(cpu["rho"] - gpu["rho"]).max()) / case.physics.rho0 if same_ids else float("inf")
+    return {"steps": steps, "particles": int(len(cpu["id"])), "same_ids": same_ids,
+            "time_cpu": t_cpu, "time_cuda": t_gpu, "max_dx_over_dp": dx, "max_drho_over_rho0": drho,
+            "agree": same_ids and dx < 1e-3 and drho < 1e-4}
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1_000_000, 4_000_000])
+    parser.add_argument("--blocks", type=int, nargs="+", default=[0, 64, 128, 256, 512],
+                        help="solver.block_dim values to time (0: Taichi's default)")
+    parser.add_argument("--steps", type=int, default=20)
+    parser.add_argument("--agree-steps", type=int, default=20)
+    args = parser.parse_args(argv)
+    if not cuda_available():
+        print("no CUDA driver on this machine: nothing to check")
+        return 2
+    report = {"agreement": agreement(args.agree_steps), "speed": []}
+    a = report["agreement"]
+    print(f"CPU vs CUDA after {a['steps']} steps of {a['particles']} particles: max |dx| = "
+          f"{a['max_dx_over_dp']:.2e} dp, max |drho| = {a['max_drho_over_rho0']:.2e} rho0, "
+          f"t = {a['time_cpu']:.6f} / {a['time_cuda']:.6f} s: {'agree' if a['agree'] else 'DISAGREE'}")
+    print(f"{'particles':>10} {'block':>5} {'p-steps/s':>13} {'ms/step':>8} {'PI ms':>8} {'NL ms':>7} "
+          f"{'SU ms':>7} {'B/part':>6}")
+    for size in args.sizes:
+        dp = bench.spacing_for(size, {"solver.arch": "cuda"}, CASE)
+        for block in args.blocks:
+            r = bench.measure(dp, 0, args.steps, {"solver.arch": "cuda", "solver.block_dim": block}, CASE)
+            r["block_dim"] = block
+            report["speed"].append(r)
+            print(f"{r['particles']:>10} {block:>5} {r['particle_steps_per_s']:>13,.0f} {r['ms_per_step']:>8.2f} "
+                  f"{r['PI_ms']:>8.2f} {r['NL_ms']:>7.2f} {r['SU_ms']:>7.2f} {r['bytes_per_particle']:>6.0f}",
+                  flush=True)
+    if os.environ.get("OUT"):
+        with open(os.path.join(os.environ["OUT"], "gpu_check.json"), "w") as f:
+            json.dump(report, f, indent=1, default=float)
+    return 0 if a["agree"] else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
