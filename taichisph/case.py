@@ -271,6 +271,14 @@ SCHEMA = Section({
         "cell_order": Choice(["x", "id"], "x", doc="order inside a cell: by x then id (faster), or by id"),
         "pairs": Choice(["gather", "symmetric"], "gather",
                         doc="each particle gathers its pairs (bit-reproducible), or each pair once with atomics"),
+        "neighbour_list": Choice(["cells", "verlet"], "cells",
+                                 doc="walk the cell rows every step, or Verlet lists kept over steps"),
+        "verlet": Section({
+            "skin": Number(0.1, low=0, high=1, low_open=True, doc="list radius 2h (1 + skin)"),
+            "rebuild_every": Number(0, low=0, integer=True,
+                                    doc="rebuild every so many steps (classic); 0: when a particle "
+                                        "has moved half the skin (improved)"),
+        }, default={}),
         "arch": Choice(["auto", "cpu", "cuda"], "auto"),
         "threads": Number(0, low=0, integer=True, doc="CPU threads; 0 = all cores"),
         "block_dim": Number(0, low=0, high=1024, integer=True,
@@ -451,6 +459,8 @@ def _check_consistency(case):
                 raise CaseError(_join(body.path, "fluid.box"),
                                 {"min": body.shape.min, "max": body.shape.max},
                                 f"a fluid box inside the domain {lo} - {hi}")
+    if case.solver.neighbour_list == "verlet" and case.solver.pairs == "symmetric":
+        raise CaseError("solver.pairs", "symmetric", "gather with solver.neighbour_list: verlet")
     if not any(b.role == "fluid" for b in case.geometry):
         raise CaseError("geometry", "no fluid", "at least one fluid entry")
     g = math.sqrt(sum(x * x for x in case.physics.gravity))

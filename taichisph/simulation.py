@@ -28,6 +28,7 @@ from .output.table import GaugeTable
 from .output.vtk import VTKWriter
 from .sph.cells import CellGrid
 from .sph.forces import Interaction
+from .sph.verlet import VerletList
 from .sph.integrate import UnstableRun, make_integrator
 from .sph.params import grid_bounds, params_from_case
 from .state import ParticleState
@@ -85,7 +86,10 @@ class Simulation:
         lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
         self.grid_lo = lo
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
-        self.forces = Interaction(self.state, self.grid, self.params)
+        self.verlet = (VerletList(self.state, self.grid, self.params, self.params.verlet_skin,
+                                  self.params.verlet_rebuild_every, self.integrator.n_excluded)
+                       if self.params.verlet_skin > 0 else None)
+        self.forces = Interaction(self.state, self.grid, self.params, self.verlet)
         self.gauges, points = make_gauges(case)
         self.probes = Probes(self.state, self.grid, self.forces, points)
         self.timers = StageTimers(ti.sync)
@@ -107,7 +111,7 @@ class Simulation:
             self._claim_output_dir(overwrite or resume)
         if resume:
             self._resume()
-        self.grid.update()
+        self.update_neighbours(step=False, force=True)
         log.info("%s: %d particles (%d fluid, %d boundary), dim %d, dp %g, h %.4g, c0 %.4g m/s, "
                  "arch %s, threads %d, %s", case.name, particles.n, particles.n_fluid,
                  particles.n - particles.n_fluid, case.dim, case.dp, self.params.h, self.params.c0,
@@ -144,7 +148,7 @@ class Simulation:
 
     def step(self):
         with self.timers("NL"):
-            self.grid.update()
+            self.update_neighbours()
         with self.timers("SU"):
             try:
                 dt = self.integrator.step(self._evaluate, self.forces.stats)
@@ -206,7 +210,7 @@ class Simulation:
 
     def write_checkpoint(self):
         """Save the full state (atomically; the newest two are kept); returns the file's path."""
-        self.grid.update()  # clears exclusion flags; the next step's sort gives the same order
+        self.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
         arrays = self.state.save()
         arrays.update(
             time=np.float64(self.time), steps=np.int64(self.steps),
@@ -235,6 +239,16 @@ class Simulation:
         for g in self.gauges:
             values.update(zip(g.columns, g.values(readings)))
         return values
+
+    def update_neighbours(self, step=True, force=False):
+        """NL: the cell sort, or with Verlet lists a rebuild when due (sph/verlet.py) or forced
+        (a checkpoint saves a freshly sorted state). Between steps (`step` False) the cells are
+        fit for probes either way: Verlet-list cells cover 2h + skin, and no particle has moved
+        half the skin since the last sort."""
+        if self.verlet is None:
+            self.grid.update()
+        else:
+            self.verlet.update(step, force)
 
     # ------------------------------------------------------------------ internals
     def _evaluate(self):
@@ -317,7 +331,7 @@ class Simulation:
 
     def _observe(self, force_output=False):
         with self.timers("output"):
-            self.grid.update()  # current neighbours for probes; removes newly excluded particles
+            self.update_neighbours(step=False)  # current cells for probes; drops excluded particles
             self._check_health()
             self._record(force_output)
 

@@ -12,6 +12,8 @@ wall time of the steps), neighbours per fluid particle within 2h, pairs/s (fluid
 per second of PI, each ordered pair counted, so symmetric and gather compare as work done),
 the time per stage, and the bytes per particle of every stage's fields.
 
+FLOWING: the fluid starts moving at sqrt(2 g H) along x (the surge-front speed scale of a dam
+break), so that what depends on motion (Verlet-list rebuilds) happens as often as in a real run.
 The first steps (kernel compilation, first touches) are run before the clock starts. Compare
 variants as ratios within one run: the machines are shared and noisy.
 """
@@ -26,7 +28,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 import taichisph as ts  # noqa: E402
 from taichisph.case import parse_override  # noqa: E402
-from taichisph.geometry import build_particles  # noqa: E402
+from taichisph.geometry import build_particles, still_water_height  # noqa: E402
 
 CASE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cases", "dambreak3d.yaml")
 
@@ -76,15 +78,20 @@ def field_bytes(obj, seen=None):
 def bytes_per_particle(sim):
     """The memory of every stage's fields (state, integrator, neighbour list, PI) per particle."""
     seen = set()  # a field reachable from two stages counts once
-    parts = [sim.state, sim.integrator, sim.grid, sim.forces]
+    parts = [sim.state, sim.integrator, sim.grid, sim.forces, sim.verlet or {}]
     return sum(field_bytes(p, seen) for p in parts) / sim.state.capacity
 
 
 def measure(dp, threads, steps, overrides, path=CASE):
     case = ts.load_case(path, {**overrides, "dp": dp, "solver.threads": threads})
     sim = ts.Simulation(case, outputs=False)
+    g = float(np.linalg.norm(case.physics.gravity))
+    flow = np.zeros(case.dim)
+    flow[0] = np.sqrt(2 * g * still_water_height(case))
+    sim.set_fluid(velocity=lambda pos: np.tile(flow, (len(pos), 1)))  # see FLOWING
     for _ in range(3):  # compile and warm up
         sim.step()
+    builds = sim.verlet.builds if sim.verlet else None
     sim.timers.seconds = dict.fromkeys(sim.timers.seconds, 0.0)
     start = time.perf_counter()
     for _ in range(steps):
@@ -100,6 +107,7 @@ def measure(dp, threads, steps, overrides, path=CASE):
         "neighbours": nbrs,
         "pairs_per_s": n_fluid * nbrs * evaluations * steps / (sim.timers.seconds["PI"] or 1e-12),
         "bytes_per_particle": bytes_per_particle(sim),
+        "verlet_builds_per_step": (sim.verlet.builds - builds) / steps if sim.verlet else 1.0,
         "ms_per_step": 1e3 * wall / steps, **{f"{k}_ms": v for k, v in per_step.items()},
     }
 
@@ -114,14 +122,17 @@ def row_text(r):
             f"{r['NL_ms']:>7.1f} {r['PI_ms']:>8.1f} {r['SU_ms']:>7.1f} {r['bytes_per_particle']:>6.0f}")
 
 
-# The study's variants (the seed paper's sections 2-3): the first is the unoptimised version that
-# the speedups are relative to; the last is the default path.
+# The study's variants (the seed paper's sections 2-3), each as overrides of the defaults: the
+# first is the unoptimised version that the speedups are relative to; the last is the default
+# path. Verlet lists have a skin of 0.1 x 2h; the classic one is kept 10 steps whatever happens.
 STUDY_VARIANTS = {
     "unoptimised: 2h cells, id order": {"solver.cell": "2h", "solver.cell_order": "id"},
-    "2h cells, x order": {"solver.cell": "2h", "solver.cell_order": "x"},
-    "h cells, id order": {"solver.cell": "h", "solver.cell_order": "id"},
-    "h cells, symmetric pairs": {"solver.cell": "h", "solver.cell_order": "x", "solver.pairs": "symmetric"},
-    "h cells, x order (default)": {"solver.cell": "h", "solver.cell_order": "x"},
+    "2h cells, x order": {"solver.cell": "2h"},
+    "h cells, id order": {"solver.cell_order": "id"},
+    "h cells, symmetric pairs": {"solver.pairs": "symmetric"},
+    "Verlet list, classic (C = 10)": {"solver.neighbour_list": "verlet", "solver.verlet.rebuild_every": 10},
+    "Verlet list, improved": {"solver.neighbour_list": "verlet"},
+    "h cells, x order (default)": {},
 }
 STUDY_SIZES = [4_000, 30_000, 100_000, 300_000]
 

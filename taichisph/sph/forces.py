@@ -33,8 +33,12 @@ ACC2, MU, VEL2 = 0, 1, 2  # slots of Interaction.stats
 
 @ti.data_oriented
 class Interaction:
-    def __init__(self, state, grid, params):
+    def __init__(self, state, grid, params, verlet=None):
+        """`verlet`: a VerletList to walk instead of the cell rows (sph/verlet.py), or None."""
         self.state, self.grid, self.p = state, grid, params
+        self.verlet = verlet
+        self.use_verlet = verlet is not None
+        self.n_rows = verlet.n_rows if verlet is not None else grid.n_rows
         self.dim = params.dim
         self.kernel = make_kernel(params.kernel, params.dim, params.h)
         self.support2 = (2.0 * params.h) ** 2
@@ -126,6 +130,25 @@ class Interaction:
             dv += visc_scale * s.mass[j] * self.laminar_4nu * fac * r2 / ((rho_a + rho_b) * (r2 + self.eta2)) * v_ab
         return dv, mu
 
+    # ------------------------------------------------------------------ neighbours
+    @ti.func
+    def neighbour_range(self, group: ti.template(), i, cell, row):
+        """Range `row` of particle i's candidate neighbours in `group`: a cell row of slots, or
+        its Verlet list (where `neighbour_slot` maps a list entry to its slot)."""
+        begin, end = 0, 0
+        if ti.static(self.use_verlet):
+            begin, end = self.verlet.row_range(group, i)
+        else:
+            begin, end = self.grid.row_range(group, cell, row)
+        return begin, end
+
+    @ti.func
+    def neighbour_slot(self, k):
+        j = k
+        if ti.static(self.use_verlet):
+            j = self.verlet.slot(k)
+        return j
+
     # ------------------------------------------------------------------ kernels
     @ti.func
     def continuity_pair(self, rho_a, rho_b, volume_b, fac, v_ab, r, r2, diffusion: ti.template()):
@@ -167,9 +190,10 @@ class Interaction:
         grad_c = ti.Vector.zero(s.real, self.dim)
         drho, mu_max, div_r = 0.0, 0.0, 0.0
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
-            for row in range(grid.n_rows):
-                begin, end = grid.row_range(group, cell, row)
-                for j in range(begin, end):
+            for row in range(self.n_rows):
+                begin, end = self.neighbour_range(group, i, cell, row)
+                for k in range(begin, end):
+                    j = self.neighbour_slot(k)
                     r = grid.separation(pos_i, s.pos[j])
                     r2 = r.dot(r)
                     if r2 < self.support2 and j != i:
@@ -200,9 +224,10 @@ class Interaction:
         pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
         cell = grid.cell_coord(pos_i)
         drho = 0.0
-        for row in range(grid.n_rows):
-            begin, end = grid.row_range(FLUID_GROUP, cell, row)
-            for j in range(begin, end):
+        for row in range(self.n_rows):
+            begin, end = self.neighbour_range(FLUID_GROUP, i, cell, row)
+            for k in range(begin, end):
+                j = self.neighbour_slot(k)
                 r = grid.separation(pos_i, s.pos[j])
                 r2 = r.dot(r)
                 if r2 < self.support2:

@@ -24,10 +24,12 @@ class SPHParams:
     visc_boundary: float    # viscosity factor on fluid-boundary pairs (ViscoBoundFactor)
     delta: float            # delta-SPH coefficient (0: off)
     diffusion: str          # 'molteni' | 'fourtakas' | 'none'
-    cell_size: float        # 2h or h
+    cell_size: float        # 2h or h (times 1 + skin with Verlet lists: the cells cover the list radius)
     cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)
     cell_order: str         # 'x': by x then id inside a cell; 'id': by id only
     pairs: str              # 'gather' (each particle sums its pairs) or 'symmetric' (each pair once)
+    verlet_skin: float      # Verlet list skin [m]; 0: no Verlet lists (cell rows every step)
+    verlet_rebuild_every: int  # classic Verlet list period in steps; 0: rebuilt when needed
     block_dim: int          # CUDA block size of the PI loops (0: Taichi's default)
     periodic: tuple         # per axis: True where the domain wraps around
     shift_coef: float       # particle shifting coefficient A (0: off)
@@ -59,6 +61,7 @@ def params_from_case(case):
     phys, solver = case.physics, case.solver
     h = geometry.smoothing_length(case)
     delta = phys.density_diffusion.delta if phys.density_diffusion.type != "none" else 0.0
+    skin = solver.verlet.skin if solver.neighbour_list == "verlet" else 0.0  # a fraction of 2h
     return SPHParams(
         dim=case.dim, dp=case.dp, h=h, rho0=phys.rho0, gamma=phys.gamma,
         c0=geometry.sound_speed(case), eos_b=geometry.eos_stiffness(case),
@@ -66,10 +69,11 @@ def params_from_case(case):
         viscosity=phys.viscosity.type, alpha=phys.viscosity.alpha, nu=phys.viscosity.nu,
         visc_boundary=phys.viscosity.boundary_factor,
         delta=delta, diffusion=phys.density_diffusion.type,
-        cell_size=2.0 * h if solver.cell == "2h" else h,
+        cell_size=(2.0 * h if solver.cell == "2h" else h) * (1 + skin),
         cell_reach=1 if solver.cell == "2h" else 2,
         cell_order=solver.cell_order,
         pairs=solver.pairs,
+        verlet_skin=2.0 * h * skin, verlet_rebuild_every=solver.verlet.rebuild_every,
         block_dim=solver.block_dim,
         periodic=tuple("xyz"[a] in case.domain.periodic for a in range(case.dim)),
         shift_coef=solver.shifting.coef, shift_free_surface=solver.shifting.free_surface,

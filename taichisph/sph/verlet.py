@@ -1,0 +1,127 @@
+"""NL alternative: Verlet neighbour lists (Verlet 1967; the seed paper, section 2.1).
+
+Each particle stores the slots of its neighbours within 2h + skin, found through the cell grid
+(whose cells are enlarged by the skin): fluid particles their fluid neighbours, then their boundary
+neighbours; boundary particles their fluid neighbours. Between rebuilds the particles keep their
+slots (no reorder) and PI walks the list instead of the cell rows, testing r < 2h as before.
+
+- classic (`solver.verlet.rebuild_every: C`): rebuilt every C steps; a pair that closes in from
+  beyond 2h + skin within C steps is missed (the skin must cover C steps of motion);
+- improved (`rebuild_every: 0`, the default): rebuilt when some fluid particle has moved more than
+  half the skin since the last build, so no pair is ever missed.
+Either is rebuilt when a particle was excluded, and whenever the cell order changes (outputs,
+checkpoints). The list costs K slots of 4 bytes per particle, K about (1 + skin)^dim times the
+neighbour count: the memory the paper weighs against a few per cent of speed.
+"""
+
+import math
+
+import taichi as ti
+
+from .cells import BOUNDARY_GROUP, FLUID_GROUP
+
+
+def list_capacity(params, skin):
+    """Slots per particle: twice the neighbours of a lattice particle within 2h + skin, which
+    leaves room for compression well beyond the 1 % of weakly compressible flow."""
+    reach = (2.0 * params.h + skin) / params.dp
+    volume = math.pi * reach ** 2 if params.dim == 2 else 4.0 / 3.0 * math.pi * reach ** 3
+    return int(2 * volume) + 16
+
+
+@ti.data_oriented
+class VerletList:
+    def __init__(self, state, grid, params, skin, rebuild_every, n_excluded):
+        self.state, self.grid = state, grid
+        self.dim = params.dim
+        self.skin = skin
+        self.radius2 = (2.0 * params.h + skin) ** 2
+        self.half_skin2 = (0.5 * skin) ** 2
+        self.rebuild_every = rebuild_every
+        self.n_excluded = n_excluded  # the integrator's count: a rise means a rebuild
+        self.slots = list_capacity(params, skin)
+        cap = state.capacity
+        self.nbr = ti.field(ti.i32, cap * self.slots)  # particle i's list starts at i * slots
+        self.n_fluid_nbr = ti.field(ti.i32, cap)
+        self.n_nbr = ti.field(ti.i32, cap)
+        self.pos_at_build = ti.Vector.field(self.dim, state.real, cap)
+        self.overflow = ti.field(ti.i32, ())
+        self.move2 = ti.field(state.real, ())
+        self.excluded_at_build = -1
+        self.steps_since_build = 0
+        self.builds = 0
+
+    # ------------------------------------------------------------------ used by PI kernels
+    n_rows = 1  # one slot range per group
+
+    @ti.func
+    def row_range(self, group, i):
+        base = i * self.slots
+        begin, end = base, base + self.n_fluid_nbr[i]
+        if group == BOUNDARY_GROUP:
+            begin, end = end, base + self.n_nbr[i]
+        return begin, end
+
+    @ti.func
+    def slot(self, k):
+        return self.nbr[k]
+
+    # ------------------------------------------------------------------ the NL stage
+    def update(self, step=True, force=False):
+        """Rebuild (cell sort, then the lists) when the criterion says so or when forced; `step`:
+        called by a step (counts towards rebuild_every), not between steps. The criterion depends
+        only on the state, so a check between steps (outputs) does not change when rebuilds
+        happen, and runs stay independent of the output frequency."""
+        excluded = int(self.n_excluded[None])
+        if step:
+            self.steps_since_build += 1
+        elif self.rebuild_every:
+            force = True  # a classic list may be stale: probes between steps get fresh cells
+        if self.rebuild_every:
+            due = self.steps_since_build > self.rebuild_every
+        else:
+            self._max_move2()
+            due = self.move2[None] > self.half_skin2
+        if force or due or excluded != self.excluded_at_build:
+            self.grid.update()
+            self.build()
+            if self.overflow[None]:
+                raise RuntimeError(f"a particle has more than {self.slots} neighbours within 2h + skin: "
+                                   "the fluid is far denser than at rest; use solver.neighbour_list: cells")
+            self.excluded_at_build = excluded
+            self.steps_since_build = 1 if step else 0
+            self.builds += 1
+
+    @ti.kernel
+    def _max_move2(self):
+        """The largest squared displacement of a fluid particle since the last build."""
+        s = self.state
+        self.move2[None] = 0.0
+        for i in range(s.n_fluid[None]):
+            ti.atomic_max(self.move2[None], (s.pos[i] - self.pos_at_build[i]).norm_sqr())
+
+    @ti.kernel
+    def build(self):
+        s, grid = self.state, self.grid
+        self.overflow[None] = 0
+        for i in range(s.n_live[None]):
+            pos_i = s.pos[i]
+            self.pos_at_build[i] = pos_i
+            cell = grid.cell_coord(pos_i)
+            base = i * self.slots
+            n = 0
+            for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
+                if group == FLUID_GROUP or i < s.n_fluid[None]:
+                    for row in range(grid.n_rows):
+                        begin, end = grid.row_range(group, cell, row)
+                        for j in range(begin, end):
+                            r = grid.separation(pos_i, s.pos[j])
+                            if r.dot(r) < self.radius2 and j != i:
+                                if n < self.slots:
+                                    self.nbr[base + n] = j
+                                n += 1
+                if ti.static(group == FLUID_GROUP):
+                    self.n_fluid_nbr[i] = ti.min(n, self.slots)
+            if n > self.slots:
+                self.overflow[None] = 1
+            self.n_nbr[i] = ti.min(n, self.slots)

@@ -1,0 +1,74 @@
+"""The variants of NL and PI give the forces of the default (cell rows, gather) up to the order of
+the sums: `solver.pairs: symmetric` (each pair once, the partner's share by atomics) and
+`solver.neighbour_list: verlet` (lists kept over steps). In f64 within 1e-9 of the largest value
+(seen: 1e-11; a missing or mis-signed pair term, or a missed neighbour, is off by percent), for
+every term the physics has: cubic and Wendland kernels, Molteni and Fourtakas diffusion, laminar
+viscosity, shifting sums, periodic neighbours."""
+import numpy as np
+import pytest
+
+import taichisph as ts
+from taichisph import references as ref
+from conftest import case_path
+
+
+def forces_after(path, overrides, quiet, variant, steps, setup=None):
+    case = ts.load_case(case_path(path), {**quiet, **overrides, "solver.precision": "f64", **variant})
+    sim = ts.Simulation(case, outputs=False)
+    if setup:
+        setup(sim)
+    for _ in range(steps):
+        sim.step()
+    sim.forces.compute()
+    n_live = sim.state.counts()[0]
+    order = np.argsort(sim.state.pid.to_numpy()[:n_live])
+    names = ["acc", "drho"] + (["grad_c", "div_r"] if sim.forces.shifting else [])
+    return {k: getattr(sim.state, k).to_numpy()[:n_live][order] for k in names}
+
+
+def taylor_green(sim):
+    sim.set_fluid(velocity=ref.taylor_green_velocity, pressure=ref.taylor_green_pressure)
+
+
+VARIANTS = {"symmetric": {"solver.pairs": "symmetric"},
+            "verlet": {"solver.neighbour_list": "verlet"},
+            "classic verlet": {"solver.neighbour_list": "verlet", "solver.verlet.rebuild_every": 3}}
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("path, overrides, setup, steps", [
+    ("dambreak2d.yaml", {"dp": 0.04, "physics.kernel": "cubic"}, None, 100),
+    ("dambreak2d.yaml", {"dp": 0.04, "physics.density_diffusion.type": "fourtakas"}, None, 100),
+    ("validation/poiseuille.yaml", {}, None, 100),
+    # strong shifting (A = -50) amplifies rounding differences: 1e-13 at step 10 grew to 1e-6 by
+    # step 70 (Verlet lists against cells, measured): compare at step 20
+    ("validation/taylor_green.yaml", {"dp": 0.04}, taylor_green, 20),
+])
+def test_variants_give_the_default_forces(quiet, path, overrides, setup, steps, variant):
+    default = forces_after(path, overrides, quiet, {}, steps, setup)
+    other = forces_after(path, overrides, quiet, VARIANTS[variant], steps, setup)
+    for name, value in default.items():
+        scale = np.abs(value).max()
+        assert scale > 0
+        np.testing.assert_allclose(other[name], value, rtol=0, atol=1e-9 * scale, err_msg=name)
+
+
+def test_verlet_lists_are_rebuilt_when_particles_move(quiet):
+    """Improved lists: rebuilt once some particle has moved half the skin (a falling column moves,
+    so more than the first build within 300 steps, far fewer than 300); classic: every C steps."""
+    builds = {}
+    for every in (0, 7):
+        case = ts.load_case(case_path("dambreak2d.yaml"), {**quiet, "dp": 0.04, "solver.neighbour_list": "verlet",
+                                                           "solver.verlet.rebuild_every": every})
+        sim = ts.Simulation(case, outputs=False)
+        for _ in range(300):
+            sim.step()
+        builds[every] = sim.verlet.builds
+    assert 1 < builds[0] < 100
+    assert builds[7] == 1 + 300 // 7
+
+
+def test_verlet_lists_with_symmetric_pairs_are_refused():
+    from taichisph.case import CaseError, load_case
+    with pytest.raises(CaseError, match="solver.pairs"):
+        load_case(case_path("dambreak2d.yaml"), {"solver.neighbour_list": "verlet", "solver.pairs": "symmetric"})
