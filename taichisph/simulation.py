@@ -147,18 +147,41 @@ class Simulation:
         self.integrator.restart()
 
     def step(self):
+        """One step; then the clock is read back (run() reads it once per batch of steps)."""
+        return self.advance(1)
+
+    def advance(self, steps):
+        """`steps` steps with no outputs and nothing read back from the device in between; then
+        the clock. Returns the last dt."""
+        for _ in range(steps):
+            self._advance()
+        self._read_clock()
+        return self.dt
+
+    def _advance(self):
+        """One step, queued on the device: nothing is read back."""
         with self.timers("NL"):
             self.update_neighbours()
         with self.timers("SU"):
-            try:
-                dt = self.integrator.step(self._evaluate, self.forces.stats)
-            except UnstableRun as err:
-                raise UnstableRun(f"{err}, at t = {self.time:.6g} s, step {self.steps}; "
-                                  f"{self._fastest_particle()}") from None
-        self.time += dt
+            self.integrator.step(self._evaluate, self.forces.stats)
         self.steps += 1
-        self.dt = dt
-        return dt
+
+    def _read_clock(self):
+        """Time and dt from the device; UnstableRun if a failure froze the run, with its step."""
+        self.time = float(self.integrator.clock[None])
+        self.dt = float(self.integrator.dt[None])
+        failure = self.integrator.failure_message()
+        if failure:
+            self.steps = self.integrator.step_count = int(self.integrator.failure_step[None])
+            raise UnstableRun(f"{failure}, at t = {self.time:.6g} s, step {self.steps}; "
+                              f"{self._fastest_particle()}")
+
+    def _steps_before_event(self, until):
+        """Steps that certainly end before the next output, gauge or `until` (none is longer than
+        the integrator's dt_cap) and at or before the next health check: 1 near an event."""
+        next_event = min(until, self.next_output, self.next_gauge)
+        fit = int((next_event - self.time) / (self.integrator.dt_cap * (1 + 1e-6)))
+        return max(1, min(fit, HEALTH_EVERY - self.steps % HEALTH_EVERY))
 
     def run(self, until=None):
         """Advance to `until` (default the case's time.end), writing outputs, gauges and
@@ -172,7 +195,7 @@ class Simulation:
                     self._start_outputs()
                     self._observe()
                 while self.time < until - 1e-12:
-                    self.step()
+                    self.advance(self._steps_before_event(until))
                     if self.time >= self.next_output - 1e-12 or self.time >= self.next_gauge - 1e-12:
                         self._observe()
                     elif self.steps % HEALTH_EVERY == 0:
@@ -275,6 +298,7 @@ class Simulation:
         path, arrays = checkpoint.newest_valid(self.case.output.dir, self.fingerprint)
         self.state.load(arrays)
         self.time, self.steps = float(arrays["time"]), int(arrays["steps"])
+        self.integrator.clock[None] = self.time
         self.integrator.step_count = int(arrays["step_count"])
         self.integrator.n_excluded[None] = int(arrays["excluded"])
         self.output_times = [float(t) for t in arrays["output_times"]]

@@ -67,8 +67,9 @@ def test_killed_runs_resume_to_identical_bits(uninterrupted, tmp_path):
     proc.send_signal(signal.SIGTERM)  # a polite stop: finish the step, checkpoint, exit
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 128 + signal.SIGTERM and "continue with --resume" in err
-    # then SIGKILL at random steps; a checkpoint is written every step, so a kill often lands
-    # inside a write
+    # then SIGKILL at random steps; a checkpoint is written after every batch of steps (the run
+    # loop reads the device clock once per batch: at most 50 steps, one near outputs), so a kill
+    # often lands inside a write
     targets = sorted(rng.sample(range(total_steps // 10, 9 * total_steps // 10), 3))
     for target in targets:
         proc = subprocess.Popen(command(out, "--resume"), stdout=subprocess.PIPE,
@@ -193,7 +194,7 @@ def test_kill_inside_a_checkpoint_write_resumes_to_identical_bits(uninterrupted,
     """A real SIGKILL halfway through writing a checkpoint (the process kills itself there)."""
     out = str(tmp_path / "torn")
     args = command(out)[3:]  # after `python -m taichisph`
-    env = {**os.environ, "KILL_AT": str(random.Random(7).randint(20, 200))}
+    env = {**os.environ, "KILL_AT": str(random.Random(7).randint(5, 60))}  # of ~70 checkpoints
     killed = subprocess.run([sys.executable, "-c", KILL_INSIDE_WRITE, *args], env=env,
                             capture_output=True, text=True, timeout=600)
     assert killed.returncode == -signal.SIGKILL, killed.stderr

@@ -89,13 +89,11 @@ def measure(dp, threads, steps, overrides, path=CASE):
     flow = np.zeros(case.dim)
     flow[0] = np.sqrt(2 * g * still_water_height(case))
     sim.set_fluid(velocity=lambda pos: np.tile(flow, (len(pos), 1)))  # see FLOWING
-    for _ in range(3):  # compile and warm up
-        sim.step()
+    sim.advance(3)  # compile and warm up
     builds = sim.verlet.builds if sim.verlet else None
     sim.timers.seconds = dict.fromkeys(sim.timers.seconds, 0.0)
     start = time.perf_counter()
-    for _ in range(steps):
-        sim.step()
+    sim.advance(steps)  # as run() does between outputs: no read-back per step
     wall = time.perf_counter() - start
     n_live, n_fluid = sim.state.counts()
     per_step = {k: 1e3 * v / steps for k, v in sim.timers.seconds.items() if k != "output"}
@@ -176,19 +174,27 @@ def plot_study(results, out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (left, right) = plt.subplots(1, 2, figsize=(12.8, 4.6), dpi=110)
-    for name in STUDY_VARIANTS:
+    fig, (left, right, memory) = plt.subplots(1, 3, figsize=(16, 4.8), dpi=110)
+    colours = plt.get_cmap("tab10").colors
+    largest = max(r["particles"] for r in results)
+    for k, name in enumerate(STUDY_VARIANTS):
         for threads in sorted({r["threads"] for r in results}):
             rows = sorted((r for r in results if r["variant"] == name and r["threads"] == threads),
                           key=lambda r: r["particles"])
             n = [r["particles"] for r in rows]
-            style = "-o" if threads > 1 else "--s"
-            left.plot(n, [r["ms_per_step"] for r in rows], style, label=f"{name}, {threads} thr", markersize=3)
-            right.plot(n, [r["speedup"] for r in rows], style, label=f"{name}, {threads} thr", markersize=3)
+            style = dict(color=colours[k], linestyle="-" if threads > 1 else "--", marker="o", markersize=3)
+            left.plot(n, [r["ms_per_step"] for r in rows], label=f"{name}, {threads} thr", **style)
+            right.plot(n, [r["speedup"] for r in rows], label=f"{name}, {threads} thr", **style)
+        memory.barh(k, next(r["bytes_per_particle"] for r in results if r["variant"] == name
+                            and r["particles"] == largest), color=colours[k])
     left.set(xscale="log", yscale="log", xlabel="particles", ylabel="ms per step",
-             title="runtime per step (3D dam break)")
-    right.set(xscale="log", xlabel="particles", ylabel="speedup", title="speedup over the unoptimised version")
+             title="runtime per step (3D dam break; dashed: 1 thread)")
+    right.set(xscale="log", xlabel="particles", ylabel="speedup",
+              title="speedup over the unoptimised version on 1 thread")
     right.legend(fontsize=6)
+    memory.set(yticks=range(len(STUDY_VARIANTS)), yticklabels=list(STUDY_VARIANTS), xscale="log",
+               xlabel="bytes per particle", title=f"memory at {largest} particles")
+    memory.tick_params(axis="y", labelsize=7)
     fig.tight_layout()
     path = os.path.join(out, "study.png")
     fig.savefig(path)

@@ -33,8 +33,7 @@ CASE = os.path.join(os.path.dirname(TOOLS), "cases", "bench", "dambreak3d_dsph.y
 def short_run(arch, steps):
     case = ts.load_case(CASE, {"solver.arch": arch, "solver.precision": "f32"})
     sim = ts.Simulation(case, outputs=False)
-    for _ in range(steps):
-        sim.step()
+    sim.advance(steps)
     return case, sim.particles(), sim.time
 
 

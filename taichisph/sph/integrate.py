@@ -9,7 +9,8 @@
   v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt drho^n keeps the two sequences coupled.
 - Time step (Monaghan & Kos 1999): dt = CFL min(sqrt(h/max|a|), h/(c + max|mu_ab|)),
   c = max(c0, 10 v_max), and with laminar viscosity at most 0.125 h^2/nu (Morris et al. 1997);
-  below dt_min = 0.05 h/c0 the run is unstable.
+  below dt_min = 0.05 h/c0 the run is unstable. dt and the clock live on the device (the seed
+  paper's section 4: no host round trip per step); the host reads them when it needs to.
 - Optional particle shifting (Lind et al. 2012): dr = A h |v| dt grad C added to the position update.
 - Boundary particles do not move; their density follows continuity, kept >= rho0 (DBC).
 - Along a periodic axis a particle that leaves through one face comes back through the other.
@@ -29,6 +30,9 @@ class UnstableRun(RuntimeError):
     """The simulation cannot go on (time step collapse, lost boundary particles)."""
 
 
+FAIL_NOT_FINITE, FAIL_DT = 1, 2  # Integrator.failure codes
+
+
 @ti.data_oriented
 class Integrator:
     """What both schemes share: gravity, the exclusion test, the boundary density rule, dt."""
@@ -46,29 +50,80 @@ class Integrator:
         self.n_excluded = ti.field(ti.i32, ())
         self.n_boundary_failed = ti.field(ti.i32, ())
         self.failed_id = ti.field(ti.i32, ())  # id of one failed boundary particle (for the message)
+        self.fixed_dt = params.dt_fixed is not None
+        self.viscous_limit = params.viscosity == "laminar" and params.nu > 0
+        self.dt = ti.field(state.real, ())      # this step's dt, set on the device
+        self.clock = ti.field(ti.f64, ())       # simulated time, summed on the device
+        self.failure = ti.field(ti.i32, ())     # 0, or what froze the run (FAIL_*)
+        self.failure_step = ti.field(ti.i32, ())
+        self.failure_values = ti.field(state.real, 3)  # max|a|^2, max|v|^2, dt at the failure
         self.step_count = 0
 
     def restart(self):
         """The state was set from outside (initial fields): forget any history."""
 
-    def time_step(self, stats):
-        """dt from the PI maxima (Monaghan & Kos 1999), or the case's fixed dt."""
+    @property
+    def dt_cap(self):
+        """No time step exceeds this: CFL h/c0 (the sound term's c is at least c0), or the fixed
+        dt. The run loop takes as many steps as fit before its next event without looking."""
         p = self.p
-        if p.dt_fixed is not None:
-            return p.dt_fixed
-        acc2, mu_max, vel2 = (float(v) for v in stats.to_numpy()[[ACC2, MU, VEL2]])
-        if not all(math.isfinite(v) for v in (acc2, mu_max, vel2)):
-            raise UnstableRun(f"non-finite forces or velocities (max|a|^2={acc2}, max|v|^2={vel2})")
-        c = max(p.c0, 10.0 * math.sqrt(vel2))
-        dt_force = math.sqrt(p.h / math.sqrt(acc2)) if acc2 > 0 else math.inf
-        dt_cv = p.h / (c + mu_max)
-        dt = p.cfl * min(dt_force, dt_cv)
-        if p.viscosity == "laminar" and p.nu > 0:
-            dt = min(dt, 0.125 * p.h * p.h / p.nu)  # viscous diffusion limit (Morris et al. 1997)
-        if dt < p.dt_min:
-            raise UnstableRun(f"time step {dt:.3e} s fell below dt_min = 0.05 h/c0 = {p.dt_min:.3e} s "
-                              f"(max|a| = {math.sqrt(acc2):.3e} m/s^2, max|v| = {math.sqrt(vel2):.3e} m/s)")
-        return dt
+        return p.dt_fixed if p.dt_fixed is not None else p.cfl * p.h / p.c0
+
+    @ti.kernel
+    def time_step(self, stats: ti.template(), step: ti.i32):
+        """dt into `self.dt` from the PI maxima (Monaghan & Kos 1999), or the case's fixed dt, on
+        the device: the host reads nothing per step. A non-finite maximum or a dt below dt_min
+        records the failure (what, its values, the step) and freezes the state: the step kernels
+        skip every particle from then on, and the host raises UnstableRun when it next looks."""
+        dt = 0.0
+        if ti.static(self.fixed_dt):
+            dt = self.p.dt_fixed
+        else:
+            acc2, mu_max, vel2 = stats[ACC2], stats[MU], stats[VEL2]
+            if not (self.finite(acc2) and self.finite(mu_max) and self.finite(vel2)):
+                self.record_failure(FAIL_NOT_FINITE, step, acc2, vel2, 0.0)
+            else:
+                c = ti.max(self.p.c0, 10.0 * ti.sqrt(vel2))
+                dt_force = 1e30
+                if acc2 > 0:
+                    dt_force = ti.sqrt(self.p.h / ti.sqrt(acc2))
+                dt = self.p.cfl * ti.min(dt_force, self.p.h / (c + mu_max))
+                if ti.static(self.viscous_limit):
+                    dt = ti.min(dt, 0.125 * self.p.h * self.p.h / self.p.nu)  # Morris et al. 1997
+                if dt < self.p.dt_min:
+                    self.record_failure(FAIL_DT, step, acc2, vel2, dt)
+        self.dt[None] = dt
+
+    @ti.func
+    def record_failure(self, code, step, acc2, vel2, dt):
+        if self.failure[None] == 0:
+            self.failure[None] = code
+            self.failure_step[None] = step
+            self.failure_values[0], self.failure_values[1], self.failure_values[2] = acc2, vel2, dt
+
+    def failure_message(self):
+        """What the device recorded as the failure that froze the run, or None (one flag read)."""
+        code = int(self.failure[None])
+        if not code:
+            return None
+        acc2, vel2, dt = (float(v) for v in self.failure_values.to_numpy())
+        if code == FAIL_NOT_FINITE:
+            return f"non-finite forces or velocities (max|a|^2={acc2}, max|v|^2={vel2})"
+        return (f"time step {dt:.3e} s fell below dt_min = 0.05 h/c0 = {self.p.dt_min:.3e} s "
+                f"(max|a| = {math.sqrt(acc2):.3e} m/s^2, max|v| = {math.sqrt(vel2):.3e} m/s)")
+
+    @ti.func
+    def live_count(self):
+        """The particles a step kernel updates: all live ones, none once a failure froze the run."""
+        n = self.state.n_live[None]
+        if self.failure[None] != 0:
+            n = 0
+        return n
+
+    @ti.func
+    def advance_clock(self):
+        if self.failure[None] == 0:
+            self.clock[None] += ti.cast(self.dt[None], ti.f64)
 
     @ti.func
     def finite(self, x):
@@ -131,21 +186,20 @@ class Symplectic(Integrator):
         self.rho_n = ti.field(real, n)
 
     def step(self, evaluate, stats):
-        """One step; `evaluate` runs PI (and, later, halo refreshes); returns dt."""
+        """One step, all on the device; `evaluate` runs PI (and, later, halo refreshes)."""
         evaluate()
-        dt = self.time_step(stats)
-        self.predictor(dt)
+        self.time_step(stats, self.step_count)
+        self.predictor()
         evaluate()
-        self.corrector(dt)
+        self.corrector()
         self.step_count += 1
-        return dt
 
     @ti.kernel
-    def predictor(self, dt: float):
+    def predictor(self):
         s = self.state
-        half = 0.5 * dt
+        half = 0.5 * self.dt[None]
         g = self.gravity_vector()
-        for i in range(s.n_live[None]):
+        for i in range(self.live_count()):
             self.rho_n[i] = s.rho[i]
             if i < s.n_fluid[None]:
                 self.pos_n[i], self.vel_n[i] = s.pos[i], s.vel[i]
@@ -156,10 +210,11 @@ class Symplectic(Integrator):
                 self.boundary_density(i, s.rho[i] + half * s.drho[i])
 
     @ti.kernel
-    def corrector(self, dt: float):
+    def corrector(self):
         s = self.state
+        dt = self.dt[None]
         g = self.gravity_vector()
-        for i in range(s.n_live[None]):
+        for i in range(self.live_count()):
             eps = -s.drho[i] / s.rho[i] * dt
             rho = self.rho_n[i] * (2.0 - eps) / (2.0 + eps)
             if i < s.n_fluid[None]:
@@ -171,6 +226,7 @@ class Symplectic(Integrator):
                 self.exclude_if_bad(i, moved)
             else:
                 self.boundary_density(i, rho)
+        self.advance_clock()
 
 
 @ti.data_oriented
@@ -190,16 +246,16 @@ class Verlet(Integrator):
 
     def step(self, evaluate, stats):
         evaluate()
-        dt = self.time_step(stats)
-        self.update(dt, int(self.step_count % self.euler_every == 0))
+        self.time_step(stats, self.step_count)
+        self.update(int(self.step_count % self.euler_every == 0))
         self.step_count += 1
-        return dt
 
     @ti.kernel
-    def update(self, dt: float, euler: ti.i32):
+    def update(self, euler: ti.i32):
         s = self.state
+        dt = self.dt[None]
         g = self.gravity_vector()
-        for i in range(s.n_live[None]):
+        for i in range(self.live_count()):
             rho_base = s.rho[i] if euler else self.rho_prev[i]
             rho = rho_base + (1.0 if euler else 2.0) * dt * s.drho[i]
             self.rho_prev[i] = s.rho[i]
@@ -214,6 +270,7 @@ class Verlet(Integrator):
                 self.exclude_if_bad(i, moved)
             else:
                 self.boundary_density(i, rho)
+        self.advance_clock()
 
 
 def make_integrator(case, state, params):
