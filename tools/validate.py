@@ -1,5 +1,7 @@
 """Validation runs: the physics against exact solutions and experiments, as a report folder with a
-Markdown table of error measures (each with its definition) and a PNG plot per case.
+Markdown table of error measures (each with its definition) and a PNG plot per case. Each case's
+section is kept in <case>.md, so README.md gathers the newest run of every case run into the
+folder (running one case updates its section only).
 
     python tools/validate.py --quick                 # all cases, coarse: a few minutes on 2 cores
     python tools/validate.py dambreak2d poiseuille   # chosen cases, full resolution (long)
@@ -262,8 +264,9 @@ def spheric2(quick, out):
     t = data["time"]
     report_dir = os.path.dirname(os.path.dirname(out))
     shutil.copyfile(os.path.join(case.output.dir, "gauges.csv"), os.path.join(report_dir, "spheric2_gauges.csv"))
-    force = data["F_box_x"]
-    r.row(f"largest force on the box F_x [N] (at t = {t[np.argmax(force)]:.2f} s)", float(force.max()))
+    force = data["F_box_x"]  # the water comes from +x: the force on the box points to -x
+    strongest = int(np.argmax(np.abs(force)))
+    r.row(f"strongest force on the box F_x [N] (at t = {t[strongest]:.2f} s)", float(force[strongest]))
     r.panel("t [s]", "H [m]", f"water height, dp = {case.dp:g} m")
     for gauge in (g for g in case.gauges if g.type == "height"):
         h = data[gauge.name]
@@ -319,10 +322,10 @@ def plot(result, path):
     return path
 
 
-def markdown(result, image):
+def markdown(result, image, mode):
     fmt = lambda v: "" if v is None else f"{v:.5g}"  # noqa: E731
     pct = lambda e: "" if e is None else f"{100 * e:.2f} %"  # noqa: E731
-    lines = [f"## {result.title}", "", result.definition, "",
+    lines = [f"## {result.title}", "", f"{mode} run, {time.strftime('%Y-%m-%d')}. {result.definition}", "",
              "| measure | taichisph | reference | error |", "|---|---|---|---|"]
     lines += [f"| {m} | {fmt(s)} | {fmt(rf)} | {pct(e)} |" for m, s, rf, e in result.rows]
     if image:
@@ -340,17 +343,20 @@ def main(argv=None):
     args = parser.parse_args(argv)
     names = args.names or list(VALIDATIONS)
     os.makedirs(args.out, exist_ok=True)
-    sections = []
+    mode = "quick (coarse)" if args.quick else "full"
     for name in names:
         start = time.perf_counter()
         result = VALIDATIONS[name](args.quick, os.path.join(args.out, "runs", name))
         image = None if args.no_plots else plot(result, os.path.join(args.out, f"{name}.png"))
-        sections.append(markdown(result, image))
-        print(sections[-1], f"({time.perf_counter() - start:.0f} s)\n", flush=True)
-    mode = "quick (coarse)" if args.quick else "full"
+        section = markdown(result, image, mode)
+        with open(os.path.join(args.out, f"{name}.md"), "w") as f:
+            f.write(section)
+        print(section, f"({time.perf_counter() - start:.0f} s)\n", flush=True)
     report = os.path.join(args.out, "README.md")
-    with open(report, "w") as f:
-        f.write(f"# taichisph validation report, {mode} runs\n\n" + "\n".join(sections))
+    sections = [open(os.path.join(args.out, f"{n}.md")).read() for n in VALIDATIONS
+                if os.path.exists(os.path.join(args.out, f"{n}.md"))]
+    with open(report, "w") as f:  # every case run into this folder so far, the newest run of each
+        f.write("# taichisph validation report\n\n" + "\n".join(sections))
     print(f"report: {report}")
 
 
