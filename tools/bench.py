@@ -5,7 +5,7 @@ per stage (NL, PI, SU). Speed is measured here, never asserted in tests.
     python tools/bench.py                      # ~100k and ~300k particles, 1 and 2 threads
     python tools/bench.py --sizes 50000 --threads 2 --steps 10
     python tools/bench.py --case cases/bench/dambreak3d_dsph.yaml --sizes 0   # the case's own dp
-    python tools/bench.py --study --steps 5    # every optimisation variant at 4 sizes, PNG plots
+    python tools/bench.py --study --steps 10   # every optimisation variant at 4 sizes, PNG plots
 
 Columns: particles (all, fluid and boundary), particle-steps per second (all particles over the
 wall time of the steps), neighbours per fluid particle within 2h, pairs/s (fluid neighbour pairs
@@ -18,6 +18,7 @@ The first steps (kernel compilation, first touches) are run before the clock sta
 variants as ratios within one run: the machines are shared and noisy.
 """
 import argparse
+import csv
 import os
 import sys
 import time
@@ -136,29 +137,34 @@ STUDY_SIZES = [4_000, 30_000, 100_000, 300_000]
 
 
 def study(args, overrides):
-    """Every variant at every size and thread count: a table, a CSV and two PNG plots (time per
-    step against particles; speedup over the unoptimised version on one thread)."""
+    """Every variant at every size and thread count, the fastest of `repeats` interleaved rounds:
+    a table, a CSV and PNG plots (time per step against particles; speedup over the unoptimised
+    version on one thread; memory)."""
     os.makedirs(args.out, exist_ok=True)
-    results = []
+    best = {}  # (size, variant, threads) -> the fastest of the rounds
     print(f"{'variant':<34} " + HEADER)
     for size in args.sizes or STUDY_SIZES:
         dp = spacing_for(size, overrides, args.case)
-        for name, variant in STUDY_VARIANTS.items():
-            for threads in args.threads:
-                r = measure(dp, threads, args.steps, {**overrides, **variant}, args.case)
-                r["variant"] = name
-                results.append(r)
-                print(f"{name:<34} " + row_text(r), flush=True)
+        for _ in range(args.repeats):  # rounds interleave the variants: drifts hit all alike
+            for name, variant in STUDY_VARIANTS.items():
+                for threads in args.threads:
+                    r = measure(dp, threads, args.steps, {**overrides, **variant}, args.case)
+                    r["variant"] = name
+                    print(f"{name:<34} " + row_text(r), flush=True)
+                    key = (size, name, threads)
+                    if key not in best or r["ms_per_step"] < best[key]["ms_per_step"]:
+                        best[key] = r
+    results = list(best.values())
     base = {r["particles"]: r["ms_per_step"] for r in results
             if r["variant"] == next(iter(STUDY_VARIANTS)) and r["threads"] == min(args.threads)}
     for r in results:
         r["speedup"] = base[r["particles"]] / r["ms_per_step"]
     keys = ["variant", "threads", "particles", "fluid", "particle_steps_per_s", "ms_per_step", "NL_ms", "PI_ms",
             "SU_ms", "neighbours", "pairs_per_s", "bytes_per_particle", "speedup"]
-    with open(os.path.join(args.out, "study.csv"), "w") as f:
-        f.write(",".join(keys) + "\n")
-        for r in results:
-            f.write(",".join(str(r[k]) for k in keys) + "\n")
+    with open(os.path.join(args.out, "study.csv"), "w", newline="") as f:
+        table = csv.writer(f)
+        table.writerow(keys)
+        table.writerows([r[k] for k in keys] for r in results)
     print(f"\nspeedup over '{next(iter(STUDY_VARIANTS))}' on {min(args.threads)} thread(s), same size:")
     for r in results:
         print(f"  {r['variant']:<34} {r['threads']} thr {r['particles']:>8} particles: {r['speedup']:.2f}x")
@@ -215,6 +221,8 @@ def main(argv=None):
                         help="case overrides, e.g. --set solver.cell=h")
     parser.add_argument("--study", action="store_true", help="the optimisation study: every variant, plots")
     parser.add_argument("--out", default=os.path.join("out", "bench"), help="where --study writes")
+    parser.add_argument("--repeats", type=int, default=2,
+                        help="--study: rounds over the variants; each keeps its fastest round")
     args = parser.parse_args(argv)
     overrides = {"solver.arch": args.arch}
     overrides.update(dict(parse_override(s) for s in args.set))
