@@ -41,3 +41,12 @@ def test_lobovsky_measures_on_a_known_signal():
     impact, peak, mean = validate.pressure_measures(t, ramp, smooth)
     assert abs(impact - 2.0) <= 0.001 and abs(mean - 0.4) < 1e-9
     assert abs(peak - 0.7) < 0.002  # at the end the window is one-sided: 0.1 (7 - 0.0125)
+
+
+def test_gpu_check_dry_run_on_the_cpu(tmp_path):
+    """tools/gpu_check.py cannot run here for real (no GPU); its dry run walks every line of it."""
+    run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "gpu_check.py"), "--arch", "cpu",
+                          "--sizes", "5000", "--blocks", "0", "--steps", "1", "--agree-steps", "1"],
+                         capture_output=True, text=True, timeout=600, env={**os.environ, "OUT": str(tmp_path)})
+    assert run.returncode == 0, run.stderr
+    assert ": agree" in run.stdout and (tmp_path / "gpu_check.json").exists()

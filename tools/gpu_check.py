@@ -9,6 +9,7 @@
 
     python tools/gpu_check.py                  # prints a table; writes gpu_check.json to $OUT if set
     python tools/gpu_check.py --sizes 1000000 --blocks 0 128 --steps 10
+    python tools/gpu_check.py --arch cpu --sizes 20000 --blocks 0 --steps 2   # a dry run, no GPU
 
 Exit status 1 when CPU and CUDA disagree, 2 when CUDA is not available.
 """
@@ -31,20 +32,21 @@ CASE = os.path.join(os.path.dirname(TOOLS), "cases", "bench", "dambreak3d_dsph.y
 
 
 def short_run(arch, steps):
+    """The comparison case after `steps` steps on `arch`, f32."""
     case = ts.load_case(CASE, {"solver.arch": arch, "solver.precision": "f32"})
     sim = ts.Simulation(case, outputs=False)
     sim.advance(steps)
     return case, sim.particles(), sim.time
 
 
-def agreement(steps):
+def agreement(steps, arch):
     case, cpu, t_cpu = short_run("cpu", steps)
-    _, gpu, t_gpu = short_run("cuda", steps)
+    _, gpu, t_gpu = short_run(arch, steps)
     same_ids = bool(np.array_equal(cpu["id"], gpu["id"]))
     dx = float(np.abs(cpu["pos"] - gpu["pos"]).max()) / case.dp if same_ids else float("inf")
     drho = float(np.abs(cpu["rho"] - gpu["rho"]).max()) / case.physics.rho0 if same_ids else float("inf")
     return {"steps": steps, "particles": int(len(cpu["id"])), "same_ids": same_ids,
-            "time_cpu": t_cpu, "time_cuda": t_gpu, "max_dx_over_dp": dx, "max_drho_over_rho0": drho,
+            "time_cpu": t_cpu, "time_device": t_gpu, "max_dx_over_dp": dx, "max_drho_over_rho0": drho,
             "agree": same_ids and dx < 1e-3 and drho < 1e-4}
 
 
@@ -55,21 +57,23 @@ def main(argv=None):
                         help="solver.block_dim values to time (0: Taichi's default)")
     parser.add_argument("--steps", type=int, default=20)
     parser.add_argument("--agree-steps", type=int, default=20)
+    parser.add_argument("--arch", default="cuda", choices=["cuda", "cpu"],
+                        help="cpu: a dry run of this script where there is no GPU (CPU against CPU)")
     args = parser.parse_args(argv)
-    if not cuda_available():
-        print("no CUDA driver on this machine: nothing to check")
+    if args.arch == "cuda" and not cuda_available():
+        print("no CUDA driver on this machine: nothing to check (--arch cpu for a dry run)")
         return 2
-    report = {"agreement": agreement(args.agree_steps), "speed": []}
+    report = {"agreement": agreement(args.agree_steps, args.arch), "speed": []}
     a = report["agreement"]
-    print(f"CPU vs CUDA after {a['steps']} steps of {a['particles']} particles: max |dx| = "
+    print(f"CPU vs {args.arch} after {a['steps']} steps of {a['particles']} particles: max |dx| = "
           f"{a['max_dx_over_dp']:.2e} dp, max |drho| = {a['max_drho_over_rho0']:.2e} rho0, "
-          f"t = {a['time_cpu']:.6f} / {a['time_cuda']:.6f} s: {'agree' if a['agree'] else 'DISAGREE'}")
+          f"t = {a['time_cpu']:.6f} / {a['time_device']:.6f} s: {'agree' if a['agree'] else 'DISAGREE'}")
     print(f"{'particles':>10} {'block':>5} {'p-steps/s':>13} {'ms/step':>8} {'PI ms':>8} {'NL ms':>7} "
           f"{'SU ms':>7} {'B/part':>6}")
     for size in args.sizes:
-        dp = bench.spacing_for(size, {"solver.arch": "cuda"}, CASE)
+        dp = bench.spacing_for(size, {"solver.arch": args.arch}, CASE)
         for block in args.blocks:
-            r = bench.measure(dp, 0, args.steps, {"solver.arch": "cuda", "solver.block_dim": block}, CASE)
+            r = bench.measure(dp, 0, args.steps, {"solver.arch": args.arch, "solver.block_dim": block}, CASE)
             r["block_dim"] = block
             report["speed"].append(r)
             print(f"{r['particles']:>10} {block:>5} {r['particle_steps_per_s']:>13,.0f} {r['ms_per_step']:>8.2f} "
