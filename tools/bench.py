@@ -191,14 +191,15 @@ def plot_study(results, out):
             style = dict(color=colours[k], linestyle="-" if threads > 1 else "--", marker="o", markersize=3)
             left.plot(n, [r["ms_per_step"] for r in rows], label=f"{name}, {threads} thr", **style)
             right.plot(n, [r["speedup"] for r in rows], label=f"{name}, {threads} thr", **style)
-        memory.barh(k, next(r["bytes_per_particle"] for r in results if r["variant"] == name
-                            and r["particles"] == largest), color=colours[k])
+        size = next(r["bytes_per_particle"] for r in results if r["variant"] == name and r["particles"] == largest)
+        memory.barh(k, size, color=colours[k])
+        memory.text(size, k, f" {size:.0f}", va="center", fontsize=7)
     left.set(xscale="log", yscale="log", xlabel="particles", ylabel="ms per step",
              title="runtime per step (3D dam break; dashed: 1 thread)")
     right.set(xscale="log", xlabel="particles", ylabel="speedup",
               title="speedup over the unoptimised version on 1 thread")
     right.legend(fontsize=6)
-    memory.set(yticks=range(len(STUDY_VARIANTS)), yticklabels=list(STUDY_VARIANTS), xscale="log",
+    memory.set(yticks=range(len(STUDY_VARIANTS)), yticklabels=list(STUDY_VARIANTS),
                xlabel="bytes per particle", title=f"memory at {largest} particles")
     memory.tick_params(axis="y", labelsize=7)
     fig.tight_layout()
