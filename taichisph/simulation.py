@@ -86,8 +86,7 @@ class Simulation:
         lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
         self.grid_lo = lo
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
-        self.verlet = (VerletList(self.state, self.grid, self.params, self.params.verlet_skin,
-                                  self.params.verlet_rebuild_every, self.integrator.n_excluded)
+        self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
                        if self.params.verlet_skin > 0 else None)
         self.forces = Interaction(self.state, self.grid, self.params, self.verlet)
         self.gauges, points = make_gauges(case)

@@ -9,8 +9,9 @@ slots (no reorder) and PI walks the list instead of the cell rows, testing r < 2
   beyond 2h + skin within C steps is missed (the skin must cover C steps of motion);
 - improved (`rebuild_every: 0`, the default): rebuilt when some fluid particle has moved more than
   half the skin since the last build, so no pair is ever missed.
-Either is rebuilt when a particle was excluded, and whenever the cell order changes (outputs,
-checkpoints). The list costs K slots of 4 bytes per particle, K about (1 + skin)^dim times the
+Either is rebuilt when a particle was excluded, and when a checkpoint re-sorts the cells. Deciding
+reads the excluded count (and, improved, the largest displacement) back every step: a host round
+trip per step that the cell-list default does not make. The list costs K slots of 4 bytes per particle, K about (1 + skin)^dim times the
 neighbour count: the memory the paper weighs against a few per cent of speed.
 """
 
@@ -31,13 +32,13 @@ def list_capacity(params, skin):
 
 @ti.data_oriented
 class VerletList:
-    def __init__(self, state, grid, params, skin, rebuild_every, n_excluded):
+    def __init__(self, state, grid, params, n_excluded):
         self.state, self.grid = state, grid
         self.dim = params.dim
-        self.skin = skin
+        skin = params.verlet_skin
         self.radius2 = (2.0 * params.h + skin) ** 2
         self.half_skin2 = (0.5 * skin) ** 2
-        self.rebuild_every = rebuild_every
+        self.rebuild_every = params.verlet_rebuild_every
         self.n_excluded = n_excluded  # the integrator's count: a rise means a rebuild
         self.slots = list_capacity(params, skin)
         cap = state.capacity
