@@ -300,6 +300,15 @@ SCHEMA = Section({
     }),
     "geometry": ListOf(GEOMETRY_ENTRY, min_items=1),
     "gauges": ListOf(GAUGE, default=[]),
+    "parallel": Section({
+        "axis": Choice(["auto", "x", "y", "z"], "auto",
+                       doc="slab axis of a multi-process run; auto: the domain's longest non-periodic axis"),
+        "balance": Choice(["time", "count", "none"], "time",
+                          doc="move the slab faces to equal PI time, equal particle counts, or never"),
+        "balance_every": Number(200, low=1, integer=True, doc="steps between rebalances"),
+        "capacity": Number(2.0, low=1.0, doc="particle slots per rank, as a multiple of the mean "
+                                             "share (owned and ghosts; capped at all particles)"),
+    }, default={}),
     "output": Section({
         "dir": Text(default=None),
         "vtk": Flag(True), "hdf5": Flag(True), "frames": Flag(True),
@@ -459,6 +468,8 @@ def _check_consistency(case):
                 raise CaseError(_join(body.path, "fluid.box"),
                                 {"min": body.shape.min, "max": body.shape.max},
                                 f"a fluid box inside the domain {lo} - {hi}")
+    if case.parallel.axis != "auto" and "xyz".index(case.parallel.axis) >= case.dim:
+        raise CaseError("parallel.axis", case.parallel.axis, f"auto or an axis of a {case.dim}D case")
     if case.solver.neighbour_list == "verlet" and case.solver.pairs == "symmetric":
         raise CaseError("solver.pairs", "symmetric", "gather with solver.neighbour_list: verlet")
     if not any(b.role == "fluid" for b in case.geometry):

@@ -1,8 +1,18 @@
-"""Command line: `taichisph run case.yaml`, `taichisph check case.yaml`, `taichisph info`."""
+"""Command line: `taichisph run case.yaml`, `taichisph check case.yaml`, `taichisph info`.
+
+`mpiexec -n R taichisph run case.yaml` runs a case on R ranks, and `taichisph run case.yaml
+--ranks R` starts that mpiexec. On several ranks an error every rank meets alike (a bad case, an
+unstable run, a signal) ends each rank with its exit code, said once by rank 0; an error in one
+rank alone (a full disk on the rank that writes, a bug) aborts every rank with its message, so no
+rank is left waiting for it.
+"""
 from __future__ import annotations
 
 import argparse
 import logging
+import os
+import shutil
+import subprocess
 import sys
 
 from . import __version__
@@ -27,8 +37,28 @@ def cmd_run(args):
     case = _load(args)
     sim = Simulation(case, resume=args.resume, overwrite=args.overwrite)
     sim.run()
-    print(f"done: t = {sim.time:.4f} s in {sim.steps} steps, {sim.excluded} particles excluded; "
-          f"outputs in {case.output.dir}")
+    if sim.rank == 0:
+        print(f"done: t = {sim.time:.4f} s in {sim.steps} steps, {sim.excluded} particles excluded; "
+              f"outputs in {case.output.dir}")
+
+
+def launch_ranks(argv, ranks):
+    """Run this command again under `mpiexec -n ranks` (the one beside this Python, from the
+    mpich wheel, or the first on PATH); returns its exit code."""
+    here = os.path.join(os.path.dirname(sys.executable), "mpiexec")
+    mpiexec = here if os.path.exists(here) else shutil.which("mpiexec")
+    if mpiexec is None:
+        print("error: --ranks needs mpiexec: pip install 'taichisph[mpi]' (mpi4py and the mpich "
+              "wheel), or a system MPI", file=sys.stderr)
+        return 2
+    rest = [a for i, a in enumerate(argv) if not _is_ranks_option(argv, i)]
+    return subprocess.call([mpiexec, "-n", str(ranks), sys.executable, "-m", "taichisph", *rest])
+
+
+def _is_ranks_option(argv, i):
+    arg = argv[i]
+    return (arg == "--ranks" or arg.startswith("--ranks=")
+            or (i > 0 and argv[i - 1] == "--ranks"))
 
 
 def cmd_check(args):
@@ -67,29 +97,61 @@ def main(argv=None):
                            help="continue from the newest valid checkpoint in the output folder")
             p.add_argument("--overwrite", action="store_true",
                            help="write into an output folder that holds another case's results")
+            p.add_argument("--ranks", type=int, metavar="R",
+                           help="run on R MPI ranks (starts mpiexec -n R)")
         p.set_defaults(func=func)
     sub.add_parser("info", help="versions and devices").set_defaults(func=cmd_info)
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
+    if getattr(args, "ranks", None) is not None:
+        if args.ranks < 1:
+            parser.error(f"--ranks: got {args.ranks}, expected an integer >= 1")
+        from .parallel.comm import launched_by_mpi
+
+        if not launched_by_mpi():
+            return launch_ranks(argv, args.ranks)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     from .output.checkpoint import CheckpointError
+    from .parallel.comm import world
     from .simulation import DiskFull, OutputDirInUse, RunInterrupted
     from .sph.integrate import UnstableRun
+
+    comm = world() if args.command == "run" else None
+    rank = comm.Get_rank() if comm else 0
+
+    def say(text):
+        if rank == 0:
+            print(text, file=sys.stderr)
 
     try:
         args.func(args)
     except (CaseError, FileNotFoundError, CheckpointError, OutputDirInUse) as err:
-        print(f"error: {err}", file=sys.stderr)
+        say(f"error: {err}")
         return 2
     except UnstableRun as err:
-        print(f"unstable: {err}", file=sys.stderr)
+        say(f"unstable: {err}")
         return 3
-    except DiskFull as err:
-        print(f"stopped: {err}", file=sys.stderr)
-        return 4
     except RunInterrupted as err:
-        print(f"stopped: {err}", file=sys.stderr)
+        say(f"stopped: {err}")
         return 128 + err.signum
+    except DiskFull as err:
+        if comm is None:
+            print(f"stopped: {err}", file=sys.stderr)
+            return 4
+        _abort(comm, rank, f"stopped: {err}", 4)
+    except Exception as err:  # one rank's failure must not leave the others waiting
+        if comm is None:
+            raise
+        _abort(comm, rank, f"error: {type(err).__name__}: {err}", 1)
     return 0
+
+
+def _abort(comm, rank, message, code):
+    import traceback
+
+    traceback.print_exc(file=sys.stderr)
+    print(f"rank {rank} of {comm.Get_size()}: {message}; ending every rank", file=sys.stderr, flush=True)
+    comm.Abort(code)
 
 
 if __name__ == "__main__":

@@ -36,8 +36,9 @@ class Probes:
         self.weight = ti.field(state.real, self.n)
         self.press = ti.field(state.real, self.n)
         self.vel = ti.Vector.field(self.dim, state.real, self.n)
+        self.points_np = np.asarray(points, dtype=np.float64).reshape(-1, self.dim)
         if self.count:
-            self.points.from_numpy(np.asarray(points, dtype=state.np_real))
+            self.points.from_numpy(self.points_np.astype(state.np_real))
 
     @ti.kernel
     def evaluate(self):
@@ -65,23 +66,23 @@ class Probes:
 
 
 class Readings:
-    """What the gauges read at one time, each computed at most once (and only if a gauge needs it)."""
+    """What the gauges read at one time, each computed at most once (and only if a gauge needs
+    it), over all ranks of a multi-process run."""
 
     def __init__(self, sim):
         self.sim = sim
 
     @cached_property
     def probe(self):
-        return self.sim.probes.read()
+        return self.sim.probe_sums()
 
     @cached_property
     def body_forces(self):
         return self.sim.boundary_forces()
 
     @cached_property
-    def fluid_pos(self):
-        n_fluid = self.sim.state.counts()[1]
-        return self.sim.state.pos.to_numpy()[:n_fluid]
+    def front(self):
+        return self.sim.front()
 
 
 class Gauge:
@@ -98,8 +99,7 @@ class FrontGauge(Gauge):
         super().__init__(spec, [spec.name])
 
     def values(self, readings):
-        x = readings.fluid_pos[:, 0]
-        return [float(x.max()) if len(x) else float("nan")]
+        return [readings.front]
 
 
 class PointGauge(Gauge):

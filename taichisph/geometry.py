@@ -40,6 +40,10 @@ class Particles:
     def n_fluid(self):
         return int(np.count_nonzero(self.kind == FLUID))
 
+    def subset(self, mask):
+        return Particles(self.pos[mask], self.vel[mask], self.rho[mask], self.mass[mask],
+                         self.kind[mask], self.body[mask])
+
 
 def smoothing_length(case):
     """h = coefh * sqrt(dim) * dp (PHYSICS.md)."""

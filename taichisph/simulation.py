@@ -2,6 +2,8 @@
 
 The stages receive the state and return nothing but dt; PI is handed to the integrator as the
 `evaluate` callable, the seam where a multi-process run refreshes its halo before each PI.
+Started by mpiexec on several ranks, each process holds one slab (parallel/domain.py): NL adds
+migration and halos, PI and dt are global, the gauges are reduced and rank 0 writes every file.
 """
 from __future__ import annotations
 
@@ -22,6 +24,8 @@ from . import __version__, backend
 from .gauges import Probes, Readings, make_gauges
 from .geometry import build_particles, still_water_height
 from .output import atomic_path, checkpoint, remove_partials
+from .parallel import comm as mpi
+from .parallel.slabs import plan_slabs
 from .output.frames import FrameWriter
 from .output.hdf5 import HDF5Writer
 from .output.table import GaugeTable
@@ -76,19 +80,40 @@ class Simulation:
         import taichi as ti
 
         self.case = case
-        self.arch, self.real, self.threads = backend.init(case.solver.arch, case.solver.threads,
-                                                          case.solver.precision)
+        self.comm = mpi.world()
+        self.rank = self.comm.Get_rank() if self.comm else 0
+        threads = case.solver.threads
+        if self.comm and not threads:  # the ranks on one machine share its cores
+            threads = max(1, (os.cpu_count() or 1) // mpi.ranks_on_this_node(self.comm))
+        if self.rank:
+            log.setLevel(logging.WARNING)  # rank 0 speaks for the run
+        self.arch, self.real, self.threads = backend.init(case.solver.arch, threads, case.solver.precision)
         self.params = params_from_case(case)
         particles = build_particles(case)
-        self.n_initial = particles.n
-        self.state = ParticleState(particles, self.real, shifting=self.params.shift_coef != 0)
-        self.integrator = make_integrator(case, self.state, self.params)
+        self.n_initial, self.n_fluid0 = particles.n, particles.n_fluid
         lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
         self.grid_lo = lo
+        shifting = self.params.shift_coef != 0
+        self.plan = None
+        if self.comm:
+            self.plan = plan_slabs(case, self.params.h, self.comm.Get_size(), particles.pos, lo, ncell, cell_sizes)
+            mine = self.plan.owns(particles.pos, self.rank)
+            self.state = ParticleState(particles.subset(mine), self.real, shifting, capacity=self.plan.capacity,
+                                       ids=np.nonzero(mine)[0], roles=True)
+        else:
+            self.state = ParticleState(particles, self.real, shifting)
+        self.integrator = make_integrator(case, self.state, self.params)
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
         self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
                        if self.params.verlet_skin > 0 else None)
         self.forces = Interaction(self.state, self.grid, self.params, self.verlet)
+        self.domain = None
+        if self.comm:
+            from .parallel.domain import SlabDomain
+
+            self.domain = SlabDomain(self.comm, self.state, self.grid, self.forces, self.plan,
+                                     case.parallel.balance, case.parallel.balance_every)
+        self.excluded_total = 0  # over all ranks, as of the last health check (multi-process)
         self.gauges, points = make_gauges(case)
         self.probes = Probes(self.state, self.grid, self.forces, points)
         self.timers = StageTimers(ti.sync)
@@ -96,9 +121,10 @@ class Simulation:
         self.outputs = outputs
         self.view_lo = np.minimum(case.domain.min, particles.pos.min(axis=0) - case.dp / 2)
         self.view_hi = np.maximum(case.domain.max, particles.pos.max(axis=0) + case.dp / 2)
-        self.writers = self._make_writers() if outputs else []
+        self.writes = outputs and self.rank == 0  # rank 0 writes every file of the run
+        self.writers = self._make_writers() if self.writes else []
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
-                      if outputs and self.gauges else None)
+                      if self.writes and self.gauges else None)
         self.output_times = []      # simulated times of the outputs written so far
         self.next_output = 0.0
         self.next_gauge = 0.0
@@ -112,19 +138,29 @@ class Simulation:
             self._resume()
         self.update_neighbours(step=False, force=True)
         log.info("%s: %d particles (%d fluid, %d boundary), dim %d, dp %g, h %.4g, c0 %.4g m/s, "
-                 "arch %s, threads %d, %s", case.name, particles.n, particles.n_fluid,
+                 "arch %s, threads %d, %s%s", case.name, particles.n, particles.n_fluid,
                  particles.n - particles.n_fluid, case.dim, case.dp, self.params.h, self.params.c0,
-                 self.arch, self.threads, case.solver.precision)
+                 self.arch, self.threads, case.solver.precision,
+                 f", {self.comm.Get_size()} ranks: slabs along {'xyz'[self.plan.axis]}, faces "
+                 f"{np.round(self.plan.faces, 4).tolist()}" if self.comm else "")
 
     # ------------------------------------------------------------------ public
     @property
     def excluded(self):
+        """Fluid particles excluded so far (over all ranks: as of the last health check)."""
+        if self.domain:
+            return self.excluded_total
         return int(self.integrator.n_excluded[None])
 
     def particles(self):
         """Live particles (excluded ones left out), ordered by id: pos, vel, rho, press, mass,
-        kind (0 fluid, 1 boundary), id, body, as numpy arrays."""
+        kind (0 fluid, 1 boundary), id, body, as numpy arrays. Over several ranks: gathered on
+        rank 0 (every rank must call it), None on the others."""
         snap = self.state.snapshot()
+        if self.domain:
+            snap = self.domain.gather_snapshot(snap)
+            if snap is None:
+                return None
         snap["press"] = self.params.pressure(snap["rho"])
         return snap
 
@@ -186,7 +222,7 @@ class Simulation:
         """Advance to `until` (default the case's time.end), writing outputs, gauges and
         checkpoints. SIGINT or SIGTERM: finish the step, write a checkpoint, raise RunInterrupted."""
         until = self.case.time.end if until is None else until
-        file_log = self._open_log() if self.outputs else None
+        file_log = self._open_log() if self.writes else None
         progress = Progress(self, until)
         try:
             with self._signals_caught():
@@ -200,17 +236,26 @@ class Simulation:
                     elif self.steps % HEALTH_EVERY == 0:
                         self._check_health()
                     progress.maybe_print()
-                    if self._signal is not None:
-                        raise RunInterrupted(self._signal, self.write_checkpoint(), self.time)
-                    if self.checkpoint_every and (wallclock.perf_counter() - self.last_checkpoint
-                                                  >= self.checkpoint_every):
+                    stop, save = self._signal is not None, bool(
+                        self.checkpoint_every
+                        and wallclock.perf_counter() - self.last_checkpoint >= self.checkpoint_every)
+                    if self.domain:  # any rank's signal stops all; rank 0's clock saves
+                        stop, save = self.domain.agree(stop, save)
+                    if stop:
+                        raise RunInterrupted(self._signal or signal.SIGTERM, self.write_checkpoint(), self.time)
+                    if save:
                         self.write_checkpoint()
                 if not self.output_times or self.time > self.output_times[-1] + 1e-12:
                     self._observe(force_output=True)
                 if self.outputs:
                     self.write_checkpoint()  # the end state, to extend the run later (--resume)
             progress.done()
-            log.info(self.timers.report(self.steps, self.state.counts()[0]))
+            log.info(self.timers.report(self.steps, self.n_initial))
+            if self.domain:
+                for line in self.domain.gather_reports(self.steps):
+                    log.info(line)
+                if self.writes:
+                    self.domain.write_balance_table(self.case.output.dir)
         except OSError as err:
             if err.errno != errno.ENOSPC:
                 raise
@@ -218,7 +263,8 @@ class Simulation:
                            f"({err.filename or err}); every file written so far is complete "
                            "(written atomically); free space and continue with --resume") from err
         except UnstableRun as err:
-            log.error("unstable: %s", err)
+            if self.rank == 0:
+                log.error("unstable: %s", err)
             if self.outputs:  # leave the state for diagnosis
                 self._record(force_output=True)
                 log.error("final output at t = %.6g s and checkpoint %s written for diagnosis",
@@ -234,25 +280,58 @@ class Simulation:
         """Save the full state (atomically; the newest two are kept); returns the file's path."""
         self.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
         arrays = self.state.save()
+        excluded = self.excluded
+        if self.domain:
+            arrays = self.domain.gather_state(arrays)
+            excluded = self.domain.sum(int(self.integrator.n_excluded[None]))
+            if arrays is None:  # not rank 0: rank 0 writes
+                return self.domain.comm.bcast(None, root=0)
         arrays.update(
             time=np.float64(self.time), steps=np.int64(self.steps),
-            step_count=np.int64(self.integrator.step_count), excluded=np.int64(self.excluded),
+            step_count=np.int64(self.integrator.step_count), excluded=np.int64(excluded),
             output_times=np.asarray(self.output_times, dtype=np.float64),
             next_output=np.float64(self.next_output), next_gauge=np.float64(self.next_gauge))
         path = checkpoint.write(self.case.output.dir, self.fingerprint, arrays, self.steps)
         self.last_checkpoint = wallclock.perf_counter()
         log.info("checkpoint at t = %.6g s, step %d: %s", self.time, self.steps, path)
+        if self.domain:
+            self.domain.comm.bcast(path, root=0)
         return path
 
     def boundary_forces(self):
-        """{body index: net force (dim,)} that the fluid exerts on each boundary body now."""
+        """{body index: net force (dim,)} that the fluid exerts on each boundary body now
+        (summed over ranks: every rank must call it)."""
         self.forces.boundary_forces()
         n_live, n_fluid = self.state.counts()
-        acc = self.state.acc.to_numpy()[n_fluid:n_live]
-        mass = self.state.mass.to_numpy()[n_fluid:n_live]
-        body = self.state.body.to_numpy()[n_fluid:n_live]
+        owned = self.state.owned()[n_fluid:n_live]
+        acc = self.state.acc.to_numpy()[n_fluid:n_live][owned]
+        mass = self.state.mass.to_numpy()[n_fluid:n_live][owned]
+        body = self.state.body.to_numpy()[n_fluid:n_live][owned]
         force = acc * mass[:, None]
-        return {int(b): force[body == b].sum(axis=0) for b in np.unique(body)}
+        if not self.domain:
+            return {int(b): force[body == b].sum(axis=0) for b in np.unique(body)}
+        bodies = [i for i, b in enumerate(self.case.geometry) if b.role == "boundary"]
+        local = np.array([force[body == b].sum(axis=0) for b in bodies]).reshape(len(bodies), -1)
+        return dict(zip(bodies, self.domain.sum_array(local)))
+
+    def probe_sums(self):
+        """The gauges' kernel sums at their points (sum V W, sum P V W, sum v V W), each point's
+        from the rank that owns it (every rank must call it)."""
+        weight, press, vel = self.probes.read()
+        if self.domain:
+            mine = self.domain.owns(self.probes.points_np)
+            weight, press, vel = (self.domain.sum_array(a * mine.reshape(-1, *[1] * (a.ndim - 1)))
+                                  for a in (weight, press, vel))
+        return weight, press, vel
+
+    def front(self):
+        """The largest x of the fluid particles (NaN without fluid)."""
+        n_fluid = self.state.counts()[1]
+        x = self.state.pos.to_numpy()[:n_fluid][self.state.owned()[:n_fluid], 0]
+        front = float(x.max()) if len(x) else -np.inf
+        if self.domain:
+            front = self.domain.max(front)
+        return front if np.isfinite(front) else float("nan")
 
     def gauge_values(self):
         """{column: value} of every gauge now (the neighbour list must be current)."""
@@ -267,7 +346,12 @@ class Simulation:
         (a checkpoint saves a freshly sorted state). Between steps (`step` False) the cells are
         fit for probes either way: Verlet-list cells cover 2h + skin, and no particle has moved
         half the skin since the last sort."""
-        if self.verlet is None:
+        if self.domain:
+            if (step and self.domain.balance != "none" and self.steps
+                    and self.steps % self.domain.balance_every == 0):
+                self.domain.rebalance(self.steps)
+            self.domain.redistribute()
+        elif self.verlet is None:
             self.grid.update()
         else:
             self.verlet.update(step, force)
@@ -275,7 +359,10 @@ class Simulation:
     # ------------------------------------------------------------------ internals
     def _evaluate(self):
         with self.timers("PI"):
-            self.forces.compute()
+            if self.domain:
+                self.domain.interact()
+            else:
+                self.forces.compute()
 
     def _make_writers(self):
         case, out = self.case, self.case.output
@@ -295,14 +382,19 @@ class Simulation:
 
     def _resume(self):
         path, arrays = checkpoint.newest_valid(self.case.output.dir, self.fingerprint)
+        excluded = int(arrays["excluded"])
+        if self.domain:  # this rank's share; rank 0 carries the count of the excluded
+            arrays = self.domain.share_of(arrays)
+            self.excluded_total = excluded
+            excluded = excluded if self.rank == 0 else 0
         self.state.load(arrays)
         self.time, self.steps = float(arrays["time"]), int(arrays["steps"])
         self.integrator.clock[None] = self.time
         self.integrator.step_count = int(arrays["step_count"])
-        self.integrator.n_excluded[None] = int(arrays["excluded"])
+        self.integrator.n_excluded[None] = excluded
         self.output_times = [float(t) for t in arrays["output_times"]]
         self.next_output, self.next_gauge = float(arrays["next_output"]), float(arrays["next_gauge"])
-        if self.outputs:
+        if self.writes:
             for w in self.writers:
                 w.resume(len(self.output_times), self.output_times)
             if self.table:
@@ -310,7 +402,20 @@ class Simulation:
         log.info("resumed from %s at t = %.6g s, step %d", path, self.time, self.steps)
 
     def _claim_output_dir(self, allow_other):
-        """Refuse to mix this case's results with another case's in one folder (unless asked)."""
+        """Refuse to mix this case's results with another case's in one folder (unless asked);
+        rank 0 decides for all ranks."""
+        refusal = None
+        if self.rank == 0:
+            try:
+                self._claim_output_dir_here(allow_other)
+            except OutputDirInUse as err:
+                refusal = str(err)
+        if self.domain:
+            refusal = self.domain.comm.bcast(refusal, root=0)
+        if refusal:
+            raise OutputDirInUse(refusal)
+
+    def _claim_output_dir_here(self, allow_other):
         remove_partials(self.case.output.dir)  # what a killed run's interrupted writes left
         marker = os.path.join(self.case.output.dir, "run.json")
         if os.path.exists(marker) and not allow_other:
@@ -345,7 +450,7 @@ class Simulation:
                 signal.signal(sig, old)
 
     def _start_outputs(self):
-        if self.outputs:
+        if self.writes:
             checkpoint.clear(self.case.output.dir)
         for w in self.writers:
             w.start()
@@ -360,12 +465,13 @@ class Simulation:
 
     def _record(self, force_output):
         t = self.time
-        if self.table and (t >= self.next_gauge - 1e-12 or force_output):
-            values = self.gauge_values()
-            self.table.write(t, [values[c] for c in self.table.columns])
+        if self.outputs and self.gauges and (t >= self.next_gauge - 1e-12 or force_output):
+            values = self.gauge_values()  # on every rank: the sums are global
+            if self.table:
+                self.table.write(t, [values[c] for c in self.table.columns])
             self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
         if t >= self.next_output - 1e-12 or force_output:
-            if self.writers:
+            if self.writers or (self.domain and self.outputs):  # a gather needs every rank
                 snap = self.particles()
                 for w in self.writers:
                     w.write(snap, t, len(self.output_times))
@@ -376,13 +482,20 @@ class Simulation:
         """Stop (UnstableRun) on failed boundary particles or too many excluded fluid particles."""
         when = f"at t = {self.time:.6g} s, step {self.steps}"
         failed = int(self.integrator.n_boundary_failed[None])
+        example = None
         if failed:
             pid = int(self.integrator.failed_id[None])
             slot = int(np.nonzero(self.state.pid.to_numpy() == pid)[0][0])
-            where = np.round(self.state.pos.to_numpy()[slot], 4).tolist()
+            example = (pid, np.round(self.state.pos.to_numpy()[slot], 4).tolist())
+        if self.domain:
+            failed = self.domain.sum(failed)
+            example = next((e for e in self.domain.comm.allgather(example) if e is not None), None)
+            self.excluded_total = self.domain.sum(int(self.integrator.n_excluded[None]))
+        if failed:
             raise UnstableRun(f"{failed} boundary particle density updates were not finite or above "
-                              f"{self.params.rho_max:g} kg/m^3 {when}; e.g. boundary particle id {pid} at {where}")
-        limit = self.case.solver.max_excluded * (self.n_initial - self.state.n_boundary0)
+                              f"{self.params.rho_max:g} kg/m^3 {when}; e.g. boundary particle id "
+                              f"{example[0]} at {example[1]}")
+        limit = self.case.solver.max_excluded * self.n_fluid0
         if self.excluded > limit:
             raise UnstableRun(f"{self.excluded} fluid particles excluded {when}, more than "
                               f"solver.max_excluded = {self.case.solver.max_excluded:g} of the fluid "
@@ -390,13 +503,18 @@ class Simulation:
                               f"{self.params.rho_min:g}-{self.params.rho_max:g} kg/m^3, or too fast)")
 
     def _fastest_particle(self):
-        """Where a blow-up starts: the fluid particle with the largest acceleration."""
+        """Where a blow-up starts: the fluid particle with the largest acceleration (of all ranks)."""
         n_fluid = self.state.counts()[1]
         acc = np.nan_to_num(self.state.acc.to_numpy()[:n_fluid], nan=np.inf)
-        k = int(np.argmax((acc * acc).sum(axis=1)))
-        pos = self.state.pos.to_numpy()[k]
-        return (f"largest acceleration at particle id {self.state.pid.to_numpy()[k]}, "
-                f"position {np.round(pos, 4).tolist()}")
+        acc2 = np.where(self.state.owned()[:n_fluid], (acc * acc).sum(axis=1), -1.0)
+        candidate = (-1.0, 0, [])
+        if len(acc2):
+            k = int(np.argmax(acc2))
+            candidate = (float(acc2[k]), int(self.state.pid.to_numpy()[k]),
+                         np.round(self.state.pos.to_numpy()[k], 4).tolist())
+        if self.domain:
+            candidate = max(self.domain.comm.allgather(candidate), key=lambda c: c[0])
+        return f"largest acceleration at particle id {candidate[1]}, position {candidate[2]}"
 
     def _open_log(self):
         handler = logging.FileHandler(os.path.join(self.case.output.dir, "run.log"), mode="a")
@@ -434,7 +552,7 @@ class Progress:
 
     def __init__(self, sim, until):
         self.sim, self.until = sim, until
-        self.every = sim.case.output.progress_every
+        self.every = sim.case.output.progress_every if sim.rank == 0 else 0
         self.t0 = wallclock.perf_counter()
         self.last = self.t0
         self.sim_t0, self.steps0 = sim.time, sim.steps

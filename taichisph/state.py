@@ -4,6 +4,12 @@ The live particles are the first `n_live` slots, fluid first: slots [0, n_fluid)
 [n_fluid, n_live) boundary, an order the neighbour list (sph/cells.py) restores at every step.
 `carried` names the fields that the reorder moves with the particles (integrators add theirs):
 together with the counts they are the whole particle state, what a checkpoint saves.
+
+In a multi-process run (parallel/domain.py) a rank's slots also hold ghosts, copies of the
+neighbouring ranks' particles within the halo width: they take part in PI as neighbours and are not
+integrated. A `role` field then says, per particle, its kind and whether it is a ghost (and from
+which side) or an owned particle the neighbours need (ROLE_* bits); the sort reads the kind from
+it instead of from the slot.
 """
 
 import numpy as np
@@ -11,77 +17,128 @@ import taichi as ti
 
 from .geometry import BOUNDARY, FLUID
 
+ROLE_BOUNDARY = 1                       # the kind: fluid 0, boundary 1
+GHOST_LOWER, GHOST_UPPER = 2, 4         # a ghost received from the lower / upper neighbour rank
+SEND_LOWER, SEND_UPPER = 8, 16          # an owned particle within the halo width of that face
+GHOST = GHOST_LOWER | GHOST_UPPER
+SEND = SEND_LOWER | SEND_UPPER
+
 
 @ti.data_oriented
 class ParticleState:
-    def __init__(self, particles, real, shifting=False):
+    def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False):
+        """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
+        ids (default 0..N-1); `roles`: allocate the role field (a multi-process run)."""
         n, dim = particles.n, particles.pos.shape[1]
-        self.capacity, self.dim, self.real = n, dim, real
-        self.pos = ti.Vector.field(dim, real, n)
-        self.vel = ti.Vector.field(dim, real, n)
-        self.rho = ti.field(real, n)
-        self.mass = ti.field(real, n)
-        self.pid = ti.field(ti.i32, n)      # particle id, fixed for the life of a particle
-        self.body = ti.field(ti.i32, n)     # geometry entry that made it (gauges, colouring)
-        self.acc = ti.Vector.field(dim, real, n)   # PI output: dv/dt without gravity
-        self.drho = ti.field(real, n)              # PI output: drho/dt
-        self.excluded = ti.field(ti.i32, n)         # set by SU, removed by the next NL
+        capacity = capacity or n
+        self.capacity, self.dim, self.real = capacity, dim, real
+        cap = capacity
+        self.pos = ti.Vector.field(dim, real, cap)
+        self.vel = ti.Vector.field(dim, real, cap)
+        self.rho = ti.field(real, cap)
+        self.mass = ti.field(real, cap)
+        self.pid = ti.field(ti.i32, cap)      # particle id, fixed for the life of a particle
+        self.body = ti.field(ti.i32, cap)     # geometry entry that made it (gauges, colouring)
+        self.acc = ti.Vector.field(dim, real, cap)   # PI output: dv/dt without gravity
+        self.drho = ti.field(real, cap)              # PI output: drho/dt
+        self.excluded = ti.field(ti.i32, cap)         # set by SU, removed by the next NL
         if shifting:  # PI output for particle shifting: grad C and div r (Lind et al. 2012)
-            self.grad_c = ti.Vector.field(dim, real, n)
-            self.div_r = ti.field(real, n)
+            self.grad_c = ti.Vector.field(dim, real, cap)
+            self.div_r = ti.field(real, cap)
+        self.has_roles = roles
+        if roles:
+            self.role = ti.field(ti.i32, cap)
         self.n_live = ti.field(ti.i32, ())
         self.n_fluid = ti.field(ti.i32, ())
         self.carried = {"pos": self.pos, "vel": self.vel, "rho": self.rho, "mass": self.mass,
                         "pid": self.pid, "body": self.body}
+        if roles:
+            self.carried["role"] = self.role
         order = np.argsort(particles.kind, kind="stable")  # fluid (0) before boundary (1)
-        self.np_real = np_real = np.float64 if real == ti.f64 else np.float32
-        self.pos.from_numpy(particles.pos[order].astype(np_real))
-        self.vel.from_numpy(particles.vel[order].astype(np_real))
-        self.rho.from_numpy(particles.rho[order].astype(np_real))
-        self.mass.from_numpy(particles.mass[order].astype(np_real))
-        self.pid.from_numpy(np.arange(n, dtype=np.int32)[order])
-        self.body.from_numpy(particles.body[order].astype(np.int32))
+        self.np_real = np.float64 if real == ti.f64 else np.float32
+        ids = np.arange(n) if ids is None else np.asarray(ids)
+        initial = {"pos": particles.pos, "vel": particles.vel, "rho": particles.rho,
+                   "mass": particles.mass, "pid": ids, "body": particles.body}
+        if roles:
+            initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
+        for name, values in initial.items():
+            self._fill(self.carried[name], values[order], n)
         self.excluded.fill(0)
         self.n_live[None] = n
         self.n_fluid[None] = particles.n_fluid
-        self.n_boundary0 = n - particles.n_fluid
+
+    def _fill(self, field, values, n):
+        full = np.zeros(field.shape + ((field.n,) if getattr(field, "n", None) else ()),
+                        dtype=self.np_real if field.dtype == self.real else np.int32)
+        full[:n] = values
+        field.from_numpy(full)
 
     def add_carried(self, **fields):
         self.carried.update(fields)
 
+    # ------------------------------------------------------------------ on the device
+    @ti.func
+    def is_ghost(self, i):
+        """A copy of another rank's particle (never in a single-process run)."""
+        ghost = False
+        if ti.static(self.has_roles):
+            ghost = (self.role[i] & GHOST) != 0
+        return ghost
+
+    @ti.func
+    def is_boundary(self, i, n_fluid):
+        """The kind of slot i before the sort: from the role, or from the slot (fluid first)."""
+        boundary = i >= n_fluid
+        if ti.static(self.has_roles):
+            boundary = (self.role[i] & ROLE_BOUNDARY) != 0
+        return boundary
+
+    # ------------------------------------------------------------------ on the host
+    def owned(self):
+        """Slots [0, n_live) that this process integrates (all but the ghosts), as a mask."""
+        n_live = int(self.n_live[None])
+        if not self.has_roles:
+            return np.ones(n_live, dtype=bool)
+        return (self.role.to_numpy()[:n_live] & GHOST) == 0
+
     def save(self):
-        """The live particle state as numpy arrays (in slot order), with the counts."""
+        """The owned particle state as numpy arrays (in slot order: fluid first), with the counts;
+        the role is left out (a run on any number of ranks can load it)."""
         n_live, n_fluid = self.counts()
-        arrays = {name: field.to_numpy()[:n_live] for name, field in self.carried.items()}
-        arrays.update(n_live=np.int64(n_live), n_fluid=np.int64(n_fluid))
+        keep = self.owned()
+        arrays = {name: field.to_numpy()[:n_live][keep] for name, field in self.carried.items()
+                  if name != "role"}
+        arrays.update(n_live=np.int64(keep.sum()), n_fluid=np.int64(keep[:n_fluid].sum()))
         return arrays
 
     def load(self, arrays):
         """Inverse of `save` (the excluded flags are clear: `save` follows a neighbour-list update)."""
-        n_live = int(arrays["n_live"])
+        n_live, n_fluid = int(arrays["n_live"]), int(arrays["n_fluid"])
         for name, field in self.carried.items():
-            full = field.to_numpy()
-            full[:n_live] = arrays[name]
-            field.from_numpy(full)
+            if name == "role":
+                values = np.where(np.arange(n_live) < n_fluid, 0, ROLE_BOUNDARY)
+            else:
+                values = arrays[name]
+            self._fill(field, values, n_live)
         self.excluded.fill(0)
         self.n_live[None] = n_live
-        self.n_fluid[None] = int(arrays["n_fluid"])
+        self.n_fluid[None] = n_fluid
 
     def counts(self):
+        """(live slots, fluid slots): ghosts included in a multi-process run."""
         return int(self.n_live[None]), int(self.n_fluid[None])
 
     def snapshot(self):
-        """Live particles as numpy arrays, ordered by particle id: pos, vel, rho, mass, kind, id, body."""
+        """Owned particles as numpy arrays, ordered by particle id: pos, vel, rho, mass, kind, id, body."""
         n_live, n_fluid = self.counts()
-        pid = self.pid.to_numpy()[:n_live]
+        keep = self.owned()
+        pid = self.pid.to_numpy()[:n_live][keep]
         order = np.argsort(pid, kind="stable")
-        kind = np.where(np.arange(n_live) < n_fluid, FLUID, BOUNDARY).astype(np.int32)
-        return {
-            "pos": self.pos.to_numpy()[:n_live][order],
-            "vel": self.vel.to_numpy()[:n_live][order],
-            "rho": self.rho.to_numpy()[:n_live][order],
-            "mass": self.mass.to_numpy()[:n_live][order],
-            "kind": kind[order],
-            "id": pid[order],
-            "body": self.body.to_numpy()[:n_live][order],
-        }
+        kind = np.where(np.arange(n_live) < n_fluid, FLUID, BOUNDARY).astype(np.int32)[keep]
+
+        def live(field):
+            return field.to_numpy()[:n_live][keep][order]
+
+        return {"pos": live(self.pos), "vel": live(self.vel), "rho": live(self.rho),
+                "mass": live(self.mass), "kind": kind[order], "id": pid[order],
+                "body": live(self.body)}

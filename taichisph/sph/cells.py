@@ -144,7 +144,7 @@ class CellGrid:
         for i in range(n_live):  # bin keys, counted with atomics
             key = self.excluded_bin
             if s.excluded[i] == 0:
-                group = FLUID_GROUP if i < n_fluid else BOUNDARY_GROUP
+                group = BOUNDARY_GROUP if s.is_boundary(i, n_fluid) else FLUID_GROUP
                 key = group * self.n_cells + self.cell_index(self.cell_coord(s.pos[i]))
             self.key[i] = key
             ti.atomic_add(self.count[key], 1)

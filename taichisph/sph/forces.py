@@ -25,10 +25,12 @@ The kernels also reduce max |dv/dt|^2, max |mu_ab| and max |v|^2 for the time st
 
 import taichi as ti
 
+from ..state import GHOST, SEND
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .kernels import make_kernel
 
 ACC2, MU, VEL2 = 0, 1, 2  # slots of Interaction.stats
+ALL, INTERIOR, FACE = 0, 1, 2  # which owned particles `compute` evaluates (parallel/domain.py)
 
 
 @ti.data_oriented
@@ -159,26 +161,44 @@ class Interaction:
             drho += self.diffusion * self.density_jump(rho_a, rho_b, r) * fac * r2 / (r2 + self.eta2) * volume_b
         return drho
 
-    def compute(self):
-        """Evaluate dv/dt and drho/dt for all live particles."""
+    def compute(self, part=ALL):
+        """Evaluate dv/dt and drho/dt for the live particles (ghosts aside): all of them, or in a
+        multi-process run the INTERIOR ones (no ghost within reach) while the halo is in flight,
+        then the FACE ones (parallel/domain.py). The time-step maxima restart unless part is FACE."""
         if self.symmetric:
             self._compute_symmetric()
         else:
-            self._compute()
+            self._compute(part)
+
+    @ti.func
+    def takes(self, i, part):
+        """Whether particle i is evaluated in `part` (in a single-process run: every particle)."""
+        take = True
+        if ti.static(self.state.has_roles):
+            role = self.state.role[i]
+            take = (role & GHOST) == 0
+            if part == INTERIOR:
+                take = take and (role & SEND) == 0
+            elif part == FACE:
+                take = take and (role & SEND) != 0
+        return take
 
     @ti.kernel
-    def _compute(self):
+    def _compute(self, part: ti.i32):
         """Top-level loops are separate parallel tasks (separate kernels on CUDA): fluid
         particles over all neighbours, then boundary particles over fluid neighbours."""
         s = self.state
-        for k in range(3):
-            self.stats[k] = 0.0
+        if part != FACE:
+            for k in range(3):
+                self.stats[k] = 0.0
         ti.loop_config(block_dim=self.block_dim)
         for i in range(s.n_fluid[None]):
-            self.fluid_particle(i)
+            if self.takes(i, part):
+                self.fluid_particle(i)
         ti.loop_config(block_dim=self.block_dim)
         for i in range(s.n_fluid[None], s.n_live[None]):
-            self.boundary_particle(i)
+            if self.takes(i, part):
+                self.boundary_particle(i)
 
     @ti.func
     def fluid_particle(self, i):

@@ -13,6 +13,7 @@
   paper's section 4: no host round trip per step); the host reads them when it needs to.
 - Optional particle shifting (Lind et al. 2012): dr = A h |v| dt grad C added to the position update.
 - Boundary particles do not move; their density follows continuity, kept >= rho0 (DBC).
+- Ghosts (copies of another rank's particles, parallel/domain.py) are left to their owner.
 - Along a periodic axis a particle that leaves through one face comes back through the other.
 - A fluid particle is excluded when it leaves the domain, is not finite, leaves the density window
   (0.7-1.3 rho0) or moves more than 0.9 of a cell in one step; a boundary particle whose density
@@ -200,6 +201,8 @@ class Symplectic(Integrator):
         half = 0.5 * self.dt[None]
         g = self.gravity_vector()
         for i in range(self.live_count()):
+            if s.is_ghost(i):  # another rank's particle: its owner integrates it
+                continue
             self.rho_n[i] = s.rho[i]
             if i < s.n_fluid[None]:
                 self.pos_n[i], self.vel_n[i] = s.pos[i], s.vel[i]
@@ -215,6 +218,8 @@ class Symplectic(Integrator):
         dt = self.dt[None]
         g = self.gravity_vector()
         for i in range(self.live_count()):
+            if s.is_ghost(i):  # another rank's particle: its owner integrates it
+                continue
             eps = -s.drho[i] / s.rho[i] * dt
             rho = self.rho_n[i] * (2.0 - eps) / (2.0 + eps)
             if i < s.n_fluid[None]:
@@ -256,6 +261,8 @@ class Verlet(Integrator):
         dt = self.dt[None]
         g = self.gravity_vector()
         for i in range(self.live_count()):
+            if s.is_ghost(i):  # another rank's particle: its owner integrates it
+                continue
             rho_base = s.rho[i] if euler else self.rho_prev[i]
             rho = rho_base + (1.0 if euler else 2.0) * dt * s.drho[i]
             self.rho_prev[i] = s.rho[i]

@@ -1,0 +1,6 @@
+"""Multi-process runs (the seed paper's section 5): the domain cut into slabs, one per MPI rank.
+
+slabs.py decides where the faces go (pure numpy); comm.py finds out whether this process is one
+of several MPI ranks; domain.py moves particles between ranks (migration, halos) and gathers
+outputs. A single process never imports mpi4py.
+"""

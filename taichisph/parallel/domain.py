@@ -1,0 +1,399 @@
+"""One rank's slab of a multi-process run: migration, halos, global reductions, gathered outputs.
+
+The seed paper's section 5, on MPI (mpi4py). Rank r owns the particles in its slab (slabs.py) and
+holds, as ghosts, the particles of its two neighbours within HALO_WIDTH of the faces; ghosts take
+part in PI as neighbours and are not integrated (state.py's role bits).
+
+- NL, once a step (`redistribute`): owned particles that left the slab migrate to their new owner
+  (all carried fields, so a Verlet integrator's v^{n-1} goes with them), the old ghosts go, the
+  particles within the halo width of a face are sent to that neighbour as its new ghosts, and one
+  sort puts owned particles and ghosts into the cells. Both sides list a halo in particle-id order,
+  so a refresh sends only the moving fields, slot to slot, with no ids.
+- PI (`interact`): the first PI after NL sees fresh ghosts; any later one in the step (the
+  symplectic corrector's) refreshes positions, velocities and densities first, overlapped with
+  the interior particles' PI: post the exchange, evaluate the particles with no ghost in reach,
+  wait, evaluate the particles next to the faces.
+- The time step is the global minimum (the PI maxima are reduced over ranks), exclusions and
+  boundary failures are counted globally, gauges are summed over ranks (each probe point is
+  evaluated by the rank that owns it), outputs and checkpoints are gathered on rank 0.
+- Balancing (`rebalance`): the faces move so that each slab carries the same weight: particles
+  (count) or particles weighted by their rank's measured PI time per particle (time, for unequal
+  hardware or load).
+
+Ghosts make a rank's sums the same sums, in the same order, as a single process makes: the cells
+hold the same particles in the same (cell, x, id) order near a particle, and those farther than 2h
+are rejected by the same test. So the particle data of R ranks are bit-identical to one rank's
+(tests/test_mpi.py); the gauges sum partial sums over ranks, equal to rounding.
+"""
+import csv
+import os
+import time as wallclock
+
+import numpy as np
+import taichi as ti
+
+from ..output import atomic_path
+from ..sph.forces import ALL, FACE, INTERIOR
+from ..state import GHOST, GHOST_LOWER, GHOST_UPPER, ROLE_BOUNDARY, SEND, SEND_LOWER, SEND_UPPER
+from . import slabs
+
+LOWER, UPPER = 0, 1
+RELAXATION = 0.5  # share of the way a face moves towards its balanced place at a rebalance
+TAG = {LOWER: 11, UPPER: 12}  # a refresh sent to the lower neighbour carries TAG[LOWER]
+
+
+@ti.data_oriented
+class SlabDomain:
+    def __init__(self, comm, state, grid, forces, plan, balance, balance_every):
+        from mpi4py import MPI
+
+        self.MPI, self.comm = MPI, comm
+        self.rank, self.size = comm.Get_rank(), comm.Get_size()
+        self.state, self.grid, self.forces = state, grid, forces
+        self.plan, self.axis, self.dim = plan, plan.axis, state.dim
+        self.faces = np.asarray(plan.faces, dtype=np.float64)
+        self.halo_width = plan.halo_width
+        self.balance, self.balance_every = balance, balance_every
+        self.neighbours = {LOWER: self.rank - 1 if self.rank > 0 else None,
+                           UPPER: self.rank + 1 if self.rank < self.size - 1 else None}
+        self.real_columns, self.int_columns = self._columns(state)
+        self.motion_columns = 2 * self.dim + 1  # pos, vel, rho
+        self.send_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
+        self.ghost_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
+        self.fresh = False           # ghosts current for the next PI (set by NL, used by PI)
+        self.compute_seconds = 0.0   # this rank's PI time since the last balance (time balancing)
+        self.total_compute = 0.0
+        self.seconds = {"halo": 0.0, "migration": 0.0, "balance": 0.0}
+        self.bytes_sent = 0
+        self.history = []            # (step, faces, owned per rank, PI seconds per rank)
+
+    @staticmethod
+    def _columns(state):
+        """(field, first column, components) of every carried field, real and integer apart."""
+        reals, ints = [], []
+        for field in state.carried.values():
+            n = getattr(field, "n", None) or 0
+            table = reals if field.dtype == state.real else ints
+            first = table[-1][1] + max(table[-1][2], 1) if table else 0
+            table.append((field, first, n))
+        return reals, ints
+
+    # ------------------------------------------------------------------ kernels
+    @ti.kernel
+    def _layout(self, coord: ti.types.ndarray(), role: ti.types.ndarray(), pid: ti.types.ndarray(),
+                excluded: ti.types.ndarray()):
+        s = self.state
+        for i in range(s.n_live[None]):
+            coord[i] = s.pos[i][self.axis]
+            role[i] = s.role[i]
+            pid[i] = s.pid[i]
+            excluded[i] = s.excluded[i]
+
+    @ti.kernel
+    def _pack(self, slots: ti.types.ndarray(), reals: ti.types.ndarray(), ints: ti.types.ndarray()):
+        for k in range(slots.shape[0]):
+            i = slots[k]
+            for field, first, n in ti.static(self.real_columns):
+                if ti.static(n == 0):
+                    reals[k, first] = field[i]
+                else:
+                    for c in ti.static(range(n)):
+                        reals[k, first + c] = field[i][c]
+            for field, first, n in ti.static(self.int_columns):
+                ints[k, first] = field[i]
+
+    @ti.kernel
+    def _append(self, reals: ti.types.ndarray(), ints: ti.types.ndarray(), origin: ti.i32):
+        """Particles from a message into the slots after the live ones: owned (origin 0) or
+        ghosts from one side (GHOST_LOWER / GHOST_UPPER)."""
+        s = self.state
+        first = s.n_live[None]
+        for k in range(reals.shape[0]):
+            i = first + k
+            for field, col, n in ti.static(self.real_columns):
+                if ti.static(n == 0):
+                    field[i] = reals[k, col]
+                else:
+                    for c in ti.static(range(n)):
+                        field[i][c] = reals[k, col + c]
+            for field, col, n in ti.static(self.int_columns):
+                field[i] = ints[k, col]
+            s.role[i] = (s.role[i] & ROLE_BOUNDARY) | origin
+            s.excluded[i] = 0
+        s.n_live[None] = first + reals.shape[0]
+
+    @ti.kernel
+    def _drop(self, slots: ti.types.ndarray()):
+        """Mark for the next sort to remove (emigrants, old ghosts): not counted as excluded."""
+        for k in range(slots.shape[0]):
+            self.state.excluded[slots[k]] = 1
+
+    @ti.kernel
+    def _mark_sent(self, slots: ti.types.ndarray(), bit: ti.i32):
+        for k in range(slots.shape[0]):
+            self.state.role[slots[k]] |= bit
+
+    @ti.kernel
+    def _clear_sent(self):
+        s = self.state
+        for i in range(s.n_live[None]):
+            s.role[i] &= ~SEND
+
+    @ti.kernel
+    def _pack_motion(self, slots: ti.types.ndarray(), buf: ti.types.ndarray()):
+        s = self.state
+        for k in range(slots.shape[0]):
+            i = slots[k]
+            for c in ti.static(range(self.dim)):
+                buf[k, c] = s.pos[i][c]
+                buf[k, self.dim + c] = s.vel[i][c]
+            buf[k, 2 * self.dim] = s.rho[i]
+
+    @ti.kernel
+    def _unpack_motion(self, slots: ti.types.ndarray(), buf: ti.types.ndarray()):
+        s = self.state
+        for k in range(slots.shape[0]):
+            i = slots[k]
+            for c in ti.static(range(self.dim)):
+                s.pos[i][c] = buf[k, c]
+                s.vel[i][c] = buf[k, self.dim + c]
+            s.rho[i] = buf[k, 2 * self.dim]
+
+    # ------------------------------------------------------------------ host side
+    def layout(self):
+        """(axis coordinate, role, id, excluded flag) of every live slot."""
+        n = int(self.state.n_live[None])
+        arrays = (np.empty(n, self.state.np_real), np.empty(n, np.int32), np.empty(n, np.int32),
+                  np.empty(n, np.int32))
+        if n:
+            self._layout(*arrays)
+        return arrays
+
+    def pack(self, slots):
+        slots = np.ascontiguousarray(slots, dtype=np.int32)
+        reals = np.empty((len(slots), self._width(self.real_columns)), self.state.np_real)
+        ints = np.empty((len(slots), self._width(self.int_columns)), np.int32)
+        if len(slots):
+            self._pack(slots, reals, ints)
+        self.bytes_sent += reals.nbytes + ints.nbytes
+        return reals, ints
+
+    @staticmethod
+    def _width(columns):
+        field, first, n = columns[-1]
+        return first + max(n, 1)
+
+    def append(self, message, origin):
+        reals, ints = message
+        if not len(reals):
+            return
+        n_live = int(self.state.n_live[None])
+        if n_live + len(reals) > self.state.capacity:
+            raise RuntimeError(
+                f"rank {self.rank} needs {n_live + len(reals)} particle slots (owned and ghosts), "
+                f"more than its {self.state.capacity}; raise parallel.capacity (now a multiple of "
+                "the mean share of particles per rank)")
+        self._append(reals, ints, origin)
+
+    def redistribute(self):
+        """NL's multi-process part, then the sort: migrate, replace the ghosts, sort, index the halo."""
+        start = wallclock.perf_counter()
+        coord, role, pid, excluded = self.layout()
+        ghost = (role & GHOST) != 0
+        owner = slabs.owners(coord, self.faces)
+        leaving = ~ghost & (excluded == 0) & (owner != self.rank)
+        outgoing = [None] * self.size
+        for dest in np.unique(owner[leaving]):
+            outgoing[dest] = self.pack(np.nonzero(leaving & (owner == dest))[0])
+        gone = np.nonzero(ghost | leaving)[0].astype(np.int32)
+        if len(gone):
+            self._drop(gone)
+        for message in self.comm.alltoall(outgoing):
+            if message is not None:
+                self.append(message, 0)
+        self.seconds["migration"] += wallclock.perf_counter() - start
+        self.grid.update()  # owned particles only, sorted (emigrants, ghosts, excluded dropped)
+        start = wallclock.perf_counter()
+        self._exchange_ghosts()
+        self.grid.update()
+        self._index_halo()
+        self.fresh = True
+        self.seconds["halo"] += wallclock.perf_counter() - start
+
+    def _exchange_ghosts(self):
+        """Send each neighbour the owned particles within the halo width of the face between
+        them, in id order; append what they send as ghosts."""
+        coord, role, pid, _ = self.layout()
+        self._clear_sent()
+        requests = []
+        for side, bit in ((LOWER, SEND_LOWER), (UPPER, SEND_UPPER)):
+            other = self.neighbours[side]
+            if other is None:
+                continue
+            if side == LOWER:
+                near = coord < self.faces[self.rank - 1] + self.halo_width
+            else:
+                near = coord >= self.faces[self.rank] - self.halo_width
+            slots = np.nonzero(near)[0]
+            slots = slots[np.argsort(pid[slots], kind="stable")].astype(np.int32)
+            if len(slots):
+                self._mark_sent(slots, bit)
+            requests.append((side, self.comm.isend(self.pack(slots), dest=other, tag=TAG[side])))
+        for side, origin in ((LOWER, GHOST_LOWER), (UPPER, GHOST_UPPER)):
+            other = self.neighbours[side]
+            if other is not None:  # what the lower neighbour sent up carries TAG[UPPER]
+                self.append(self.comm.recv(source=other, tag=TAG[UPPER if side == LOWER else LOWER]),
+                            origin)
+        for _, request in requests:
+            request.wait()
+
+    def _index_halo(self):
+        """After the sort: the slots to send on a refresh, and to receive into, in id order."""
+        _, role, pid, _ = self.layout()
+        for side, send_bit, ghost_bit in ((LOWER, SEND_LOWER, GHOST_LOWER), (UPPER, SEND_UPPER, GHOST_UPPER)):
+            for table, bit in ((self.send_slots, send_bit), (self.ghost_slots, ghost_bit)):
+                slots = np.nonzero(role & bit)[0]
+                table[side] = slots[np.argsort(pid[slots], kind="stable")].astype(np.int32)
+
+    def interact(self):
+        """PI with current ghosts; the global time-step maxima into forces.stats."""
+        if self.fresh:
+            self._timed_compute(ALL)
+        else:
+            self._refresh_overlapped()
+        self.fresh = False
+        stats = self.forces.stats.to_numpy()
+        self.comm.Allreduce(self.MPI.IN_PLACE, stats, op=self.MPI.MAX)
+        self.forces.stats.from_numpy(stats)
+
+    def _timed_compute(self, part):
+        start = wallclock.perf_counter()
+        self.forces.compute(part)
+        ti.sync()
+        elapsed = wallclock.perf_counter() - start
+        self.compute_seconds += elapsed
+        self.total_compute += elapsed
+
+    def _refresh_overlapped(self):
+        """Post the halo refresh, evaluate the interior, wait, update the ghosts, evaluate the
+        particles next to the faces."""
+        start = wallclock.perf_counter()
+        requests, received, sent = [], {}, []
+        for side, other in self.neighbours.items():
+            if other is None:
+                continue
+            received[side] = np.empty((len(self.ghost_slots[side]), self.motion_columns), self.state.np_real)
+            requests.append(self.comm.Irecv(received[side], source=other,
+                                            tag=TAG[UPPER if side == LOWER else LOWER]))
+            out = np.empty((len(self.send_slots[side]), self.motion_columns), self.state.np_real)
+            if len(out):
+                self._pack_motion(self.send_slots[side], out)
+            self.bytes_sent += out.nbytes
+            sent.append(out)  # alive until the send completes
+            requests.append(self.comm.Isend(out, dest=other, tag=TAG[side]))
+        posted = wallclock.perf_counter()
+        self._timed_compute(INTERIOR)
+        waited = wallclock.perf_counter()
+        self.MPI.Request.Waitall(requests)
+        for side, buf in received.items():
+            if len(buf):
+                self._unpack_motion(self.ghost_slots[side], buf)
+        self.seconds["halo"] += (posted - start) + (wallclock.perf_counter() - waited)
+        self._timed_compute(FACE)
+
+    # ------------------------------------------------------------------ balancing
+    def rebalance(self, step):
+        """New faces from the global weight histogram on the cell lattice along the axis, each
+        moved RELAXATION of the way from where it is (measured times are noisy; a face that jumps
+        to every new estimate makes particles migrate back and forth)."""
+        start = wallclock.perf_counter()
+        coord, role, _, _ = self.layout()
+        coord = coord[(role & GHOST) == 0]
+        owned, seconds = len(coord), self.compute_seconds
+        times = self.comm.allgather(seconds)
+        # by time once every rank has a period of PI behind it that holds no compilation
+        by_time = self.balance == "time" and self.history and min(times) > 0
+        weight = seconds / owned if by_time and owned else 1.0
+        edges, hist = slabs.histogram(coord, weight, self.plan.lo, self.plan.hi, self.plan.step)
+        self.comm.Allreduce(self.MPI.IN_PLACE, hist, op=self.MPI.SUM)
+        counts = self.comm.allgather(owned)
+        target = slabs.faces_from_histogram(edges, hist, self.size, self.halo_width)
+        self.faces = slabs.relax_faces(self.faces, target, RELAXATION, edges, self.halo_width)
+        self.history.append((step, self.faces.copy(), counts, times))
+        self.compute_seconds = 0.0
+        self.seconds["balance"] += wallclock.perf_counter() - start
+
+    # ------------------------------------------------------------------ reductions and gathers
+    def sum(self, value):
+        return self.comm.allreduce(value, op=self.MPI.SUM)
+
+    def max(self, value):
+        return self.comm.allreduce(value, op=self.MPI.MAX)
+
+    def sum_array(self, array):
+        array = np.ascontiguousarray(array, dtype=np.float64)
+        self.comm.Allreduce(self.MPI.IN_PLACE, array, op=self.MPI.SUM)
+        return array
+
+    def owns(self, points):
+        """Which of `points` (N, dim) lie in this rank's slab."""
+        points = np.asarray(points).reshape(-1, self.dim)
+        return slabs.owners(points[:, self.axis], self.faces) == self.rank
+
+    def gather_snapshot(self, snap):
+        """The owned snapshots of all ranks as one, ordered by id, on rank 0 (None elsewhere)."""
+        parts = self.comm.gather(snap, root=0)
+        if self.rank != 0:
+            return None
+        merged = {key: np.concatenate([p[key] for p in parts]) for key in snap}
+        order = np.argsort(merged["id"], kind="stable")
+        return {key: value[order] for key, value in merged.items()}
+
+    def gather_state(self, arrays):
+        """The saved states of all ranks as one (fluid of every rank, then boundary), on rank 0."""
+        parts = self.comm.gather(arrays, root=0)
+        if self.rank != 0:
+            return None
+        fluid = [{k: v[:int(p["n_fluid"])] for k, v in p.items() if np.ndim(v)} for p in parts]
+        boundary = [{k: v[int(p["n_fluid"]):] for k, v in p.items() if np.ndim(v)} for p in parts]
+        merged = {k: np.concatenate([f[k] for f in fluid] + [b[k] for b in boundary]) for k in fluid[0]}
+        merged["n_live"] = np.int64(sum(int(p["n_live"]) for p in parts))
+        merged["n_fluid"] = np.int64(sum(int(p["n_fluid"]) for p in parts))
+        return merged
+
+    def share_of(self, arrays):
+        """This rank's part of a saved state of all particles (a checkpoint of any rank count),
+        fluid still first, with the run's bookkeeping kept."""
+        n_live, n_fluid = int(arrays["n_live"]), int(arrays["n_fluid"])
+        mine = slabs.owners(arrays["pos"][:, self.axis], self.faces) == self.rank
+        out = {k: (v[mine] if np.ndim(v) and len(v) == n_live else v) for k, v in arrays.items()}
+        out["n_live"], out["n_fluid"] = np.int64(mine.sum()), np.int64(mine[:n_fluid].sum())
+        return out
+
+    def agree(self, stop, save):
+        """(any rank stops, rank 0 saves): decisions taken on one rank's clock or signal, made
+        the same on all."""
+        flags = np.array([int(stop), int(save) if self.rank == 0 else 0])
+        self.comm.Allreduce(self.MPI.IN_PLACE, flags, op=self.MPI.MAX)
+        return bool(flags[0]), bool(flags[1])
+
+    def gather_reports(self, steps):
+        """One line per rank, on rank 0: where its communication time went, what it sent per step."""
+        parts = ", ".join(f"{k} {v:.2f} s" for k, v in self.seconds.items())
+        line = (f"rank {self.rank}: {parts}, PI compute {self.total_compute:.2f} s; "
+                f"{self.bytes_sent / max(steps, 1):,.0f} bytes sent per step")
+        return self.comm.gather(line, root=0) or []
+
+    def write_balance_table(self, folder):
+        """balance.csv: at every rebalance, the step, the new faces, each rank's owned particles
+        and PI seconds over the period before."""
+        path = os.path.join(folder, "balance.csv")
+        with atomic_path(path) as tmp:
+            with open(tmp, "w", newline="") as f:
+                out = csv.writer(f)
+                out.writerow(["step"] + [f"face_{k}" for k in range(1, self.size)]
+                             + [f"particles_{r}" for r in range(self.size)]
+                             + [f"pi_seconds_{r}" for r in range(self.size)])
+                for step, faces, counts, times in self.history:
+                    out.writerow([step] + [f"{x:.6g}" for x in faces] + list(counts)
+                                 + [f"{t:.4g}" for t in times])
