@@ -22,7 +22,7 @@ import numpy as np
 
 from . import __version__, backend
 from .gauges import Probes, Readings, make_gauges
-from .geometry import build_particles, still_water_height
+from .geometry import FLUID, build_particles, still_water_height
 from .output import atomic_path, checkpoint, remove_partials
 from .parallel import comm as mpi
 from .parallel.slabs import plan_slabs
@@ -96,7 +96,8 @@ class Simulation:
         shifting = self.params.shift_coef != 0
         self.plan = None
         if self.comm:
-            self.plan = plan_slabs(case, self.params.h, self.comm.Get_size(), particles.pos, lo, ncell, cell_sizes)
+            self.plan = plan_slabs(case, self.params.h, self.comm.Get_size(), particles.pos,
+                                   particles.kind == FLUID, lo, ncell, cell_sizes)
             mine = self.plan.owns(particles.pos, self.rank)
             self.state = ParticleState(particles.subset(mine), self.real, shifting, capacity=self.plan.capacity,
                                        ids=np.nonzero(mine)[0], roles=True)

@@ -90,12 +90,13 @@ def test_two_ranks_give_the_gauges_of_one(runs):
 
 def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
     """Count balancing: as the column collapses to the right, the face moves right, and each
-    rank keeps close to half the particles (within the particles of one cell column)."""
+    rank keeps about half the fluid particles (the faces move a cell at a time, half way to
+    balance: within 10 % of the fluid)."""
     balance = runs["balance"]
     faces = balance["face_1"]
     assert faces[-1] >= faces[0] + 0.1, faces  # two cells (h = 0.057 m)
-    counts = np.column_stack([balance["particles_0"], balance["particles_1"]])
-    share = counts[1:, 0] / counts[1:].sum(axis=1)  # after the first rebalance
+    fluid = np.column_stack([balance["fluid_0"], balance["fluid_1"]])
+    share = fluid[:, 0] / fluid.sum(axis=1)
     assert np.all(np.abs(share - 0.5) < 0.1), share
     assert "ranks: slabs along x" in runs["log"]
 
@@ -167,3 +168,45 @@ def test_the_slab_axis_is_the_longest_non_periodic_one():
     assert slabs.choose_axis([0, 0, 0], [1.6, 0.67, 0.6]) == 0
     assert slabs.choose_axis([0, 0], [4, 3], periodic=[0]) == 1
     assert slabs.choose_axis([0, 0], [1, 1], periodic=[0, 1]) is None
+
+
+# ---------------------------------------------------------------------------- what a slab run refuses
+def _plan(overrides, ranks=2, name="dambreak2d.yaml"):
+    import taichisph as ts
+    from taichisph.geometry import FLUID, build_particles, smoothing_length
+    from taichisph.sph.params import grid_bounds
+
+    case = ts.load_case(case_path(name), {"dp": 0.04, **overrides})
+    particles = build_particles(case)
+    h = smoothing_length(case)
+    lo, ncell, sizes = grid_bounds(case, particles.pos, h)
+    return slabs.plan_slabs(case, h, ranks, particles.pos, particles.kind == FLUID, lo, ncell, sizes)
+
+
+@pytest.mark.parametrize("overrides, key", [
+    ({"solver.neighbour_list": "verlet"}, "solver.neighbour_list"),
+    ({"solver.pairs": "symmetric"}, "solver.pairs"),
+    ({"parallel.axis": "y", "domain.periodic": ["y"]}, "parallel.axis"),
+])
+def test_a_slab_run_refuses_what_it_cannot_cut(overrides, key):
+    from taichisph.case import CaseError
+
+    with pytest.raises(CaseError, match=f"'{key}'"):
+        _plan(overrides)
+
+
+def test_too_many_ranks_for_the_domain_is_a_case_error():
+    from taichisph.case import CaseError
+
+    with pytest.raises(CaseError, match="parallel.axis.*slabs at least"):
+        _plan({}, ranks=40)  # 4 m of tank, halo 0.12 m: 33 slabs at most
+    plan = _plan({}, ranks=4)
+    assert plan.axis == 0 and len(plan.faces) == 3 and np.all(np.diff(plan.faces) >= plan.halo_width)
+
+
+def test_the_slab_axis_of_a_2d_case_is_checked():
+    import taichisph as ts
+    from taichisph.case import CaseError
+
+    with pytest.raises(CaseError, match="parallel.axis"):
+        ts.load_case(CASE, {"parallel.axis": "z"})

@@ -6,8 +6,8 @@ part in PI as neighbours and are not integrated (state.py's role bits).
 
 - NL, once a step (`redistribute`): owned particles that left the slab migrate to their new owner
   (all carried fields, so a Verlet integrator's v^{n-1} goes with them), the old ghosts go, the
-  particles within the halo width of a face are sent to that neighbour as its new ghosts, and one
-  sort puts owned particles and ghosts into the cells. Both sides list a halo in particle-id order,
+  particles within the halo width of a face are sent to that neighbour as its new ghosts, and the
+  one sort of the step puts owned particles and ghosts into the cells. Both sides list a halo in particle-id order,
   so a refresh sends only the moving fields, slot to slot, with no ids.
 - PI (`interact`): the first PI after NL sees fresh ghosts; any later one in the step (the
   symplectic corrector's) refreshes positions, velocities and densities first, overlapped with
@@ -57,6 +57,8 @@ class SlabDomain:
         self.neighbours = {LOWER: self.rank - 1 if self.rank > 0 else None,
                            UPPER: self.rank + 1 if self.rank < self.size - 1 else None}
         self.real_columns, self.int_columns = self._columns(state)
+        self.coord_column = next(first for f, first, _ in self.real_columns if f is state.pos) + self.axis
+        self.pid_column = next(first for f, first, _ in self.int_columns if f is state.pid)
         self.motion_columns = 2 * self.dim + 1  # pos, vel, rho
         self.send_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
         self.ghost_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
@@ -65,7 +67,7 @@ class SlabDomain:
         self.total_compute = 0.0
         self.seconds = {"halo": 0.0, "migration": 0.0, "balance": 0.0}
         self.bytes_sent = 0
-        self.history = []            # (step, faces, owned per rank, PI seconds per rank)
+        self.history = []            # (step, faces, (owned, fluid) per rank, PI seconds per rank)
 
     @staticmethod
     def _columns(state):
@@ -178,6 +180,12 @@ class SlabDomain:
         self.bytes_sent += reals.nbytes + ints.nbytes
         return reals, ints
 
+    @property
+    def bytes_per_particle(self):
+        """What one particle takes in a migration or NL halo message (every carried field)."""
+        real = np.dtype(self.state.np_real).itemsize
+        return self._width(self.real_columns) * real + self._width(self.int_columns) * 4
+
     @staticmethod
     def _width(columns):
         field, first, n = columns[-1]
@@ -196,7 +204,8 @@ class SlabDomain:
         self._append(reals, ints, origin)
 
     def redistribute(self):
-        """NL's multi-process part, then the sort: migrate, replace the ghosts, sort, index the halo."""
+        """NL's multi-process part and the sort: migrate, replace the ghosts, sort once, index
+        the halo."""
         start = wallclock.perf_counter()
         coord, role, pid, excluded = self.layout()
         ghost = (role & GHOST) != 0
@@ -205,26 +214,32 @@ class SlabDomain:
         outgoing = [None] * self.size
         for dest in np.unique(owner[leaving]):
             outgoing[dest] = self.pack(np.nonzero(leaving & (owner == dest))[0])
+        self._clear_sent()
         gone = np.nonzero(ghost | leaving)[0].astype(np.int32)
-        if len(gone):
+        if len(gone):  # the sort below removes them (and the excluded)
             self._drop(gone)
+        staying = ~ghost & ~leaving & (excluded == 0)
+        owned = [(np.nonzero(staying)[0], coord[staying], pid[staying])]  # (slot, coordinate, id)
         for message in self.comm.alltoall(outgoing):
-            if message is not None:
+            if message is not None and len(message[0]):
+                first = int(self.state.n_live[None])
                 self.append(message, 0)
-        self.seconds["migration"] += wallclock.perf_counter() - start
-        self.grid.update()  # owned particles only, sorted (emigrants, ghosts, excluded dropped)
-        start = wallclock.perf_counter()
-        self._exchange_ghosts()
-        self.grid.update()
+                owned.append((first + np.arange(len(message[0])), message[0][:, self.coord_column],
+                               message[1][:, self.pid_column]))
+        middle = wallclock.perf_counter()
+        self._exchange_ghosts(*(np.concatenate(parts) for parts in zip(*owned)))
+        sort = wallclock.perf_counter()
+        self.grid.update()  # NL's own work, as in a single process: not booked here
+        indexing = wallclock.perf_counter()
         self._index_halo()
         self.fresh = True
-        self.seconds["halo"] += wallclock.perf_counter() - start
+        self.seconds["migration"] += middle - start
+        self.seconds["halo"] += (sort - middle) + (wallclock.perf_counter() - indexing)
 
-    def _exchange_ghosts(self):
-        """Send each neighbour the owned particles within the halo width of the face between
-        them, in id order; append what they send as ghosts."""
-        coord, role, pid, _ = self.layout()
-        self._clear_sent()
+    def _exchange_ghosts(self, slots, coord, pid):
+        """Send each neighbour the owned particles (`slots`, with their axis coordinate and id)
+        within the halo width of the face between them, in id order; append what they send as
+        ghosts."""
         requests = []
         for side, bit in ((LOWER, SEND_LOWER), (UPPER, SEND_UPPER)):
             other = self.neighbours[side]
@@ -234,17 +249,16 @@ class SlabDomain:
                 near = coord < self.faces[self.rank - 1] + self.halo_width
             else:
                 near = coord >= self.faces[self.rank] - self.halo_width
-            slots = np.nonzero(near)[0]
-            slots = slots[np.argsort(pid[slots], kind="stable")].astype(np.int32)
-            if len(slots):
-                self._mark_sent(slots, bit)
-            requests.append((side, self.comm.isend(self.pack(slots), dest=other, tag=TAG[side])))
+            chosen = slots[near][np.argsort(pid[near], kind="stable")].astype(np.int32)
+            if len(chosen):
+                self._mark_sent(chosen, bit)
+            requests.append(self.comm.isend(self.pack(chosen), dest=other, tag=TAG[side]))
         for side, origin in ((LOWER, GHOST_LOWER), (UPPER, GHOST_UPPER)):
             other = self.neighbours[side]
             if other is not None:  # what the lower neighbour sent up carries TAG[UPPER]
                 self.append(self.comm.recv(source=other, tag=TAG[UPPER if side == LOWER else LOWER]),
                             origin)
-        for _, request in requests:
+        for request in requests:
             request.wait()
 
     def _index_halo(self):
@@ -303,20 +317,25 @@ class SlabDomain:
 
     # ------------------------------------------------------------------ balancing
     def rebalance(self, step):
-        """New faces from the global weight histogram on the cell lattice along the axis, each
-        moved RELAXATION of the way from where it is (measured times are noisy; a face that jumps
-        to every new estimate makes particles migrate back and forth)."""
+        """New faces from the global weight histogram on the cell lattice along the axis: by
+        count, each fluid particle weighs 1 (the seed paper's first approach: fluid particles
+        carry the work); by time, each owned particle weighs its rank's PI seconds per owned
+        particle (the second). Each face moves RELAXATION of the way from where it is (measured
+        times are noisy; a face that jumps to every estimate makes particles migrate to and fro)."""
         start = wallclock.perf_counter()
         coord, role, _, _ = self.layout()
-        coord = coord[(role & GHOST) == 0]
-        owned, seconds = len(coord), self.compute_seconds
+        owned = (role & GHOST) == 0
+        fluid = owned & ((role & ROLE_BOUNDARY) == 0)
+        seconds = self.compute_seconds
         times = self.comm.allgather(seconds)
         # by time once every rank has a period of PI behind it that holds no compilation
-        by_time = self.balance == "time" and self.history and min(times) > 0
-        weight = seconds / owned if by_time and owned else 1.0
-        edges, hist = slabs.histogram(coord, weight, self.plan.lo, self.plan.hi, self.plan.step)
+        if self.balance == "time" and self.history and min(times) > 0:
+            coords, weight = coord[owned], seconds / max(int(owned.sum()), 1)
+        else:
+            coords, weight = coord[fluid], 1.0
+        edges, hist = slabs.histogram(coords, weight, self.plan.lo, self.plan.hi, self.plan.step)
         self.comm.Allreduce(self.MPI.IN_PLACE, hist, op=self.MPI.SUM)
-        counts = self.comm.allgather(owned)
+        counts = self.comm.allgather((int(owned.sum()), int(fluid.sum())))
         target = slabs.faces_from_histogram(edges, hist, self.size, self.halo_width)
         self.faces = slabs.relax_faces(self.faces, target, RELAXATION, edges, self.halo_width)
         self.history.append((step, self.faces.copy(), counts, times))
@@ -386,14 +405,15 @@ class SlabDomain:
 
     def write_balance_table(self, folder):
         """balance.csv: at every rebalance, the step, the new faces, each rank's owned particles
-        and PI seconds over the period before."""
+        and owned fluid particles, and its PI seconds over the period before."""
         path = os.path.join(folder, "balance.csv")
         with atomic_path(path) as tmp:
             with open(tmp, "w", newline="") as f:
                 out = csv.writer(f)
                 out.writerow(["step"] + [f"face_{k}" for k in range(1, self.size)]
                              + [f"particles_{r}" for r in range(self.size)]
+                             + [f"fluid_{r}" for r in range(self.size)]
                              + [f"pi_seconds_{r}" for r in range(self.size)])
                 for step, faces, counts, times in self.history:
-                    out.writerow([step] + [f"{x:.6g}" for x in faces] + list(counts)
-                                 + [f"{t:.4g}" for t in times])
+                    out.writerow([step] + [f"{x:.6g}" for x in faces] + [c[0] for c in counts]
+                                 + [c[1] for c in counts] + [f"{t:.4g}" for t in times])

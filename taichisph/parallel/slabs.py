@@ -33,9 +33,10 @@ class SlabPlan:
         return owners(np.asarray(positions)[:, self.axis], self.faces) == rank
 
 
-def plan_slabs(case, h, n_ranks, positions, grid_lo, ncell, cell_sizes):
-    """The decomposition of a case over `n_ranks`, faces balanced by particle count; CaseError
-    (naming the parallel key) where the case cannot be cut so."""
+def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes):
+    """The decomposition of a case over `n_ranks`, faces balanced by the count of fluid particles
+    (`fluid` a mask of `positions`); CaseError (naming the parallel key) where the case cannot be
+    cut so."""
     from ..case import CaseError
 
     if case.solver.neighbour_list != "cells":
@@ -60,7 +61,7 @@ def plan_slabs(case, h, n_ranks, positions, grid_lo, ncell, cell_sizes):
     if hi - lo < n_ranks * width:
         raise CaseError("parallel.axis", choice, f"an axis along which {n_ranks} slabs at least "
                         f"{width:.4g} m wide (the halo) fit; {'xyz'[axis]} spans {hi - lo:.4g} m")
-    faces = balanced_faces(np.asarray(positions)[:, axis], 1.0, n_ranks, lo, hi, step, width)
+    faces = balanced_faces(np.asarray(positions)[fluid, axis], 1.0, n_ranks, lo, hi, step, width)
     n = len(positions)
     capacity = min(n, int(np.ceil(case.parallel.capacity * n / n_ranks)))
     return SlabPlan(axis, lo, hi, step, faces, width, capacity)
