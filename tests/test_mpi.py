@@ -94,7 +94,8 @@ def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
     balance: within 10 % of the fluid)."""
     balance = runs["balance"]
     faces = balance["face_1"]
-    assert faces[-1] >= faces[0] + 0.1, faces  # two cells (h = 0.057 m)
+    # the fluid's median x (where the face sits) moves about 2 dp = 0.08 m by t = 0.28 s
+    assert faces[-1] >= faces[0] + 0.06, faces
     fluid = np.column_stack([balance["fluid_0"], balance["fluid_1"]])
     share = fluid[:, 0] / fluid.sum(axis=1)
     assert np.all(np.abs(share - 0.5) < 0.1), share

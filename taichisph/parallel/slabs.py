@@ -3,7 +3,7 @@
 Rank r owns the points with faces[r-1] <= x_axis < faces[r] (faces[-1] = -inf, faces[R-1] = +inf):
 R ranks have R-1 inner faces. The faces are placed so that every slab carries the same share of a
 weight (the seed paper's section 5: the particle count, or the particles weighted by the measured
-time per particle of their rank), on a lattice of `step` (the cell size), and no slab is thinner
+time per particle of their rank), on a lattice of `step` (dp/2), and no slab is thinner
 than `min_width`, so that a halo only ever comes from the two neighbouring slabs.
 """
 
@@ -19,8 +19,9 @@ HALO_WIDTH = 2.2
 
 @dataclass
 class SlabPlan:
-    """Where the slabs of an R-rank run lie: the axis, the lattice the faces sit on (the cells
-    along the axis, lo to hi in steps of `step`), the inner faces and the slots per rank."""
+    """Where the slabs of an R-rank run lie: the axis, the lattice the faces sit on (lo to hi,
+    the cell grid's extent along the axis, in steps of `step`), the inner faces and the slots
+    per rank."""
     axis: int
     lo: float
     hi: float
@@ -55,8 +56,8 @@ def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes):
         if axis in periodic:
             raise CaseError("parallel.axis", choice, "an axis that is not periodic")
     lo = float(grid_lo[axis])
-    step = float(cell_sizes[axis])
-    hi = lo + step * int(ncell[axis])
+    hi = lo + float(cell_sizes[axis]) * int(ncell[axis])
+    step = case.dp / 2  # the faces' lattice: a face fits between any two layers of particles
     width = HALO_WIDTH * h
     if hi - lo < n_ranks * width:
         raise CaseError("parallel.axis", choice, f"an axis along which {n_ranks} slabs at least "
@@ -100,8 +101,8 @@ def histogram(coords, weights, lo, hi, step):
 
 
 def faces_from_histogram(edges, hist, n_ranks, min_width):
-    """Inner faces at the bin edges where the cumulative weight first reaches k/R of the total
-    (k = 1..R-1), then pushed apart to `min_width`: forward from lo, back from hi."""
+    """Inner faces at the bin edges where the cumulative weight comes nearest to k/R of the
+    total (k = 1..R-1), then pushed apart to `min_width`: forward from lo, back from hi."""
     if n_ranks == 1:
         return np.zeros(0)
     span = edges[-1] - edges[0]
@@ -114,7 +115,9 @@ def faces_from_histogram(edges, hist, n_ranks, min_width):
         targets = edges[0] + span * np.arange(1, n_ranks) / n_ranks
     else:
         shares = total * np.arange(1, n_ranks) / n_ranks
-        targets = edges[np.searchsorted(cumulative, shares, side="left").clip(1, len(edges) - 1)]
+        above = np.searchsorted(cumulative, shares, side="left").clip(1, len(edges) - 1)
+        nearer_below = shares - cumulative[above - 1] < cumulative[above] - shares
+        targets = edges[np.where(nearer_below, above - 1, above)]
     faces = np.asarray(targets, dtype=np.float64)
     for k in range(n_ranks - 1):  # forward: each slab at least min_width from the one below
         low = (faces[k - 1] if k else edges[0]) + min_width
