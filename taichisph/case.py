@@ -279,6 +279,9 @@ SCHEMA = Section({
                                     doc="rebuild every so many steps (classic); 0: when a particle "
                                         "has moved half the skin (improved)"),
         }, default={}),
+        "layout": Choice(["packed", "separate"], "packed",
+                         doc="particle data in memory: (position, density) and (velocity, mass) "
+                             "interleaved, or one array each"),
         "arch": Choice(["auto", "cpu", "cuda"], "auto"),
         "threads": Number(0, low=0, integer=True, doc="CPU threads; 0 = all cores"),
         "block_dim": Number(0, low=0, high=1024, integer=True,

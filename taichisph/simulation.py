@@ -100,9 +100,9 @@ class Simulation:
                                    particles.kind == FLUID, lo, ncell, cell_sizes)
             mine = self.plan.owns(particles.pos, self.rank)
             self.state = ParticleState(particles.subset(mine), self.real, shifting, capacity=self.plan.capacity,
-                                       ids=np.nonzero(mine)[0], roles=True)
+                                       ids=np.nonzero(mine)[0], roles=True, layout=case.solver.layout)
         else:
-            self.state = ParticleState(particles, self.real, shifting)
+            self.state = ParticleState(particles, self.real, shifting, layout=case.solver.layout)
         self.integrator = make_integrator(case, self.state, self.params)
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
         self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)

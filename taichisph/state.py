@@ -5,6 +5,10 @@ The live particles are the first `n_live` slots, fluid first: slots [0, n_fluid)
 `carried` names the fields that the reorder moves with the particles (integrators add theirs):
 together with the counts they are the whole particle state, what a checkpoint saves.
 
+With `layout: packed` (solver.layout) a particle's position and density sit side by side in
+memory, and its velocity and mass: the four things PI reads of every neighbour come in two
+records, not four arrays (the seed paper's section 4 packs pos+press and vel+rho as float4).
+
 In a multi-process run (parallel/domain.py) a rank's slots also hold ghosts, copies of the
 neighbouring ranks' particles within the halo width: they take part in PI as neighbours and are not
 integrated. A `role` field then says, per particle, its kind and whether it is a ghost (and from
@@ -26,17 +30,27 @@ SEND = SEND_LOWER | SEND_UPPER
 
 @ti.data_oriented
 class ParticleState:
-    def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False):
+    def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False,
+                 layout="packed"):
         """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
-        ids (default 0..N-1); `roles`: allocate the role field (a multi-process run)."""
+        ids (default 0..N-1); `roles`: allocate the role field (a multi-process run); `layout`:
+        'packed' interleaves (position, density) and (velocity, mass) per particle, the seed
+        paper's 4-vectors (section 4; pressure and sound speed are derived from the density, not
+        stored), 'separate' gives each its own array."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real
         cap = capacity
-        self.pos = ti.Vector.field(dim, real, cap)
-        self.vel = ti.Vector.field(dim, real, cap)
-        self.rho = ti.field(real, cap)
-        self.mass = ti.field(real, cap)
+        self.pos = ti.Vector.field(dim, real)
+        self.vel = ti.Vector.field(dim, real)
+        self.rho = ti.field(real)
+        self.mass = ti.field(real)
+        if layout == "packed":  # what a neighbour loop reads of particle j: two 16-byte records
+            ti.root.dense(ti.i, cap).place(self.pos, self.rho)
+            ti.root.dense(ti.i, cap).place(self.vel, self.mass)
+        else:
+            for field in (self.pos, self.vel, self.rho, self.mass):
+                ti.root.dense(ti.i, cap).place(field)
         self.pid = ti.field(ti.i32, cap)      # particle id, fixed for the life of a particle
         self.body = ti.field(ti.i32, cap)     # geometry entry that made it (gauges, colouring)
         self.acc = ti.Vector.field(dim, real, cap)   # PI output: dv/dt without gravity

@@ -131,6 +131,7 @@ STUDY_VARIANTS = {
     "h cells, symmetric pairs": {"solver.pairs": "symmetric"},
     "Verlet list, classic (C = 10)": {"solver.neighbour_list": "verlet", "solver.verlet.rebuild_every": 10},
     "Verlet list, improved": {"solver.neighbour_list": "verlet"},
+    "h cells, separate arrays": {"solver.layout": "separate"},
     "h cells, x order (default)": {},
 }
 STUDY_SIZES = [4_000, 30_000, 100_000, 300_000]

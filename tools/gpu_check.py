@@ -5,7 +5,8 @@
    1e-3 dp and the largest density difference below 1e-4 rho0 (only rounding differs: both sum
    the neighbours in the same sorted order).
 2. Speed: particle-steps per second on CUDA at about 1M and 4M particles (the same case, finer dp),
-   for each CUDA block size of the interaction loops (solver.block_dim), and the bytes per particle.
+   for each CUDA block size of the interaction loops (solver.block_dim), and with the particle data
+   in separate arrays instead of packed (solver.layout) at the first block size; the bytes per particle.
 
     python tools/gpu_check.py                  # prints a table; writes gpu_check.json to $OUT if set
     python tools/gpu_check.py --sizes 1000000 --blocks 0 128 --steps 10
@@ -68,15 +69,17 @@ def main(argv=None):
     print(f"CPU vs {args.arch} after {a['steps']} steps of {a['particles']} particles: max |dx| = "
           f"{a['max_dx_over_dp']:.2e} dp, max |drho| = {a['max_drho_over_rho0']:.2e} rho0, "
           f"t = {a['time_cpu']:.6f} / {a['time_device']:.6f} s: {'agree' if a['agree'] else 'DISAGREE'}")
-    print(f"{'particles':>10} {'block':>5} {'p-steps/s':>13} {'ms/step':>8} {'PI ms':>8} {'NL ms':>7} "
-          f"{'SU ms':>7} {'B/part':>6}")
+    print(f"{'particles':>10} {'layout':>8} {'block':>5} {'p-steps/s':>13} {'ms/step':>8} {'PI ms':>8} "
+          f"{'NL ms':>7} {'SU ms':>7} {'B/part':>6}")
+    variants = [("packed", block) for block in args.blocks] + [("separate", args.blocks[0])]
     for size in args.sizes:
         dp = bench.spacing_for(size, {"solver.arch": args.arch}, CASE)
-        for block in args.blocks:
-            r = bench.measure(dp, 0, args.steps, {"solver.arch": args.arch, "solver.block_dim": block}, CASE)
-            r["block_dim"] = block
+        for layout, block in variants:
+            r = bench.measure(dp, 0, args.steps, {"solver.arch": args.arch, "solver.block_dim": block,
+                                                  "solver.layout": layout}, CASE)
+            r.update(block_dim=block, layout=layout)
             report["speed"].append(r)
-            print(f"{r['particles']:>10} {block:>5} {r['particle_steps_per_s']:>13,.0f} {r['ms_per_step']:>8.2f} "
+            print(f"{r['particles']:>10} {layout:>8} {block:>5} {r['particle_steps_per_s']:>13,.0f} {r['ms_per_step']:>8.2f} "
                   f"{r['PI_ms']:>8.2f} {r['NL_ms']:>7.2f} {r['SU_ms']:>7.2f} {r['bytes_per_particle']:>6.0f}",
                   flush=True)
     if os.environ.get("OUT"):
