@@ -4,6 +4,7 @@ from those measurements a model of the weak-scaling efficiency at 8, 64 and 128 
 
     python tools/scaling.py                    # cases/bench/dambreak3d_dsph.yaml, 10 steps
     python tools/scaling.py --steps 5 --repeats 1 --coarse 2.0 --out out/scaling
+    python tools/scaling.py --set solver.integrator=symplectic   # two PIs a step: a refresh overlapped
 
 Each configuration runs in its own processes (`mpiexec -n 2` for the ranks), starts flowing at
 sqrt(2 g H) along x as tools/bench.py does (so particles cross the face and migrate), runs
@@ -48,10 +49,12 @@ GPU_RATE = 1.015e9 * 237_055 / (79.1 * 3600) / 64  # the seed paper's 10^9-parti
 def worker(args):
     """One configuration, in this process (one of the ranks, or the single process)."""
     import taichisph as ts
+    from taichisph.case import parse_override
     from taichisph.geometry import still_water_height
 
     overrides = {"solver.arch": "cpu", "solver.threads": args.threads, "output.progress_every": 0,
-                 "parallel.balance_every": BALANCE_EVERY, "dp": args.dp}
+                 "parallel.balance_every": BALANCE_EVERY, "dp": args.dp,
+                 **dict(parse_override(text) for text in args.set)}
     case = ts.load_case(args.case, overrides)
     sim = ts.Simulation(case, outputs=False)
     g = float(np.linalg.norm(case.physics.gravity))
@@ -86,6 +89,7 @@ def run_config(args, ranks, threads, dp, name):
     path = os.path.join(args.out, f"{name}.json")
     command = [sys.executable, os.path.abspath(__file__), "--worker", "--case", args.case, "--dp", str(dp),
                "--threads", str(threads), "--steps", str(args.steps), "--json", path]
+    command += [item for text in args.set for item in ("--set", text)]
     if ranks > 1:
         here = os.path.join(os.path.dirname(sys.executable), "mpiexec")
         command = [here if os.path.exists(here) else "mpiexec", "-n", str(ranks)] + command
@@ -118,7 +122,8 @@ def report(args, single, pair, coarse):
     lines = []
     r1, r2 = rate(single), rate(pair)
     lines.append(f"case {os.path.relpath(args.case, ROOT)}: {single[0]['particles']:,} particles, "
-                 f"{args.steps} steps, the fastest of {args.repeats} interleaved runs each")
+                 f"{args.steps} steps, the fastest of {args.repeats} interleaved runs each"
+                 + (f", {' '.join(args.set)}" if args.set else ""))
     lines.append("")
     lines.append("| configuration | particle-steps/s | ratio | halo | migration | balance | bytes sent/step |")
     lines.append("|---|---|---|---|---|---|---|")
@@ -166,6 +171,8 @@ def main(argv=None):
     parser.add_argument("--steps", type=int, default=10)
     parser.add_argument("--coarse", type=float, default=2.0, help="dp factor of the coarse 2-rank run")
     parser.add_argument("--repeats", type=int, default=2, help="interleaved rounds; the fastest counts")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="override a case key, e.g. --set solver.integrator=symplectic")
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "scaling"))
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--threads", type=int, default=1, help=argparse.SUPPRESS)
