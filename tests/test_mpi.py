@@ -211,3 +211,14 @@ def test_the_slab_axis_of_a_2d_case_is_checked():
 
     with pytest.raises(CaseError, match="parallel.axis"):
         ts.load_case(CASE, {"parallel.axis": "z"})
+
+
+def test_a_single_process_never_starts_mpi():
+    """Without a launcher's variables a run is one process and mpi4py (MPI_Init) stays unloaded."""
+    from taichisph.parallel import comm
+
+    env = {k: v for k, v in os.environ.items() if k not in comm.LAUNCHER_VARIABLES}
+    code = ("import sys; from taichisph.parallel import comm; "
+            "assert comm.world() is None; assert 'mpi4py' not in sys.modules")
+    result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
