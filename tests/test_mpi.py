@@ -20,8 +20,10 @@ from taichisph.parallel import slabs
 mpi4py = pytest.importorskip("mpi4py", reason="multi-process runs need pip install 'taichisph[mpi]'")
 
 CASE = case_path("dambreak2d.yaml")
-# dp = 0.04 m: 2,043 particles; in 0.28 s the front runs from 1 to about 2 m
-SETTINGS = ["--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.04",
+# dp = 0.04 m: 2,043 particles; the front runs from 1 m to the domain's end at x = 1.5 m (the tank
+# goes on) by about t = 0.24 s, where fluid particles start to leave the domain and are excluded
+SETTINGS = ["--set", "dp=0.04", "--set", "domain.max=[1.5,3.0]", "--set", "solver.max_excluded=0.5",
+            "--set", "solver.precision=f64", "--set", "time.output_every=0.04",
             "--set", "output.frames=false", "--set", "output.vtk=false",
             "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1"]
 
@@ -62,12 +64,19 @@ def runs(tmp_path_factory):
             "log": double.stdout + double.stderr}
 
 
-def test_two_ranks_hold_every_particle_once_and_conserve_mass(runs):
+def test_two_ranks_hold_every_particle_once_and_lose_only_the_excluded(runs):
+    """Every id at most once at every output; the particles missing are those that left the
+    domain (excluded, as on one rank), and the mass present is the initial mass less theirs."""
     first = runs["two"][0]
     assert len(runs["two"]) == 8  # t = 0, 0.04, ..., 0.28
-    for frame in runs["two"]:
-        np.testing.assert_array_equal(frame["id"], np.arange(len(first["id"])))
-        assert frame["mass"].sum() == pytest.approx(first["mass"].sum(), rel=1e-12)
+    mass_of = dict(zip(first["id"], first["mass"]))
+    for frame, single in zip(runs["two"], runs["one"]):
+        assert len(np.unique(frame["id"])) == len(frame["id"])
+        np.testing.assert_array_equal(frame["id"], single["id"])
+        lost = np.setdiff1d(first["id"], frame["id"])
+        assert frame["mass"].sum() == pytest.approx(first["mass"].sum() - sum(mass_of[i] for i in lost), rel=1e-12)
+    assert len(first["id"]) - len(runs["two"][-1]["id"]) > 0  # some did leave: exclusion was exercised
+    assert "particles excluded" in runs["log"] and ", 0 particles excluded" not in runs["log"]
 
 
 def test_two_ranks_give_the_bits_of_one(runs):
@@ -89,17 +98,17 @@ def test_two_ranks_give_the_gauges_of_one(runs):
 
 
 def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
-    """Count balancing: as the column collapses to the right, the face moves right, and each
-    rank keeps about half the fluid particles (the faces move a cell at a time, half way to
-    balance: within 10 % of the fluid)."""
+    """The domain (1.5 m x 3 m) is cut along its longest axis, y. Count balancing: as the column
+    collapses, the fluid's median height falls and the face with it; each rank keeps about half
+    the fluid (faces move half way to balance each time: within 10 % of the fluid)."""
+    assert "ranks: slabs along y" in runs["log"]
     balance = runs["balance"]
     faces = balance["face_1"]
-    # the fluid's median x (where the face sits) moves about 2 dp = 0.08 m by t = 0.28 s
-    assert faces[-1] >= faces[0] + 0.06, faces
+    assert faces[0] == pytest.approx(1.0, abs=0.03)  # half of the 2 m column
+    assert faces[-1] <= faces[0] - 0.15, faces       # 0.98 -> 0.74 m by t = 0.28 s
     fluid = np.column_stack([balance["fluid_0"], balance["fluid_1"]])
     share = fluid[:, 0] / fluid.sum(axis=1)
     assert np.all(np.abs(share - 0.5) < 0.1), share
-    assert "ranks: slabs along x" in runs["log"]
 
 
 def test_a_run_resumes_on_one_rank_from_two_ranks_checkpoint(runs):
