@@ -104,25 +104,28 @@ class Interaction:
         return jump
 
     @ti.func
-    def tensile_term(self, press, rho):
+    def tensile_term(self, press, inv_rho):
         """Monaghan (2000) R_a: 0.2|P|/rho^2 in tension, 0.01 P/rho^2 in compression."""
-        return (0.01 if press > 0 else -0.2) * press / (rho * rho)
+        return (0.01 if press > 0 else -0.2) * press * inv_rho * inv_rho
 
     # ------------------------------------------------------------------ one pair
     @ti.func
     def momentum_pair(self, r, r2, fac, v_ab, rho_a, press_a, c_a, j, visc_scale: ti.template()):
         """dv_a/dt from neighbour j, and mu_ab (for the time step); `visc_scale` multiplies the
-        viscous term (DualSPHysics' ViscoBoundFactor for fluid-boundary pairs)."""
+        viscous term (DualSPHysics' ViscoBoundFactor for fluid-boundary pairs). 1/rho_b is taken
+        once: the divisions by rho_a rho_b and rho_b^2 become products (and the caller's m_b/rho_b
+        shares it), a few percent of PI on the comparison case."""
         s = self.state
         rho_b = s.rho[j]
+        inv_rho_a, inv_rho_b = 1.0 / rho_a, 1.0 / rho_b
         press_b = self.pressure(rho_b)
         vr = v_ab.dot(r)
         mu = self.h * vr / (r2 + self.eta2)
-        prs = (press_a + press_b) / (rho_a * rho_b)
+        prs = (press_a + press_b) * inv_rho_a * inv_rho_b
         if ti.static(self.tensile):
             fab = self.kernel.w(r2) * self.inv_w_dp
             fab = fab * fab
-            prs += fab * fab * (self.tensile_term(press_a, rho_a) + self.tensile_term(press_b, rho_b))
+            prs += fab * fab * (self.tensile_term(press_a, inv_rho_a) + self.tensile_term(press_b, inv_rho_b))
         visc = 0.0
         if ti.static(self.alpha > 0):
             c_b = self.sound_speed(rho_b)
@@ -223,7 +226,7 @@ class Interaction:
                         dv, mu = self.momentum_pair(r, r2, fac, v_ab, rho_i, press_i, c_i, j, visc_scale)
                         acc += dv
                         mu_max = ti.max(mu_max, ti.abs(mu))
-                        volume_b = s.mass[j] / s.rho[j]
+                        volume_b = s.mass[j] * (1.0 / s.rho[j])  # the 1/rho_b of momentum_pair
                         drho += self.continuity_pair(rho_i, s.rho[j], volume_b, fac, v_ab, r, r2,
                                                      group == FLUID_GROUP)
                         if ti.static(self.shifting):
