@@ -23,6 +23,7 @@ CASE = case_path("dambreak2d.yaml")
 # dp = 0.04 m: 2,043 particles; the front runs from 1 m to the domain's end at x = 1.5 m (the tank
 # goes on) by about t = 0.24 s, where fluid particles start to leave the domain and are excluded
 SETTINGS = ["--set", "dp=0.04", "--set", "domain.max=[1.5,3.0]", "--set", "solver.max_excluded=0.5",
+            "--set", "gauges.1.at=[1.0,0.05]", "--set", "gauges.2.at=[0.5]",  # P1, H1 where the water is
             "--set", "solver.precision=f64", "--set", "time.output_every=0.04",
             "--set", "output.frames=false", "--set", "output.vtk=false",
             "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1"]
@@ -91,6 +92,7 @@ def test_two_ranks_give_the_gauges_of_one(runs):
     one = one[: len(two)]
     np.testing.assert_array_equal(one["time"], two["time"])
     for name in ("front", "P1", "H1"):  # from probes: summed on one rank each
+        assert np.ptp(one[name]) > 0, name  # the gauge sees the water move
         np.testing.assert_array_equal(one[name], two[name])
     for name in ("F_obstacle_x", "F_obstacle_y"):  # partial sums over ranks: rounding only
         scale = max(np.abs(one[name]).max(), 1.0)
