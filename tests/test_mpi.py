@@ -48,7 +48,8 @@ def gauges(out_dir):
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     """One rank to t = 0.36 s; two ranks (count balancing every 50 steps) to 0.28 s; then one
-    rank resumed from the two ranks' last checkpoint to 0.36 s."""
+    rank resumed from the two ranks' last checkpoint to 0.36 s; and two ranks with time
+    balancing to 0.12 s."""
     base = tmp_path_factory.mktemp("mpi")
     one, two = str(base / "one"), str(base / "two")
     single = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--set", f"output.dir={one}")
@@ -57,12 +58,17 @@ def runs(tmp_path_factory):
                        "--set", "parallel.balance=count", "--set", "parallel.balance_every=50")
     assert double.returncode == 0, double.stderr
     two_frames, two_gauges = frames(two), gauges(two)
+    timed = str(base / "timed")  # the default, time balancing
+    by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.12", "--ranks", "2", "--set", f"output.dir={timed}",
+                        "--set", "parallel.balance_every=50")
+    assert by_time.returncode == 0, by_time.stderr
     resumed = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--resume", "--set", f"output.dir={two}")
     assert resumed.returncode == 0, resumed.stderr
     return {"one": frames(one), "two": two_frames, "one_gauges": gauges(one), "two_gauges": two_gauges,
             "resumed": frames(two), "balance": np.genfromtxt(os.path.join(two, "balance.csv"),
                                                              delimiter=",", names=True),
-            "log": double.stdout + double.stderr}
+            "log": double.stdout + double.stderr, "timed": frames(timed),
+            "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
 
 
 def test_two_ranks_hold_every_particle_once_and_lose_only_the_excluded(runs):
@@ -111,6 +117,18 @@ def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
     fluid = np.column_stack([balance["fluid_0"], balance["fluid_1"]])
     share = fluid[:, 0] / fluid.sum(axis=1)
     assert np.all(np.abs(share - 0.5) < 0.1), share
+
+
+def test_time_balancing_moves_the_faces_and_keeps_the_bits(runs):
+    """parallel.balance: time (the default): faces follow the measured PI times (they moved), and
+    the particles stay those of one rank."""
+    faces = runs["timed_balance"]["face_1"]
+    assert len(np.unique(faces)) > 1, faces
+    assert len(runs["timed"]) == 4  # t = 0, 0.04, 0.08, 0.12
+    for a, b in zip(runs["one"], runs["timed"]):
+        assert a["time"] == b["time"]
+        for key in ("pos", "vel", "rho", "id"):
+            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
 
 
 def test_a_run_resumes_on_one_rank_from_two_ranks_checkpoint(runs):
