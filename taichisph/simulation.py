@@ -281,10 +281,10 @@ class Simulation:
         """Save the full state (atomically; the newest two are kept); returns the file's path."""
         self.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
         arrays = self.state.save()
-        excluded = self.excluded
+        excluded = int(self.integrator.n_excluded[None])
         if self.domain:
             arrays = self.domain.gather_state(arrays)
-            excluded = self.domain.sum(int(self.integrator.n_excluded[None]))
+            excluded = self.domain.sum(excluded)
             if arrays is None:  # not rank 0: rank 0 writes
                 return self.domain.comm.bcast(None, root=0)
         arrays.update(

@@ -39,7 +39,8 @@ from . import slabs
 
 LOWER, UPPER = 0, 1
 RELAXATION = 0.5  # share of the way a face moves towards its balanced place at a rebalance
-TAG = {LOWER: 11, UPPER: 12}  # a refresh sent to the lower neighbour carries TAG[LOWER]
+TAG = {LOWER: 11, UPPER: 12}  # a message sent to the lower neighbour carries TAG[LOWER]
+FROM_TAG = {LOWER: TAG[UPPER], UPPER: TAG[LOWER]}  # ... so what the lower one sends us, TAG[UPPER]
 
 
 @ti.data_oriented
@@ -255,9 +256,8 @@ class SlabDomain:
             requests.append(self.comm.isend(self.pack(chosen), dest=other, tag=TAG[side]))
         for side, origin in ((LOWER, GHOST_LOWER), (UPPER, GHOST_UPPER)):
             other = self.neighbours[side]
-            if other is not None:  # what the lower neighbour sent up carries TAG[UPPER]
-                self.append(self.comm.recv(source=other, tag=TAG[UPPER if side == LOWER else LOWER]),
-                            origin)
+            if other is not None:
+                self.append(self.comm.recv(source=other, tag=FROM_TAG[side]), origin)
         for request in requests:
             request.wait()
 
@@ -297,8 +297,7 @@ class SlabDomain:
             if other is None:
                 continue
             received[side] = np.empty((len(self.ghost_slots[side]), self.motion_columns), self.state.np_real)
-            requests.append(self.comm.Irecv(received[side], source=other,
-                                            tag=TAG[UPPER if side == LOWER else LOWER]))
+            requests.append(self.comm.Irecv(received[side], source=other, tag=FROM_TAG[side]))
             out = np.empty((len(self.send_slots[side]), self.motion_columns), self.state.np_real)
             if len(out):
                 self._pack_motion(self.send_slots[side], out)
