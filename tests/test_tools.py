@@ -23,6 +23,8 @@ def test_bench_prints_particle_steps_per_second():
     assert "p-steps/s" in run.stdout and "PI ms" in run.stdout
     last = run.stdout.strip().splitlines()[-1].split()
     assert int(last[0]) > 4000 and float(last[3].replace(",", "")) > 0
+    steal, cpu_rate = float(last[4].rstrip("%")), float(last[5].replace(",", ""))
+    assert 0 <= steal <= 100 and cpu_rate > 0
 
 
 def test_lobovsky_measures_on_a_known_signal():

@@ -10,7 +10,13 @@ per stage (NL, PI, SU). Speed is measured here, never asserted in tests.
 Columns: particles (all, fluid and boundary), particle-steps per second (all particles over the
 wall time of the steps), neighbours per fluid particle within 2h, pairs/s (fluid neighbour pairs
 per second of PI, each ordered pair counted, so symmetric and gather compare as work done),
-the time per stage, and the bytes per particle of every stage's fields.
+the time per stage, and the bytes per particle of every stage's fields; `steal`, the share of the
+machine's CPU time that its hypervisor gave to other guests during the steps (Linux /proc/stat; on
+these shared machines 15-40 %, and what moves the wall figures by up to 2x within hours), and
+`cpu p-s/s`, particle-steps per second of this process's CPU time times the thread count: the rate
+on cores of one's own, steady within a few percent where the wall rate is not, so the figure to
+compare variants by. It counts no time a thread waits, so it flatters a stage that runs on fewer
+threads than it has: compare thread counts by the wall rate.
 
 FLOWING: the fluid starts moving at sqrt(2 g H) along x (the surge-front speed scale of a dam
 break), so that what depends on motion (Verlet-list rebuilds) happens as often as in a real run.
@@ -83,6 +89,16 @@ def bytes_per_particle(sim):
     return sum(field_bytes(p, seen) for p in parts) / sim.state.capacity
 
 
+def cpu_jiffies():
+    """(all, stolen) CPU time of the whole machine so far, in clock ticks (Linux), or None."""
+    try:
+        with open("/proc/stat") as f:
+            ticks = [int(v) for v in f.readline().split()[1:9]]
+    except (OSError, ValueError):
+        return None
+    return sum(ticks), ticks[7]
+
+
 def measure(dp, threads, steps, overrides, path=CASE):
     case = ts.load_case(path, {**overrides, "dp": dp, "solver.threads": threads})
     sim = ts.Simulation(case, outputs=False)
@@ -93,9 +109,11 @@ def measure(dp, threads, steps, overrides, path=CASE):
     sim.advance(3)  # compile and warm up
     builds = sim.verlet.builds if sim.verlet else None
     sim.timers.seconds = dict.fromkeys(sim.timers.seconds, 0.0)
-    start = time.perf_counter()
+    machine, start, cpu = cpu_jiffies(), time.perf_counter(), time.process_time()
     sim.advance(steps)  # as run() does between outputs: no read-back per step
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+    after = cpu_jiffies()
+    steal = (after[1] - machine[1]) / max(after[0] - machine[0], 1) if machine and after else float("nan")
     n_live, n_fluid = sim.state.counts()
     per_step = {k: 1e3 * v / steps for k, v in sim.timers.seconds.items() if k != "output"}
     evaluations = 2 if case.solver.integrator == "symplectic" else 1
@@ -103,6 +121,7 @@ def measure(dp, threads, steps, overrides, path=CASE):
     return {
         "particles": n_live, "fluid": n_fluid, "threads": threads, "dp": dp,
         "particle_steps_per_s": n_live * steps / wall,
+        "cpu_particle_steps_per_s": n_live * steps * threads / cpu, "steal": steal,
         "neighbours": nbrs,
         "pairs_per_s": n_fluid * nbrs * evaluations * steps / (sim.timers.seconds["PI"] or 1e-12),
         "bytes_per_particle": bytes_per_particle(sim),
@@ -111,12 +130,13 @@ def measure(dp, threads, steps, overrides, path=CASE):
     }
 
 
-HEADER = (f"{'particles':>10} {'fluid':>8} {'thr':>3} {'p-steps/s':>11} {'nbrs':>6} {'pairs/s':>9} "
-          f"{'ms/step':>8} {'NL ms':>7} {'PI ms':>8} {'SU ms':>7} {'B/part':>6}")
+HEADER = (f"{'particles':>10} {'fluid':>8} {'thr':>3} {'p-steps/s':>11} {'steal':>5} {'cpu p-s/s':>11} "
+          f"{'nbrs':>6} {'pairs/s':>9} {'ms/step':>8} {'NL ms':>7} {'PI ms':>8} {'SU ms':>7} {'B/part':>6}")
 
 
 def row_text(r):
     return (f"{r['particles']:>10} {r['fluid']:>8} {r['threads']:>3} {r['particle_steps_per_s']:>11,.0f} "
+            f"{100 * r['steal']:>4.0f}% {r['cpu_particle_steps_per_s']:>11,.0f} "
             f"{r['neighbours']:>6.1f} {r['pairs_per_s'] / 1e6:>8.1f}M {r['ms_per_step']:>8.1f} "
             f"{r['NL_ms']:>7.1f} {r['PI_ms']:>8.1f} {r['SU_ms']:>7.1f} {r['bytes_per_particle']:>6.0f}")
 
@@ -160,8 +180,8 @@ def study(args, overrides):
             if r["variant"] == next(iter(STUDY_VARIANTS)) and r["threads"] == min(args.threads)}
     for r in results:
         r["speedup"] = base[r["particles"]] / r["ms_per_step"]
-    keys = ["variant", "threads", "particles", "fluid", "particle_steps_per_s", "ms_per_step", "NL_ms", "PI_ms",
-            "SU_ms", "neighbours", "pairs_per_s", "bytes_per_particle", "speedup"]
+    keys = ["variant", "threads", "particles", "fluid", "particle_steps_per_s", "steal", "cpu_particle_steps_per_s",
+            "ms_per_step", "NL_ms", "PI_ms", "SU_ms", "neighbours", "pairs_per_s", "bytes_per_particle", "speedup"]
     with open(os.path.join(args.out, "study.csv"), "w", newline="") as f:
         table = csv.writer(f)
         table.writerow(keys)
