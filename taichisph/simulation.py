@@ -40,19 +40,43 @@ from .state import ParticleState
 log = logging.getLogger("taichisph")
 STAGES = ("NL", "PI", "SU", "output")
 HEALTH_EVERY = 50  # steps between checks of boundary failures and the excluded count
+STAGE_SAMPLE_EVERY = 10  # on CUDA, steps between the steps whose stages are timed (StageTimers)
 
 
 class StageTimers:
-    """Wall time per stage; synchronises the device at each stage boundary so times are honest.
-    A stage timed inside another (PI inside SU) is taken out of the outer one."""
+    """Wall time per stage. A stage timed inside another (PI inside SU) is taken out of the outer one.
 
-    def __init__(self, sync):
-        self.sync = sync
-        self.seconds = dict.fromkeys(STAGES, 0.0)
+    Timing a stage honestly means waiting for the device at its end (`sync`). On CUDA, where
+    kernels are queued and run asynchronously, that wait is a host round trip, so the stages of a
+    step are timed only every `sample_every`-th step (synchronised at its start as well, so that
+    it does not inherit the queue of the steps before it) and the totals are scaled to all steps:
+    the other steps run without a round trip (issue #4: none per step except outputs and gauges).
+    On the CPU backend a kernel returns when done, the wait costs nothing and every step is
+    timed. Outputs are always timed (they read the device anyway)."""
+
+    def __init__(self, sync, sample_every=1):
+        self.sync, self.sample_every = sync, sample_every
+        self.reset()
+
+    def reset(self):
+        self.seconds = dict.fromkeys(STAGES, 0.0)  # measured, over the timed steps
+        self.steps, self.timed_steps = 0, 0
+        self._timing = True
         self._inner = []  # time spent in nested stages, one entry per open stage
+
+    def begin_step(self):
+        self._timing = self.steps % self.sample_every == 0
+        self.steps += 1
+        if self._timing:
+            self.timed_steps += 1
+            if self.sample_every > 1:
+                self.sync()
 
     @contextmanager
     def __call__(self, stage):
+        if stage != "output" and not self._timing:
+            yield
+            return
         start = wallclock.perf_counter()
         self._inner.append(0.0)
         try:
@@ -64,11 +88,18 @@ class StageTimers:
             if self._inner:
                 self._inner[-1] += elapsed
 
-    def report(self, steps, n_particles):
-        total = sum(self.seconds.values()) or 1e-12
-        parts = ", ".join(f"{k} {v:.2f} s ({100 * v / total:.1f} %)" for k, v in self.seconds.items())
-        rate = steps * n_particles / max(total - self.seconds["output"], 1e-12)
-        return f"time per stage: {parts}; {rate:,.0f} particle-steps/s"
+    def totals(self):
+        """Seconds per stage over all steps: the timed steps' times scaled to every step."""
+        scale = self.steps / self.timed_steps if self.timed_steps else 0.0
+        return {k: v if k == "output" else v * scale for k, v in self.seconds.items()}
+
+    def report(self, n_particles):
+        seconds = self.totals()
+        total = sum(seconds.values()) or 1e-12
+        parts = ", ".join(f"{k} {v:.2f} s ({100 * v / total:.1f} %)" for k, v in seconds.items())
+        rate = self.steps * n_particles / max(total - seconds["output"], 1e-12)
+        sampled = f" (stages timed on one step in {self.sample_every})" if self.sample_every > 1 else ""
+        return f"time per stage{sampled}: {parts}; {rate:,.0f} particle-steps/s"
 
 
 class Simulation:
@@ -117,7 +148,7 @@ class Simulation:
         self.excluded_total = 0  # over all ranks, as of the last health check (multi-process)
         self.gauges, points = make_gauges(case)
         self.probes = Probes(self.state, self.grid, self.forces, points)
-        self.timers = StageTimers(ti.sync)
+        self.timers = StageTimers(ti.sync, STAGE_SAMPLE_EVERY if self.arch == "cuda" else 1)
         self.time, self.steps, self.dt = 0.0, 0, float("nan")
         self.outputs = outputs
         self.view_lo = np.minimum(case.domain.min, particles.pos.min(axis=0) - case.dp / 2)
@@ -196,6 +227,7 @@ class Simulation:
 
     def _advance(self):
         """One step, queued on the device: nothing is read back."""
+        self.timers.begin_step()
         with self.timers("NL"):
             self.update_neighbours()
         with self.timers("SU"):
@@ -251,7 +283,7 @@ class Simulation:
                 if self.outputs:
                     self.write_checkpoint()  # the end state, to extend the run later (--resume)
             progress.done()
-            log.info(self.timers.report(self.steps, self.n_initial))
+            log.info(self.timers.report(self.n_initial))
             if self.domain:
                 for line in self.domain.gather_reports(self.steps):
                     log.info(line)

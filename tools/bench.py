@@ -108,14 +108,15 @@ def measure(dp, threads, steps, overrides, path=CASE):
     sim.set_fluid(velocity=lambda pos: np.tile(flow, (len(pos), 1)))  # see FLOWING
     sim.advance(3)  # compile and warm up
     builds = sim.verlet.builds if sim.verlet else None
-    sim.timers.seconds = dict.fromkeys(sim.timers.seconds, 0.0)
+    sim.timers.reset()
     machine, start, cpu = cpu_jiffies(), time.perf_counter(), time.process_time()
     sim.advance(steps)  # as run() does between outputs: no read-back per step
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu
     after = cpu_jiffies()
     steal = (after[1] - machine[1]) / max(after[0] - machine[0], 1) if machine and after else float("nan")
     n_live, n_fluid = sim.state.counts()
-    per_step = {k: 1e3 * v / steps for k, v in sim.timers.seconds.items() if k != "output"}
+    seconds = sim.timers.totals()
+    per_step = {k: 1e3 * v / steps for k, v in seconds.items() if k != "output"}
     evaluations = 2 if case.solver.integrator == "symplectic" else 1
     nbrs = neighbours_per_particle(sim)
     return {
@@ -123,7 +124,7 @@ def measure(dp, threads, steps, overrides, path=CASE):
         "particle_steps_per_s": n_live * steps / wall,
         "cpu_particle_steps_per_s": n_live * steps * threads / cpu, "steal": steal,
         "neighbours": nbrs,
-        "pairs_per_s": n_fluid * nbrs * evaluations * steps / (sim.timers.seconds["PI"] or 1e-12),
+        "pairs_per_s": n_fluid * nbrs * evaluations * steps / (seconds["PI"] or 1e-12),
         "bytes_per_particle": bytes_per_particle(sim),
         "verlet_builds_per_step": (sim.verlet.builds - builds) / steps if sim.verlet else 1.0,
         "ms_per_step": 1e3 * wall / steps, **{f"{k}_ms": v for k, v in per_step.items()},

@@ -64,12 +64,12 @@ def worker(args):
     sim.advance(WARM_UP)
     domain = sim.domain
     before = dict(domain.seconds, bytes=domain.bytes_sent, compute=domain.total_compute) if domain else {}
-    sim.timers.seconds = dict.fromkeys(sim.timers.seconds, 0.0)
+    sim.timers.reset()
     start = time.perf_counter()
     sim.advance(args.steps)
     wall = time.perf_counter() - start
     n_live = sim.state.counts()[0]
-    row = {"wall": wall, "steps": args.steps, "particles": sim.n_initial, "stages": sim.timers.seconds,
+    row = {"wall": wall, "steps": args.steps, "particles": sim.n_initial, "stages": sim.timers.totals(),
            "slots": n_live, "owned": int(sim.state.owned().sum())}
     if domain:
         row.update({k: domain.seconds[k] - before[k] for k in domain.seconds})
