@@ -122,7 +122,8 @@ def measure(dp, threads, steps, overrides, path=CASE):
     return {
         "particles": n_live, "fluid": n_fluid, "threads": threads, "dp": dp,
         "particle_steps_per_s": n_live * steps / wall,
-        "cpu_particle_steps_per_s": n_live * steps * threads / cpu, "steal": steal,
+        "cpu_particle_steps_per_s": n_live * steps * sim.threads / cpu if sim.arch == "cpu" else float("nan"),
+        "steal": steal,
         "neighbours": nbrs,
         "pairs_per_s": n_fluid * nbrs * evaluations * steps / (seconds["PI"] or 1e-12),
         "bytes_per_particle": bytes_per_particle(sim),
@@ -161,9 +162,12 @@ STUDY_SIZES = [4_000, 30_000, 100_000, 300_000]
 def study(args, overrides):
     """Every variant at every size and thread count, the fastest of `repeats` interleaved rounds:
     a table, a CSV and PNG plots (time per step against particles; speedup over the unoptimised
-    version on one thread; memory)."""
+    version on one thread; memory). Beside the wall-time speedup, the CPU-time one (`cpu
+    speedup`: the best CPU-time rate of each variant over the unoptimised version's, on the same
+    threads), which the hypervisor's steal leaves alone."""
     os.makedirs(args.out, exist_ok=True)
     best = {}  # (size, variant, threads) -> the fastest of the rounds
+    best_cpu = {}  # (size, variant, threads) -> the best CPU-time rate of the rounds
     print(f"{'variant':<34} " + HEADER)
     for size in args.sizes or STUDY_SIZES:
         dp = spacing_for(size, overrides, args.case)
@@ -176,20 +180,24 @@ def study(args, overrides):
                     key = (size, name, threads)
                     if key not in best or r["ms_per_step"] < best[key]["ms_per_step"]:
                         best[key] = r
+                    best_cpu[key] = max(best_cpu.get(key, 0.0), r["cpu_particle_steps_per_s"])
+    unoptimised = next(iter(STUDY_VARIANTS))
+    for (size, name, threads), r in best.items():
+        r["speedup"] = best[size, unoptimised, min(args.threads)]["ms_per_step"] / r["ms_per_step"]
+        r["cpu_speedup"] = best_cpu[size, name, threads] / best_cpu[size, unoptimised, threads]
     results = list(best.values())
-    base = {r["particles"]: r["ms_per_step"] for r in results
-            if r["variant"] == next(iter(STUDY_VARIANTS)) and r["threads"] == min(args.threads)}
-    for r in results:
-        r["speedup"] = base[r["particles"]] / r["ms_per_step"]
     keys = ["variant", "threads", "particles", "fluid", "particle_steps_per_s", "steal", "cpu_particle_steps_per_s",
-            "ms_per_step", "NL_ms", "PI_ms", "SU_ms", "neighbours", "pairs_per_s", "bytes_per_particle", "speedup"]
+            "ms_per_step", "NL_ms", "PI_ms", "SU_ms", "neighbours", "pairs_per_s", "bytes_per_particle", "speedup",
+            "cpu_speedup"]
     with open(os.path.join(args.out, "study.csv"), "w", newline="") as f:
         table = csv.writer(f)
         table.writerow(keys)
         table.writerows([r[k] for k in keys] for r in results)
-    print(f"\nspeedup over '{next(iter(STUDY_VARIANTS))}' on {min(args.threads)} thread(s), same size:")
+    print(f"\nspeedup over '{unoptimised}' on {min(args.threads)} thread(s), same size (wall time); "
+          f"cpu: over '{unoptimised}' on the same threads (CPU time):")
     for r in results:
-        print(f"  {r['variant']:<34} {r['threads']} thr {r['particles']:>8} particles: {r['speedup']:.2f}x")
+        print(f"  {r['variant']:<34} {r['threads']} thr {r['particles']:>8} particles: {r['speedup']:.2f}x, "
+              f"cpu {r['cpu_speedup']:.2f}x")
     plot_study(results, args.out)
 
 
