@@ -1,9 +1,11 @@
 """The tools stay runnable: a quick validation case writes its report, the benchmark prints rates."""
+import csv
 import os
 import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 from conftest import ROOT
 
@@ -25,6 +27,52 @@ def test_bench_prints_particle_steps_per_second():
     assert int(last[0]) > 4000 and float(last[3].replace(",", "")) > 0
     steal, cpu_rate = float(last[4].rstrip("%")), float(last[5].replace(",", ""))
     assert 0 <= steal <= 100 and cpu_rate > 0
+
+
+def test_bench_study_writes_every_variant(tmp_path):
+    """The study at one small size, one round: a CSV row per variant, speedups relative to the
+    unoptimised version (1 for itself, by wall and by CPU time)."""
+    run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "bench.py"), "--study", "--sizes", "4000",
+                          "--threads", "1", "--steps", "1", "--repeats", "1", "--out", str(tmp_path)],
+                         capture_output=True, text=True, timeout=900)
+    assert run.returncode == 0, run.stderr
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import bench
+
+    with open(tmp_path / "study.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["variant"] for r in rows] == list(bench.STUDY_VARIANTS)
+    assert float(rows[0]["speedup"]) == 1.0 and float(rows[0]["cpu_speedup"]) == 1.0
+    assert all(float(r["cpu_speedup"]) > 0 and float(r["bytes_per_particle"]) > 0 for r in rows)
+
+
+FAKE_PYSPH = """#!{python}
+import sys, time
+steps = int(sys.argv[sys.argv.index("--max-steps") + 1])
+end = time.process_time() + 0.02 * steps  # CPU time in proportion to the steps
+while time.process_time() < end:
+    pass
+print("No of particles:\\n  fluid: 800\\n  boundary: 200\\n  Total: 1000")
+print(f"Run took: {{0.01 * steps:.5f}} secs")
+"""
+
+
+def test_versus_pysph_reads_the_reference_rate(tmp_path):
+    """tools/versus_pysph.py against a stand-in for `pysph` that reports 1,000 particles and 0.01 s
+    a step: its wall rate is 1000 x (25 - 5) / (0.25 - 0.05) = 100,000 particle-steps/s."""
+    fake = tmp_path / "pysph"
+    fake.write_text(FAKE_PYSPH.format(python=sys.executable))
+    fake.chmod(0o755)
+    run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "versus_pysph.py"), "--pysph", str(fake),
+                          "--rounds", "1", "--steps", "1", "--threads", "1"],
+                         capture_output=True, text=True, timeout=900)
+    assert run.returncode == 0, run.stderr
+    row = next(line.split() for line in run.stdout.splitlines() if line.split()[:1] == ["1"])
+    assert row[1] == "100,000"
+    cpu_rate, ours = float(row[3].replace(",", "")), float(row[4].replace(",", ""))
+    assert 0 < cpu_rate < 1000 * 20 * os.cpu_count() / 0.3  # at least 0.4 s of CPU for 20 steps
+    assert float(row[7]) == pytest.approx(ours / 100_000, rel=0.01)
+    assert "CPU-time rates: median" in run.stdout
 
 
 def test_lobovsky_measures_on_a_known_signal():
