@@ -12,10 +12,10 @@ wall time of the steps), neighbours per fluid particle within 2h, pairs/s (fluid
 per second of PI, each ordered pair counted, so symmetric and gather compare as work done),
 the time per stage, and the bytes per particle of every stage's fields; `steal`, the share of the
 machine's CPU time that its hypervisor gave to other guests during the steps (Linux /proc/stat; on
-these shared machines 15-40 %, and what moves the wall figures by up to 2x within hours), and
+these shared machines 0-50 %, and what moves the wall figures by up to 2x within an hour), and
 `cpu p-s/s`, particle-steps per second of this process's CPU time times the thread count: the rate
-on cores of one's own, steady within a few percent where the wall rate is not, so the figure to
-compare variants by. It counts no time a thread waits, so it flatters a stage that runs on fewer
+with the stolen time left out (other guests still share the host's cores and caches, so it moves
+too, by about 20 % where the wall rate moves by 2x): the figure to compare variants by. It counts no time a thread waits, so it flatters a stage that runs on fewer
 threads than it has: compare thread counts by the wall rate.
 
 FLOWING: the fluid starts moving at sqrt(2 g H) along x (the surge-front speed scale of a dam
