@@ -128,9 +128,8 @@ def main(argv=None):
     except (CaseError, FileNotFoundError, CheckpointError, OutputDirInUse) as err:
         say(f"error: {err}")
         return 2
-    except UnstableRun as err:
-        say(f"unstable: {err}")
-        return 3
+    except UnstableRun:
+        return 3  # Simulation.run has said why, on the console and in run.log
     except RunInterrupted as err:
         say(f"stopped: {err}")
         return 128 + err.signum

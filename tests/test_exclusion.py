@@ -1,17 +1,26 @@
 """Bad particles are excluded and counted, never kept silently; a run that cannot go on stops."""
+import subprocess
+import sys
+
 import numpy as np
 import pytest
+import yaml
 
 import taichisph as ts
 from taichisph.case import case_from_dict
 from taichisph.output import checkpoint
 
 
+def tank_case():
+    """A 2D water column in an open tank: 1 m square, dp = 0.05 m."""
+    return {"name": "tank", "output": {"frames": False}, "dim": 2, "dp": 0.05,
+            "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.05},
+            "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [0.5, 0.5]}}},
+                         {"boundary": {"tank": {"min": [0, 0], "max": [1, 1]}, "open": "top"}}]}
+
+
 def small_tank(quiet, outputs=False, **overrides):
-    raw = {"name": "tank", "output": {"frames": False}, "dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.05},
-           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [0.5, 0.5]}}},
-                        {"boundary": {"tank": {"min": [0, 0], "max": [1, 1]}, "open": "top"}}]}
-    return ts.Simulation(case_from_dict(raw, {**quiet, **overrides}), outputs=outputs)
+    return ts.Simulation(case_from_dict(tank_case(), {**quiet, **overrides}), outputs=outputs)
 
 
 @pytest.mark.parametrize("precision", ["f32", "f64"])
@@ -66,3 +75,17 @@ def test_too_large_a_time_step_stops_with_a_diagnosis_and_leaves_state(quiet, tm
     assert sim.output_times[-1] == sim.time
     log = (tmp_path / "out" / "run.log").read_text()
     assert "unstable" in log and str(err.value) in log
+
+
+def test_cli_says_once_why_a_run_is_unstable(tmp_path):
+    """`taichisph run` on a case whose fixed dt is 20 times the CFL step: exit code 3, the reason
+    on the console once (and in run.log)."""
+    raw = tank_case()
+    raw.update(output={"frames": False, "dir": str(tmp_path / "out")}, time={"end": 0.5}, solver={"dt": 2e-3})
+    path = tmp_path / "tank.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    run = subprocess.run([sys.executable, "-m", "taichisph", "run", str(path), "--arch", "cpu", "--threads", "1"],
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 3, run.stderr
+    assert run.stderr.count("unstable: ") == 1 and "step" in run.stderr
+    assert "unstable: " in (tmp_path / "out" / "run.log").read_text()
