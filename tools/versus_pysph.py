@@ -2,19 +2,19 @@
 machine's speed does not (on a shared machine the hypervisor's steal moves both codes' wall rates
 by up to 2x within hours; see tools/bench.py).
 
-The reference is PySPH (Ramachandran et al. 2021), the one of the codes that issue #4 quotes that
-installs from PyPI: its own 3D dam break, `pysph run dam_break_3d` (the SPHERIC test 2 tank, 143,051
+The reference is PySPH (Ramachandran et al. 2021): of the codes issue #4 quotes, the one that
+installs from PyPI. Its own 3D dam break, `pysph run dam_break_3d` (the SPHERIC test 2 tank, 143,051
 particles at its default dx = 0.02 m, WCSPH, Wendland quintic, h = 1.3 dx, EPEC integrator: two
-evaluations a step over about 74 neighbours each, so about 148 pair evaluations per particle-step
-against the comparison case's 163.5), with OpenMP on the same cores. Each round runs PySPH for 5
-and for 25 steps and takes its rate from the difference (so that its start-up, its first neighbour
+evaluations a step over about 74 neighbours each, 4/3 pi (2.6 dx)^3, so about 148 pair evaluations
+per particle-step against the comparison case's 163.5), with OpenMP on the same cores. Each round
+runs PySPH for 5 and for 25 steps and takes its rate from the difference (so that its start-up, its first neighbour
 search and its output drop out), then taichisph's comparison case (cases/bench/dambreak3d_dsph.yaml,
 as tools/bench.py measures it), and prints both codes' wall rates, the machine's steal share during
 each, and two ratios: of the wall rates, and of the CPU-time rates (particle-steps per second of
-each code's CPU time, times its threads: PySPH's OpenMP takes every core), which the steal leaves
-alone where it moves the wall ratio by 2x; at the end the medians.
+each code's CPU time, times its threads: PySPH's OpenMP takes every core), which the steal moves
+far less (9 rounds here: 2.17-2.50 against 1.80-2.72 for the wall ratio); at the end the medians.
 
-The issue puts PySPH's 3D dam break at about 230k particle-steps/s and DualSPHysics 5.4's CPU build
+Issue #4 puts PySPH's 3D dam break at about 230k particle-steps/s and DualSPHysics 5.4's CPU build
 at 230k-257k on the comparison case on this kind of machine, and the goal at 500k: about 2.2x PySPH.
 
     python -m venv /tmp/pysph && /tmp/pysph/bin/pip install pysph     # needs a C compiler; minutes
