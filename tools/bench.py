@@ -15,8 +15,9 @@ machine's CPU time that its hypervisor gave to other guests during the steps (Li
 these shared machines 0-50 %, and what moves the wall figures by up to 2x within an hour), and
 `cpu p-s/s`, particle-steps per second of this process's CPU time times the thread count: the rate
 with the stolen time left out (other guests still share the host's cores and caches, so it moves
-too, by about 20 % where the wall rate moves by 2x): the figure to compare variants by. It counts no time a thread waits, so it flatters a stage that runs on fewer
-threads than it has: compare thread counts by the wall rate.
+too, by up to a quarter where the wall rate moves by 2x): the figure to compare variants by. It
+counts no time a thread waits, so it flatters a stage that runs on fewer threads than it has:
+compare thread counts by the wall rate.
 
 FLOWING: the fluid starts moving at sqrt(2 g H) along x (the surge-front speed scale of a dam
 break), so that what depends on motion (Verlet-list rebuilds) happens as often as in a real run.
