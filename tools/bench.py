@@ -100,6 +100,13 @@ def cpu_jiffies():
     return sum(ticks), ticks[7]
 
 
+def steal_share(before, after):
+    """The share of the machine's CPU time stolen between two cpu_jiffies() readings (NaN off Linux)."""
+    if not before or not after:
+        return float("nan")
+    return (after[1] - before[1]) / max(after[0] - before[0], 1)
+
+
 def measure(dp, threads, steps, overrides, path=CASE):
     case = ts.load_case(path, {**overrides, "dp": dp, "solver.threads": threads})
     sim = ts.Simulation(case, outputs=False)
@@ -113,8 +120,7 @@ def measure(dp, threads, steps, overrides, path=CASE):
     machine, start, cpu = cpu_jiffies(), time.perf_counter(), time.process_time()
     sim.advance(steps)  # as run() does between outputs: no read-back per step
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu
-    after = cpu_jiffies()
-    steal = (after[1] - machine[1]) / max(after[0] - machine[0], 1) if machine and after else float("nan")
+    steal = steal_share(machine, cpu_jiffies())
     n_live, n_fluid = sim.state.counts()
     seconds = sim.timers.totals()
     per_step = {k: 1e3 * v / steps for k, v in seconds.items() if k != "output"}
@@ -165,7 +171,7 @@ def study(args, overrides):
     a table, a CSV and PNG plots (time per step against particles; speedup over the unoptimised
     version on one thread; memory). Beside the wall-time speedup, the CPU-time one (`cpu
     speedup`: the best CPU-time rate of each variant over the unoptimised version's, on the same
-    threads), which the hypervisor's steal leaves alone."""
+    threads), which the hypervisor's steal moves far less."""
     os.makedirs(args.out, exist_ok=True)
     best = {}  # (size, variant, threads) -> the fastest of the rounds
     best_cpu = {}  # (size, variant, threads) -> the best CPU-time rate of the rounds

@@ -58,16 +58,14 @@ def children_cpu_seconds():
 def pysph_rate(pysph, workdir):
     """PySPH's particle-steps per second over LONG - SHORT steps, of wall time and of CPU time
     (times the cores), and the steal share meanwhile."""
-    machine = bench.cpu_jiffies()
-    cpu = children_cpu_seconds()
+    machine, cpu_start = bench.cpu_jiffies(), children_cpu_seconds()
     n, short = pysph_run(pysph, SHORT, workdir)
-    cpu_short = children_cpu_seconds() - cpu
+    cpu_middle = children_cpu_seconds()
     _, long = pysph_run(pysph, LONG, workdir)
-    cpu_long = children_cpu_seconds() - cpu - cpu_short
-    after = bench.cpu_jiffies()
-    steal = (after[1] - machine[1]) / max(after[0] - machine[0], 1) if machine and after else float("nan")
+    cpu_short, cpu_long = cpu_middle - cpu_start, children_cpu_seconds() - cpu_middle
     steps = n * (LONG - SHORT)
-    return steps / (long - short), steps * os.cpu_count() / (cpu_long - cpu_short), steal
+    return (steps / (long - short), steps * os.cpu_count() / (cpu_long - cpu_short),
+            bench.steal_share(machine, bench.cpu_jiffies()))
 
 
 def main():
