@@ -2,18 +2,14 @@
 
 - Transient Poiseuille flow between plates (Morris, Fox & Zhu 1997, eq. 22).
 - Taylor-Green vortex velocity field and its decay exp(-8 pi^2 t / Re) (unit box, U = 1).
-- The published measurements shipped in ../shared/validation (CSV with `#` comment lines), and
-  the dam-break front error against Martin & Moyce (1952) with the usual gate-opening shift.
+- The published measurements shipped inside the package (`taichisph/data/`, CSV files whose `#`
+  lines name their source; see the README there), and the dam-break front error against Martin &
+  Moyce (1952) with the usual gate-opening shift.
 """
 import math
-import os
+from importlib import resources
 
 import numpy as np
-
-VALIDATION_DIR = os.environ.get(
-    "TAICHISPH_VALIDATION_DIR",
-    os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                 "shared", "validation"))
 
 
 def poiseuille_velocity(y, t, width, nu, force, terms=60):
@@ -38,10 +34,15 @@ def taylor_green_pressure(pos, rho0=1000.0, u0=1.0):
     return -rho0 * u0 ** 2 / 4 * (np.cos(4 * math.pi * pos[:, 0]) + np.cos(4 * math.pi * pos[:, 1]))
 
 
-def read_csv(name, folder=None):
-    """A shipped validation CSV (`#` comment lines, a header, numbers) as {column: array}."""
-    with open(os.path.join(folder or VALIDATION_DIR, name)) as f:
-        lines = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
+def data_files():
+    """The names of the measurement files shipped in the package."""
+    return sorted(f.name for f in resources.files("taichisph.data").iterdir() if f.name.endswith(".csv"))
+
+
+def read_csv(name):
+    """A shipped measurement file (`#` comment lines, a header, numbers) as {column: array}."""
+    text = resources.files("taichisph.data").joinpath(name).read_text()
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.startswith("#")]
     header = lines[0].split(",")
     data = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
     return {h: data[:, k] for k, h in enumerate(header)}

@@ -11,7 +11,7 @@ Plots need matplotlib (`pip install -e ".[validate]"`); without it the tables ar
 Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (front and residual height at three
 resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velocity; no data
 shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped).
-The reference data are read from ../shared/validation (TAICHISPH_VALIDATION_DIR overrides).
+The measurements come with the package (taichisph/data/, each file naming its source).
 The full runs take hours (spheric2 about half a day on 2 cores); --quick about 15 minutes.
 """
 import argparse
@@ -212,8 +212,7 @@ def lobovsky2d(quick, out):
         name = f"sensor {sensor} (z = {z_mm:g} mm)"
         sim_measures = pressure_measures(t_star, p_star, smooth)
         data_file = f"lobovsky2014_H300_sensor{sensor}_digitised_pysph.csv"
-        shipped = os.path.exists(os.path.join(ref.VALIDATION_DIR, data_file))
-        exp = ref.read_csv(data_file) if shipped else None
+        exp = ref.read_csv(data_file) if data_file in ref.data_files() else None
         top = 1.3 * max(smooth.max(), exp["Pstar"].max() if exp is not None else 0)
         r.panel("T* = t sqrt(g/H)", "P* = p/(rho g H)", f"sensor {sensor}, z = {z_mm:g} mm "
                 "(raw peaks clipped)", ylim=(-0.2 * top, top))
