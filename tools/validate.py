@@ -42,6 +42,10 @@ class Result:
     def __init__(self, name, title, definition):
         self.name, self.title, self.definition = name, title, definition
         self.rows, self.panels = [], []  # panels: (title, xlabel, ylabel, ylim, [(label, x, y, style)])
+        self.resolutions = []  # "dp = ... m, N particles" of each run the case made
+
+    def ran(self, case, sim):
+        self.resolutions.append(f"dp = {case.dp:g} m, {sim.n_initial:,} particles")
 
     def row(self, measure, simulated, reference=None, error=None):
         self.rows.append((measure, simulated, reference, error))
@@ -68,6 +72,7 @@ def hydrostatic(quick, out):
     r.panel("t [s]", "P [Pa]")
     case, sim = run_case(os.path.join(CASES, "still_water.yaml"), out,
                          {"time.end": 1.0} if quick else {"dp": 0.01, "time.end": 2.0})
+    r.ran(case, sim)
     sim.run()
     data = gauges(case)
     late = data["time"] >= 0.5
@@ -89,6 +94,7 @@ def poiseuille(quick, out):
                "rows (width L + dp)")
     case, sim = run_case(os.path.join(CASES, "validation", "poiseuille.yaml"), out,
                          {} if quick else {"dp": 2.5e-5})
+    r.ran(case, sim)
     w = width + case.dp
     r.panel("u [um/s]", "y [mm]")
     u_max = force * w ** 2 / (8 * nu)
@@ -112,6 +118,7 @@ def taylor_green(quick, out):
                "error = abs(max speed - exp(-8 pi^2 t / Re)) / exp(-8 pi^2 t / Re)")
     case, sim = run_case(os.path.join(CASES, "validation", "taylor_green.yaml"), out,
                          {"time.end": 0.5} if quick else {"dp": 0.01})
+    r.ran(case, sim)
     sim.set_fluid(velocity=ref.taylor_green_velocity, pressure=ref.taylor_green_pressure)
     times, speeds = [0.0], [1.0]
     for t in np.arange(0.1, case.time.end + 1e-9, 0.1):
@@ -143,6 +150,7 @@ def dambreak2d(quick, out):
         case = case_from_dict(raw, {**QUIET, "dp": dp, "time.gauge_every": 0.005,
                                     "output.dir": os.path.join(out, f"dp{dp:g}")})
         sim = ts.Simulation(case, overwrite=True)
+        r.ran(case, sim)
         sim.run(until=3.05 / math.sqrt(2 * 9.81))
         data = gauges(case)
         error, shift = ref.front_error(data["time"], data["front"])
@@ -201,6 +209,7 @@ def lobovsky2d(quick, out):
     height, g = 0.3, 9.81
     case, sim = run_case(os.path.join(CASES, "validation", "lobovsky2d.yaml"), out,
                          {"dp": 0.01} if quick else {})
+    r.ran(case, sim)
     sim.run()
     data = gauges(case)
     t_star = data["time"] * math.sqrt(g / height)
@@ -236,6 +245,7 @@ def yeh_petroff3d(quick, out):
                "exceeds 0.1 m/s.")
     case, sim = run_case(os.path.join(CASES, "dambreak3d.yaml"), out,
                          {"dp": 0.03, "time.end": 0.8} if quick else {})
+    r.ran(case, sim)
     sim.run()
     data = gauges(case)
     t, force, u = data["time"], data["F_structure_x"], data["U1_x"]
@@ -258,6 +268,7 @@ def spheric2(quick, out):
                "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
     case, sim = run_case(os.path.join(CASES, "validation", "spheric2_kleefsman.yaml"), out,
                          {"dp": 0.05, "time.end": 2.0} if quick else {})
+    r.ran(case, sim)
     sim.run()
     data = gauges(case)
     t = data["time"]
@@ -321,10 +332,13 @@ def plot(result, path):
     return path
 
 
-def markdown(result, image, mode):
+def markdown(result, image, quick, seconds):
     fmt = lambda v: "" if v is None else f"{v:.5g}"  # noqa: E731
     pct = lambda e: "" if e is None else f"{100 * e:.2f} %"  # noqa: E731
-    lines = [f"## {result.title}", "", f"{mode} run, {time.strftime('%Y-%m-%d')}. {result.definition}", "",
+    command = f"python tools/validate.py {'--quick ' if quick else ''}{result.name}"
+    lines = [f"## {result.title}", "",
+             f"`{command}`, {time.strftime('%Y-%m-%d')}, {'; '.join(result.resolutions)}; "
+             f"{seconds:.0f} s on {os.cpu_count()} cores.", "", result.definition, "",
              "| measure | taichisph | reference | error |", "|---|---|---|---|"]
     lines += [f"| {m} | {fmt(s)} | {fmt(rf)} | {pct(e)} |" for m, s, rf, e in result.rows]
     if image:
@@ -342,15 +356,14 @@ def main(argv=None):
     args = parser.parse_args(argv)
     names = args.names or list(VALIDATIONS)
     os.makedirs(args.out, exist_ok=True)
-    mode = "quick (coarse)" if args.quick else "full"
     for name in names:
         start = time.perf_counter()
         result = VALIDATIONS[name](args.quick, os.path.join(args.out, "runs", name))
         image = None if args.no_plots else plot(result, os.path.join(args.out, f"{name}.png"))
-        section = markdown(result, image, mode)
+        section = markdown(result, image, args.quick, time.perf_counter() - start)
         with open(os.path.join(args.out, f"{name}.md"), "w") as f:
             f.write(section)
-        print(section, f"({time.perf_counter() - start:.0f} s)\n", flush=True)
+        print(section, flush=True)
     report = os.path.join(args.out, "README.md")
     sections = [open(os.path.join(args.out, f"{n}.md")).read() for n in VALIDATIONS
                 if os.path.exists(os.path.join(args.out, f"{n}.md"))]
