@@ -43,7 +43,6 @@ class CellGrid:
         self.key = ti.field(ti.i32, cap)
         self.perm = ti.field(ti.i32, cap)
         self.scratch = {}  # one scratch field per (components, dtype) of the carried fields
-        self._pairs, self._pairs_for = [], -1
 
     # ------------------------------------------------------------------ helpers used by PI kernels
     @ti.func
@@ -120,11 +119,10 @@ class CellGrid:
 
     # ------------------------------------------------------------------ the NL stage
     def update(self):
-        """Sort the live particles by (group, cell, x, id), drop the excluded ones, update the counts."""
-        if self._pairs_for != len(self.state.carried):
-            self._pairs = [(f, self._scratch_for(f)) for f in self.state.carried.values()]
-            self._pairs_for = len(self.state.carried)
-        self._sort()
+        """Sort the live particles by (group, cell, x, id), drop the excluded ones, update the counts.
+        The carried fields go to the kernel as a template argument, so that a field carried from
+        a later moment on (an integrator's, a body's) compiles a sort that moves it too."""
+        self._sort(tuple((f, self._scratch_for(f)) for f in self.state.carried.values()))
 
     def _scratch_for(self, field):
         shape = (getattr(field, "n", None), field.dtype)
@@ -135,8 +133,9 @@ class CellGrid:
         return self.scratch[shape]
 
     @ti.kernel
-    def _sort(self):
-        """One launch, its top-level loops run in order: count, scan, scatter, order, gather."""
+    def _sort(self, carried: ti.template()):
+        """One launch, its top-level loops run in order: count, scan, scatter, order, gather.
+        `carried`: (field, scratch field) pairs, each field gathered into the new order."""
         s = self.state
         n_live, n_fluid = s.n_live[None], s.n_fluid[None]
         for b in range(self.n_bins):
@@ -170,7 +169,7 @@ class CellGrid:
                     self.perm[m + 1] = self.perm[m]
                     m -= 1
                 self.perm[m + 1] = moving
-        for field, tmp in ti.static(self._pairs):  # each carried field, through its scratch
+        for field, tmp in ti.static(carried):  # each carried field, through its scratch
             for k in range(n_live):
                 tmp[k] = field[self.perm[k]]
             for k in range(n_live):
