@@ -18,6 +18,7 @@ it instead of from the slot.
 
 import numpy as np
 import taichi as ti
+from taichi.lang.util import to_numpy_type
 
 from .geometry import BOUNDARY, FLUID
 
@@ -81,9 +82,15 @@ class ParticleState:
         self.n_live[None] = n
         self.n_fluid[None] = particles.n_fluid
 
-    def _fill(self, field, values, n):
-        full = np.zeros(field.shape + ((field.n,) if getattr(field, "n", None) else ()),
-                        dtype=self.np_real if field.dtype == self.real else np.int32)
+    @staticmethod
+    def _fill(field, values, n):
+        """Slots [0, n) of `field` from `values`, in the field's own dtype; a cast that would change
+        the kind of number (fractions into an integer field) is an error, not a truncation."""
+        dtype = to_numpy_type(field.dtype)
+        values = np.asarray(values)
+        if not np.can_cast(values.dtype, dtype, casting="same_kind"):
+            raise TypeError(f"cannot fill a {np.dtype(dtype).name} field from {values.dtype.name} values")
+        full = np.zeros(field.shape + ((field.n,) if getattr(field, "n", None) else ()), dtype=dtype)
         full[:n] = values
         field.from_numpy(full)
 
