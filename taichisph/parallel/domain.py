@@ -382,11 +382,8 @@ class SlabDomain:
     def share_of(self, arrays):
         """This rank's part of a saved state of all particles (a checkpoint of any rank count),
         fluid still first, with the run's bookkeeping kept."""
-        n_live, n_fluid = int(arrays["n_live"]), int(arrays["n_fluid"])
         mine = slabs.owners(arrays["pos"][:, self.axis], self.faces) == self.rank
-        out = {k: (v[mine] if np.ndim(v) and len(v) == n_live else v) for k, v in arrays.items()}
-        out["n_live"], out["n_fluid"] = np.int64(mine.sum()), np.int64(mine[:n_fluid].sum())
-        return out
+        return slabs.share_of_saved_state(arrays, set(self.state.carried) - {"role"}, mine)
 
     def agree(self, stop, save):
         """(any rank stops, rank 0 saves): decisions taken on one rank's clock or signal, made
