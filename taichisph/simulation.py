@@ -158,6 +158,7 @@ class Simulation:
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
                       if self.writes and self.gauges else None)
         self.output_times = []      # simulated times of the outputs written so far
+        self.outputs_started = False  # the writers have begun their files (or resumed them)
         self.next_output = 0.0
         self.next_gauge = 0.0
         self.fingerprint = checkpoint.case_fingerprint(case)
@@ -259,7 +260,7 @@ class Simulation:
         progress = Progress(self, until)
         try:
             with self._signals_caught():
-                if self.steps == 0:
+                if not self.outputs_started:  # the first run(), after any advance()
                     self._start_outputs()
                     self._observe()
                 while self.time < until - 1e-12:
@@ -432,6 +433,7 @@ class Simulation:
                 w.resume(len(self.output_times), self.output_times)
             if self.table:
                 self.table.resume(self.time)
+        self.outputs_started = True
         log.info("resumed from %s at t = %.6g s, step %d", path, self.time, self.steps)
 
     def _claim_output_dir(self, allow_other):
@@ -489,6 +491,7 @@ class Simulation:
             w.start()
         if self.table:
             self.table.start()
+        self.outputs_started = True
 
     def _observe(self, force_output=False):
         with self.timers("output"):
