@@ -31,18 +31,32 @@ def _join(path, key):
 
 # ---------------------------------------------------------------------------- schema pieces
 class Spec:
+    """One key's rule: its default (REQUIRED: none), what it means (`doc`), and `describe()`, the
+    values it takes in words (the case reference, docs/cases.md, is generated from these)."""
+
     def __init__(self, default=REQUIRED, doc=""):
         self.default, self.doc = default, doc
 
     def check(self, value, path, ctx):
         raise NotImplementedError
 
+    def describe(self):
+        raise NotImplementedError
+
 
 class Raw(Spec):
-    """Any value, checked later by code that needs more context (geometry shapes, gauge points)."""
+    """Any value, checked later by code that needs more context (geometry shapes, gauge points):
+    `values` says in words what it takes, `then` is the spec that checks it, if there is one."""
+
+    def __init__(self, default=REQUIRED, values="", then=None, doc=""):
+        super().__init__(default, doc)
+        self.values, self.then = values, then
 
     def check(self, value, path, ctx):
         return value
+
+    def describe(self):
+        return self.values
 
 
 class Number(Spec):
@@ -55,7 +69,7 @@ class Number(Spec):
         if self.low is not None:
             kind += f" {'>' if self.low_open else '>='} {self.low}"
         if self.high is not None:
-            kind += f" and <= {self.high}"
+            kind += f"{' and' if self.low is not None else ''} <= {self.high}"
         return kind
 
     def check(self, value, path, ctx):
@@ -76,6 +90,9 @@ class Choice(Spec):
         super().__init__(default, doc)
         self.choices = list(choices)
 
+    def describe(self):
+        return ", ".join(f"`{c}`" for c in self.choices)
+
     def check(self, value, path, ctx):
         if value not in self.choices or isinstance(value, bool):
             raise CaseError(path, value, "one of " + ", ".join(repr(c) for c in self.choices))
@@ -83,6 +100,9 @@ class Choice(Spec):
 
 
 class Text(Spec):
+    def describe(self):
+        return "text"
+
     def check(self, value, path, ctx):
         if not isinstance(value, str) or not value.strip():
             raise CaseError(path, value, "a non-empty string")
@@ -90,6 +110,9 @@ class Text(Spec):
 
 
 class Flag(Spec):
+    def describe(self):
+        return "`true`, `false`"
+
     def check(self, value, path, ctx):
         if not isinstance(value, bool):
             raise CaseError(path, value, "true or false")
@@ -103,6 +126,9 @@ class Vector(Spec):
         super().__init__(default, doc)
         self.offset = offset
 
+    def describe(self):
+        return "a list of dim numbers" if not self.offset else f"a list of dim - {self.offset} numbers"
+
     def check(self, value, path, ctx):
         n = ctx["dim"] - self.offset
         if (not isinstance(value, (list, tuple)) or len(value) != n
@@ -114,6 +140,9 @@ class Vector(Spec):
 
 class Box(Spec):
     """{min: [...], max: [...]} with max > min on every axis."""
+
+    def describe(self):
+        return "`{min: [...], max: [...]}`, max > min on every axis"
 
     def check(self, value, path, ctx):
         section = Section({"min": Vector(), "max": Vector()}).check(value, path, ctx)
@@ -127,6 +156,9 @@ class Box(Spec):
 class Axes(Spec):
     """A list of axis names ('x', 'y', 'z') within dim."""
 
+    def describe(self):
+        return "a list of axis names (`x`, `y`, `z` in 3D)"
+
     def check(self, value, path, ctx):
         names = list("xyz"[:ctx["dim"]])
         items = [value] if isinstance(value, str) else value
@@ -137,6 +169,9 @@ class Axes(Spec):
 
 class Faces(Spec):
     """Open faces of a tank: 'top', 'none', a face name, or a list of face names."""
+
+    def describe(self):
+        return "`none`, a face (`top`, `bottom`, `xmin`, `xmax`, `ymin`, ...) or a list of faces"
 
     def check(self, value, path, ctx):
         names = face_names(ctx["dim"])
@@ -152,6 +187,9 @@ class Section(Spec):
     def __init__(self, fields, default=REQUIRED, doc=""):
         super().__init__(default, doc)
         self.fields = fields
+
+    def describe(self):
+        return "a mapping"
 
     def check(self, value, path, ctx):
         if value is None:
@@ -183,6 +221,9 @@ class OneOf(Spec):
         super().__init__(REQUIRED, doc)
         self.options, self.extra = options, extra or {}
 
+    def describe(self):
+        return "a mapping with one shape: " + ", ".join(f"`{k}`" for k in self.options)
+
     def check(self, value, path, ctx):
         if not isinstance(value, dict):
             raise CaseError(path, value, "a mapping with one of " + ", ".join(self.options))
@@ -202,6 +243,9 @@ class ListOf(Spec):
         super().__init__(default, doc)
         self.item, self.min_items = item, min_items
 
+    def describe(self):
+        return f"a list (at least {self.min_items} entries)" if self.min_items else "a list"
+
     def check(self, value, path, ctx):
         if not isinstance(value, list) or len(value) < self.min_items:
             raise CaseError(path, value, f"a list of at least {self.min_items} entries")
@@ -220,54 +264,84 @@ def face_alias(name, dim):
 
 # ---------------------------------------------------------------------------- the schema
 def _default_gravity(ctx):
+    """[0, -9.81] in 2D, [0, 0, -9.81] in 3D"""
     return [0.0] * (ctx["dim"] - 1) + [-9.81]
 
 
-FLUID = OneOf({"box": Box()}, extra={"velocity": Vector(default=None)})
-BOUNDARY = OneOf({"box": Box(), "tank": Box()},
-                 extra={"open": Faces(default=[]), "layers": Number(None, low=1, integer=True)})
+FLUID = OneOf({"box": Box(doc="the lattice points min + (i + 1/2) dp inside the box")},
+              extra={"velocity": Vector(default=None, doc="initial velocity [m/s]; default at rest")},
+              doc="water: particles on the dp lattice, at hydrostatic density below the top of the box")
+BOUNDARY = OneOf(
+    {"box": Box(doc="a solid block (an obstacle), filled on the dp lattice"),
+     "tank": Box(doc="walls around this box, outside it: the box is the inside of the tank")},
+    extra={"open": Faces(default=[], doc="tank faces left without a wall"),
+           "layers": Number(None, low=1, integer=True,
+                            doc="wall thickness in particles; default enough to cover 2h; a box with "
+                                "layers is hollow (its outer layers only)")},
+    doc="dynamic boundary particles: they hold the water and never move")
 GEOMETRY_ENTRY = Section({
-    "fluid": Raw(default=None), "boundary": Raw(default=None), "name": Text(default=None),
-})
+    "fluid": Raw(default=None, values="a fluid shape (below)", then=FLUID, doc="this entry makes water"),
+    "boundary": Raw(default=None, values="a boundary shape (below)", then=BOUNDARY,
+                    doc="this entry makes a wall or a structure"),
+    "name": Text(default=None, doc="the body's name, for force gauges and outputs"),
+}, doc="each entry holds one of `fluid` or `boundary`; fluid inside a boundary solid is removed")
 GAUGE = Section({
-    "type": Choice(["front", "pressure", "velocity", "height", "force"]),
-    "name": Text(),
-    "at": Raw(default=None),
-    "wall_normal": Raw(default=None),
-    "body": Text(default=None),
-})
+    "type": Choice(["front", "pressure", "velocity", "height", "force"],
+                   doc="front: largest x of the fluid; pressure, velocity: kernel-interpolated (Shepard) "
+                       "at a point; height: the free surface (fluid fraction 0.5) along a vertical line; "
+                       "force: the fluid's force on a boundary body"),
+    "name": Text(doc="the column name in gauges.csv (vector gauges add _x, _y, _z)"),
+    "at": Raw(default=None, values="a list of dim numbers; for height, dim - 1 (the line's x, or x and y)",
+              doc="where a pressure, velocity or height gauge measures"),
+    "wall_normal": Raw(default=None, values="a list of dim numbers",
+                       doc="a sensor on a wall: `at` lies on the wall face and the probe sits 1.5 h along "
+                           "this normal, which points into the fluid (pressure and velocity gauges)"),
+    "body": Text(default=None, doc="the name of the boundary body a force gauge measures"),
+}, doc="measurements written to gauges.csv every time.gauge_every")
 
 SCHEMA = Section({
-    "name": Text(default=None),
-    "dim": Raw(),  # checked first, by hand: everything else depends on it
+    "name": Text(default=None, doc="the case's name; default the file name without .yaml"),
+    "dim": Raw(values="`2`, `3`", doc="the number of space dimensions; every vector has dim entries"),
     "dp": Number(low=0, low_open=True, doc="initial particle spacing [m]"),
-    "domain": Section({"min": Vector(), "max": Vector(), "periodic": Axes(default=[])}),
+    "domain": Section({
+        "min": Vector(doc="lower corner [m]"),
+        "max": Vector(doc="upper corner [m]"),
+        "periodic": Axes(default=[], doc="axes along which the domain wraps around (length a whole "
+                                         "number of dp, at least 3 kernel supports)"),
+    }, doc="the region the fluid may occupy: a fluid particle leaving it is excluded"),
     "physics": Section({
-        "gravity": Vector(default=_default_gravity),
-        "rho0": Number(1000.0, low=0, low_open=True),
-        "gamma": Number(7.0, low=1),
-        "coefsound": Number(20.0, low=0, low_open=True),
-        "speed_of_sound": Number(None, low=0, low_open=True, doc="c0 [m/s]; default coefsound*sqrt(g*H)"),
-        "hswl": Number(None, low=0, low_open=True, doc="still-water height [m]; default fluid extent"),
-        "coefh": Number(1.0, low=0.5, high=3.0),
-        "kernel": Choice(["wendland", "cubic"], "wendland"),
+        "gravity": Vector(default=_default_gravity, doc="[m/s^2]"),
+        "rho0": Number(1000.0, low=0, low_open=True, doc="reference density [kg/m^3]"),
+        "gamma": Number(7.0, low=1, doc="exponent of the Tait equation of state"),
+        "coefsound": Number(20.0, low=0, low_open=True,
+                            doc="c0 = coefsound sqrt(g H), H the still-water height"),
+        "speed_of_sound": Number(None, low=0, low_open=True, doc="c0 [m/s] directly; default from coefsound"),
+        "hswl": Number(None, low=0, low_open=True,
+                       doc="still-water height H [m] for c0; default the fluid's vertical extent"),
+        "coefh": Number(1.0, low=0.5, high=3.0, doc="h = coefh sqrt(dim) dp (kernel support 2h)"),
+        "kernel": Choice(["wendland", "cubic"], "wendland",
+                         doc="Wendland C2 (1995) or the cubic B-spline with Monaghan's (2000) tensile correction"),
         "viscosity": Section({
-            "type": Choice(["artificial", "laminar"], "artificial"),
-            "alpha": Number(0.1, low=0),
-            "nu": Number(1e-6, low=0),
+            "type": Choice(["artificial", "laminar"], "artificial",
+                           doc="Monaghan (1992) artificial viscosity, or Morris et al. (1997) laminar"),
+            "alpha": Number(0.1, low=0, doc="artificial viscosity coefficient"),
+            "nu": Number(1e-6, low=0, doc="kinematic viscosity [m^2/s] (laminar)"),
             "boundary_factor": Number(1.0, low=0, doc="viscosity on fluid-wall pairs, x this"),
-        }, default={}),
+        }, default={}, doc="the viscous term of the momentum equation"),
         "density_diffusion": Section({
-            "type": Choice(["molteni", "fourtakas", "none"], "molteni"),
-            "delta": Number(0.1, low=0, high=1),
-        }, default={}),
-    }, default={}),
+            "type": Choice(["molteni", "fourtakas", "none"], "molteni",
+                           doc="delta-SPH of Molteni & Colagrossi (2009), or Fourtakas et al. (2019) "
+                               "without its hydrostatic part"),
+            "delta": Number(0.1, low=0, high=1, doc="diffusion coefficient delta"),
+        }, default={}, doc="a diffusive term in the continuity equation"),
+    }, default={}, doc="the formulation; docs/formulation.md gives each equation"),
     "solver": Section({
-        "integrator": Choice(["symplectic", "verlet"], "symplectic"),
-        "verlet_euler_every": Number(40, low=1, integer=True),
-        "cfl": Number(0.2, low=0, high=1, low_open=True),
+        "integrator": Choice(["symplectic", "verlet"], "symplectic", doc="time integration"),
+        "verlet_euler_every": Number(40, low=1, integer=True,
+                                     doc="with verlet: an Euler step every so many steps"),
+        "cfl": Number(0.2, low=0, high=1, low_open=True, doc="CFL number of the variable time step"),
         "dt": Number(None, low=0, low_open=True, doc="fixed time step [s]; default variable (CFL)"),
-        "cell": Choice(["h", "2h"], "h", doc="neighbour-list cell size (h measured 20-35 % faster in 3D)"),
+        "cell": Choice(["h", "2h"], "h", doc="neighbour-list cell size (h cells: fewer candidate pairs)"),
         "cell_order": Choice(["x", "id"], "x", doc="order inside a cell: by x then id (faster), or by id"),
         "pairs": Choice(["gather", "symmetric"], "gather",
                         doc="each particle gathers its pairs (bit-reproducible), or each pair once with atomics"),
@@ -278,31 +352,34 @@ SCHEMA = Section({
             "rebuild_every": Number(0, low=0, integer=True,
                                     doc="rebuild every so many steps (classic); 0: when a particle "
                                         "has moved half the skin (improved)"),
-        }, default={}),
+        }, default={}, doc="Verlet lists (neighbour_list: verlet)"),
         "layout": Choice(["packed", "separate"], "packed",
                          doc="particle data in memory: (position, density) and (velocity, mass) "
                              "interleaved, or one array each"),
-        "arch": Choice(["auto", "cpu", "cuda"], "auto"),
+        "arch": Choice(["auto", "cpu", "cuda"], "auto",
+                       doc="auto: CUDA when a CUDA device answers, else the CPU"),
         "threads": Number(0, low=0, integer=True, doc="CPU threads; 0 = all cores"),
         "block_dim": Number(0, low=0, high=1024, integer=True,
                             doc="CUDA threads per block of the interaction loops; 0 = Taichi's choice"),
-        "precision": Choice(["f32", "f64"], "f32"),
+        "precision": Choice(["f32", "f64"], "f32", doc="floating-point precision of the particle data"),
         "shifting": Section({
             "coef": Number(0.0, high=0, doc="A in dr = A h |v| dt grad C (Lind et al. 2012; "
                                            "DualSPHysics uses -2); 0: off"),
             "free_surface": Number(0.0, low=0, doc="no shifting where div r is below this "
                                                   "(1.5 in 2D, 2.75 in 3D); 0: no free surface"),
-        }, default={}),
+        }, default={}, doc="particle shifting"),
         "max_excluded": Number(0.05, low=0, high=1, doc="fraction of the fluid that may be excluded "
                                                        "before the run stops as unstable"),
-    }, default={}),
+    }, default={}, doc="numerical settings"),
     "time": Section({
-        "end": Number(low=0, low_open=True),
-        "output_every": Number(None, low=0, low_open=True),
-        "gauge_every": Number(None, low=0, low_open=True),
-    }),
-    "geometry": ListOf(GEOMETRY_ENTRY, min_items=1),
-    "gauges": ListOf(GAUGE, default=[]),
+        "end": Number(low=0, low_open=True, doc="simulated time to stop at [s]"),
+        "output_every": Number(None, low=0, low_open=True,
+                               doc="simulated time between outputs (VTK, HDF5, frames) [s]; default end/50"),
+        "gauge_every": Number(None, low=0, low_open=True,
+                              doc="simulated time between gauge rows [s]; default output_every"),
+    }, doc="simulated time"),
+    "geometry": ListOf(GEOMETRY_ENTRY, min_items=1, doc="the bodies of the case, fluid and boundary"),
+    "gauges": ListOf(GAUGE, default=[], doc="measurements"),
     "parallel": Section({
         "axis": Choice(["auto", "x", "y", "z"], "auto",
                        doc="slab axis of a multi-process run; auto: the domain's longest non-periodic axis"),
@@ -311,14 +388,16 @@ SCHEMA = Section({
         "balance_every": Number(200, low=1, integer=True, doc="steps between rebalances"),
         "capacity": Number(2.0, low=1.0, doc="particle slots per rank, as a multiple of the mean "
                                              "share (owned and ghosts; capped at all particles)"),
-    }, default={}),
+    }, default={}, doc="multi-process runs (MPI ranks)"),
     "output": Section({
-        "dir": Text(default=None),
-        "vtk": Flag(True), "hdf5": Flag(True), "frames": Flag(True),
-        "frame_width": Number(800, low=64, high=8192, integer=True),
-        "progress_every": Number(2.0, low=0, doc="seconds of wall time between progress lines"),
+        "dir": Text(default=None, doc="output folder; default out/<name>"),
+        "vtk": Flag(True, doc="VTK files and a .pvd series (ParaView)"),
+        "hdf5": Flag(True, doc="one HDF5 file of every output time (h5py)"),
+        "frames": Flag(True, doc="PNG frames"),
+        "frame_width": Number(800, low=64, high=8192, integer=True, doc="frame width in pixels"),
+        "progress_every": Number(2.0, low=0, doc="seconds of wall time between progress lines; 0: none"),
         "checkpoint_every": Number(600.0, low=0, doc="seconds of wall time between checkpoints; 0: off"),
-    }, default={}),
+    }, default={}, doc="what a run writes"),
 })
 
 MAX_PARTICLES = 200_000_000
@@ -401,7 +480,7 @@ def _check_geometry(entry, path, ctx):
         raise CaseError(path, {k: v for k, v in vars(entry).items() if v is not None},
                         "exactly one of the keys 'fluid' or 'boundary'")
     kind = "fluid" if entry.fluid is not None else "boundary"
-    body = (FLUID if kind == "fluid" else BOUNDARY).check(getattr(entry, kind), _join(path, kind), ctx)
+    body = GEOMETRY_ENTRY.fields[kind].then.check(getattr(entry, kind), _join(path, kind), ctx)
     body.role, body.path = kind, path
     body.name = entry.name
     if kind == "fluid" and body.kind == "tank":
@@ -480,8 +559,7 @@ def _check_consistency(case):
     g = math.sqrt(sum(x * x for x in case.physics.gravity))
     if case.physics.speed_of_sound is None and g == 0:
         raise CaseError("physics.speed_of_sound", None, "a value when gravity is zero (c0 = coefsound*sqrt(g H) is 0)")
-    volume = math.prod(h - l for l, h in zip(lo, hi))
-    estimate = volume / case.dp ** case.dim
+    estimate = math.prod((h - l) / case.dp for l, h in zip(lo, hi))  # no dp ** dim: it can overflow
     if estimate > MAX_PARTICLES:
         raise CaseError("dp", case.dp, f"a spacing that gives fewer than {MAX_PARTICLES:.0e} particles "
                                        f"in the domain (this gives about {estimate:.2e})")
