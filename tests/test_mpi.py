@@ -1,4 +1,5 @@
-"""Multi-process runs (parallel/): 2 MPI ranks against 1 on a 2D dam break, and the slab arithmetic.
+"""Multi-process runs (parallel/): 2 MPI ranks against 1 on a 2D dam break (the slab arithmetic,
+which needs no MPI, is in test_slabs.py).
 
 Ghosts give every rank the same neighbours in the same order as a single process, so in f64 (and
 f32) the particle data of 2 ranks are bit-identical to 1 rank's, through migrations and
@@ -6,7 +7,6 @@ rebalances; gauges from probes are too (each point is summed on one rank), the f
 is a sum of per-rank partial sums, equal to the summation order's rounding.
 """
 import os
-import shutil
 import subprocess
 import sys
 
@@ -15,7 +15,6 @@ import numpy as np
 import pytest
 
 from conftest import case_path
-from taichisph.parallel import slabs
 
 mpi4py = pytest.importorskip("mpi4py", reason="multi-process runs need pip install 'taichisph[mpi]'")
 
@@ -68,22 +67,26 @@ def runs(tmp_path_factory):
             "resumed": frames(two), "balance": np.genfromtxt(os.path.join(two, "balance.csv"),
                                                              delimiter=",", names=True),
             "log": double.stdout + double.stderr, "timed": frames(timed),
+            "excluded": int(double.stdout.split(" particles excluded")[0].split()[-1]),
             "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
 
 
 def test_two_ranks_hold_every_particle_once_and_lose_only_the_excluded(runs):
-    """Every id at most once at every output; the particles missing are those that left the
-    domain (excluded, as on one rank), and the mass present is the initial mass less theirs."""
-    first = runs["two"][0]
+    """Every id at most once at every output, and the same ids as on one rank; the particles that
+    went missing are as many as the run reports excluded, and each was last seen within a frame's
+    travel of the domain's end at x = 1.5 m (they left it; none vanished at a slab face, y ~ 1 m)."""
+    first, last = runs["two"][0], runs["two"][-1]
     assert len(runs["two"]) == 8  # t = 0, 0.04, ..., 0.28
-    mass_of = dict(zip(first["id"], first["mass"]))
     for frame, single in zip(runs["two"], runs["one"]):
         assert len(np.unique(frame["id"])) == len(frame["id"])
         np.testing.assert_array_equal(frame["id"], single["id"])
-        lost = np.setdiff1d(first["id"], frame["id"])
-        assert frame["mass"].sum() == pytest.approx(first["mass"].sum() - sum(mass_of[i] for i in lost), rel=1e-12)
-    assert len(first["id"]) - len(runs["two"][-1]["id"]) > 0  # some did leave: exclusion was exercised
-    assert "particles excluded" in runs["log"] and ", 0 particles excluded" not in runs["log"]
+    lost = np.setdiff1d(first["id"], last["id"])
+    assert len(lost) == runs["excluded"] > 0  # exclusion was exercised
+    for before, after in zip(runs["two"][:-1], runs["two"][1:]):
+        gone = np.isin(before["id"], np.setdiff1d(before["id"], after["id"]))
+        speed = np.linalg.norm(before["vel"][gone], axis=1)
+        travel = 0.04 * (speed + 2.0)  # a frame's time at its speed, accelerating by less than 50 m/s^2
+        assert np.all(before["pos"][gone, 0] >= 1.5 - travel), before["pos"][gone]
 
 
 def test_two_ranks_give_the_bits_of_one(runs):
@@ -149,105 +152,3 @@ def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
                        timeout=180)
     assert result.returncode != 0
     assert "rank 0 of 2: error: IsADirectoryError" in result.stderr, result.stderr[-2000:]
-
-
-def test_ranks_without_mpiexec_is_a_clear_error(tmp_path, monkeypatch):
-    from taichisph import cli
-
-    monkeypatch.setattr(shutil, "which", lambda name: None)
-    monkeypatch.setattr(sys, "executable", str(tmp_path / "python"))
-    assert cli.launch_ranks(["run", CASE, "--ranks", "2"], 2) == 2
-
-
-# ---------------------------------------------------------------------------- slab arithmetic
-def test_count_balanced_faces_split_the_particles_evenly():
-    coords = np.linspace(0.0, 4.0, 4001)
-    faces = slabs.balanced_faces(coords, 1.0, 4, 0.0, 4.0, 0.1, 0.3)
-    np.testing.assert_allclose(faces, [1.0, 2.0, 3.0], atol=0.1 + 1e-9)
-    shares = np.bincount(slabs.owners(coords, faces), minlength=4) / len(coords)
-    assert np.all(np.abs(shares - 0.25) < 0.03)
-
-
-def test_time_balanced_faces_give_a_slower_rank_fewer_particles():
-    """The seed paper's second approach: a particle weighs its rank's time per particle."""
-    coords = np.linspace(0.0, 2.0, 2001)
-    faces = np.array([1.0])
-    owner = slabs.owners(coords, faces)
-    seconds_per_particle = np.where(owner == 0, 2.0, 1.0)  # rank 0 is twice as slow
-    new = slabs.balanced_faces(coords, seconds_per_particle, 2, 0.0, 2.0, 0.01, 0.1)
-    # equal time on the measured weights: 2 x0 = 2 (1 - x0) + 1 -> x0 = 0.75 (one lattice step)
-    assert new[0] == pytest.approx(0.75, abs=0.011)
-
-
-def test_faces_keep_slabs_at_least_a_halo_wide():
-    coords = np.full(1000, 0.05)  # every particle in the first bin
-    faces = slabs.balanced_faces(coords, 1.0, 3, 0.0, 1.0, 0.05, 0.2)
-    widths = np.diff(np.concatenate([[0.0], faces, [1.0]]))
-    assert np.all(widths >= 0.2 - 1e-12), faces
-    with pytest.raises(ValueError, match="do not fit"):
-        slabs.balanced_faces(coords, 1.0, 6, 0.0, 1.0, 0.05, 0.2)
-
-
-def test_relaxed_faces_move_part_of_the_way_on_the_lattice():
-    edges = np.arange(0.0, 2.0001, 0.1)
-    moved = slabs.relax_faces(np.array([0.5]), np.array([1.5]), 0.5, edges, 0.2)
-    np.testing.assert_allclose(moved, [1.0])
-
-
-def test_the_slab_axis_is_the_longest_non_periodic_one():
-    assert slabs.choose_axis([0, 0, 0], [1.6, 0.67, 0.6]) == 0
-    assert slabs.choose_axis([0, 0], [4, 3], periodic=[0]) == 1
-    assert slabs.choose_axis([0, 0], [1, 1], periodic=[0, 1]) is None
-
-
-# ---------------------------------------------------------------------------- what a slab run refuses
-def _plan(overrides, ranks=2, name="dambreak2d.yaml"):
-    import taichisph as ts
-    from taichisph.geometry import FLUID, build_particles, smoothing_length
-    from taichisph.sph.params import grid_bounds
-
-    case = ts.load_case(case_path(name), {"dp": 0.04, **overrides})
-    particles = build_particles(case)
-    h = smoothing_length(case)
-    lo, ncell, sizes = grid_bounds(case, particles.pos, h)
-    return slabs.plan_slabs(case, h, ranks, particles.pos, particles.kind == FLUID, lo, ncell, sizes)
-
-
-@pytest.mark.parametrize("overrides, key", [
-    ({"solver.neighbour_list": "verlet"}, "solver.neighbour_list"),
-    ({"solver.pairs": "symmetric"}, "solver.pairs"),
-    ({"parallel.axis": "y", "domain.periodic": ["y"]}, "parallel.axis"),
-])
-def test_a_slab_run_refuses_what_it_cannot_cut(overrides, key):
-    from taichisph.case import CaseError
-
-    with pytest.raises(CaseError, match=f"'{key}'"):
-        _plan(overrides)
-
-
-def test_too_many_ranks_for_the_domain_is_a_case_error():
-    from taichisph.case import CaseError
-
-    with pytest.raises(CaseError, match="parallel.axis.*slabs at least"):
-        _plan({}, ranks=40)  # 4 m of tank, halo 0.12 m: 33 slabs at most
-    plan = _plan({}, ranks=4)
-    assert plan.axis == 0 and len(plan.faces) == 3 and np.all(np.diff(plan.faces) >= plan.halo_width)
-
-
-def test_the_slab_axis_of_a_2d_case_is_checked():
-    import taichisph as ts
-    from taichisph.case import CaseError
-
-    with pytest.raises(CaseError, match="parallel.axis"):
-        ts.load_case(CASE, {"parallel.axis": "z"})
-
-
-def test_a_single_process_never_starts_mpi():
-    """Without a launcher's variables a run is one process and mpi4py (MPI_Init) stays unloaded."""
-    from taichisph.parallel import comm
-
-    env = {k: v for k, v in os.environ.items() if k not in comm.LAUNCHER_VARIABLES}
-    code = ("import sys; from taichisph.parallel import comm; "
-            "assert comm.world() is None; assert 'mpi4py' not in sys.modules")
-    result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0, result.stderr
