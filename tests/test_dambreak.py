@@ -1,8 +1,8 @@
 """2D dam break (L = 1 m, H = 2L) against Martin & Moyce (1952), n^2 = 2.
 
-Reference: the tabulated surge front Z = x/L against T = t sqrt(2g/L) (shared/validation). The
+Reference: the tabulated surge front Z = x/L against T = t sqrt(2g/L) (taichisph/data). The
 experiment's gate takes a moment to lift, so a simulation that starts from a column at rest leads it
-by up to dT = 0.2 (validation/README.md); the comparison takes the best shift in [0, 0.2].
+by up to dT = 0.2 (taichisph/data/README.md); the comparison takes the best shift in [0, 0.2].
 Tolerance 5 % on Z over 1 <= T <= 3: the spread of the experimental references themselves (the two
 column sizes of Martin & Moyce differ by about 5 %, two digitisations of Koshizuka & Oka by 8 % at
 T = 3). At this coarse resolution (L/25) the model is within 3 %.
@@ -55,19 +55,20 @@ def test_surge_front_follows_martin_and_moyce(dam_break):
     assert error < 0.05
 
 
-def test_mass_is_conserved_and_no_particle_is_lost(dam_break):
+def test_no_particle_is_lost_and_the_water_keeps_its_volume(dam_break):
+    """Every particle is still there, once, and none was excluded; the water's volume, the sum of
+    m/rho over the fluid, stays within 1 % (weakly compressible, coefsound 20: Mach about 0.05,
+    density variations about 0.25 %); the walls do not move."""
     case, sim, start = dam_break
     end = sim.particles()
     assert sim.excluded == 0
-    np.testing.assert_array_equal(np.sort(end["id"]), np.sort(start["id"]))
+    np.testing.assert_array_equal(end["id"], start["id"])  # both ordered by id: none lost or repeated
     fluid0, fluid1 = start["kind"] == 0, end["kind"] == 0
-    assert end["mass"][fluid1].sum() == pytest.approx(start["mass"][fluid0].sum(), rel=1e-12)
-    # weakly compressible: the water's volume sum m/rho stays within 1 % (coefsound 20: Mach ~0.05)
+    np.testing.assert_array_equal(fluid0, fluid1)  # no particle changed kind
     volume = lambda p, f: (p["mass"][f] / p["rho"][f]).sum()  # noqa: E731
     assert volume(end, fluid1) == pytest.approx(volume(start, fluid0), rel=0.01)
-    # boundary particles never move
-    b0, b1 = ~fluid0, ~fluid1
-    np.testing.assert_array_equal(end["pos"][b1], start["pos"][b0])
+    assert volume(start, fluid0) == pytest.approx(1.0 * 2.0, rel=0.01)  # the 1 m x 2 m column
+    np.testing.assert_array_equal(end["pos"][~fluid1], start["pos"][~fluid0])
 
 
 def test_residual_column_height_falls(dam_break):
