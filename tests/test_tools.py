@@ -93,10 +93,12 @@ def test_lobovsky_measures_on_a_known_signal():
     assert abs(peak - 0.7) < 0.002  # at the end the window is one-sided: 0.1 (7 - 0.0125)
 
 
-def test_gpu_check_dry_run_on_the_cpu(tmp_path):
-    """tools/gpu_check.py cannot run here for real (no GPU); its dry run walks every line of it."""
+def test_gpu_check_script_runs_smoke_test_only(tmp_path):
+    """A smoke test of tools/gpu_check.py, not a GPU check: with no GPU here its dry run compares
+    the CPU with itself, which proves only that every line of the script runs and that it says so."""
     run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "gpu_check.py"), "--arch", "cpu",
                           "--sizes", "5000", "--blocks", "0", "--steps", "1", "--agree-steps", "1"],
                          capture_output=True, text=True, timeout=600, env={**os.environ, "OUT": str(tmp_path)})
     assert run.returncode == 0, run.stderr
-    assert ": agree" in run.stdout and (tmp_path / "gpu_check.json").exists()
+    assert "dry run, CPU against CPU: agreement not tested" in run.stdout
+    assert (tmp_path / "gpu_check.json").exists()

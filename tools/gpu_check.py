@@ -51,6 +51,12 @@ def agreement(steps, arch):
             "agree": same_ids and dx < 1e-3 and drho < 1e-4}
 
 
+def verdict(agreement_report, arch):
+    if arch == "cpu":
+        return "dry run, CPU against CPU: agreement not tested"
+    return "agree" if agreement_report["agree"] else "DISAGREE"
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", type=int, nargs="+", default=[1_000_000, 4_000_000])
@@ -68,7 +74,7 @@ def main(argv=None):
     a = report["agreement"]
     print(f"CPU vs {args.arch} after {a['steps']} steps of {a['particles']} particles: max |dx| = "
           f"{a['max_dx_over_dp']:.2e} dp, max |drho| = {a['max_drho_over_rho0']:.2e} rho0, "
-          f"t = {a['time_cpu']:.6f} / {a['time_device']:.6f} s: {'agree' if a['agree'] else 'DISAGREE'}")
+          f"t = {a['time_cpu']:.6f} / {a['time_device']:.6f} s: {verdict(a, args.arch)}")
     print(f"{'particles':>10} {'layout':>8} {'block':>5} {'p-steps/s':>13} {'ms/step':>8} {'PI ms':>8} "
           f"{'NL ms':>7} {'SU ms':>7} {'B/part':>6}")
     variants = [("packed", block) for block in args.blocks] + [("separate", args.blocks[0])]
