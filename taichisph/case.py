@@ -13,6 +13,8 @@ from types import SimpleNamespace
 
 import yaml
 
+from .output.frames import FIELDS as FRAME_FIELDS
+
 REQUIRED = object()
 
 
@@ -395,6 +397,9 @@ SCHEMA = Section({
         "hdf5": Flag(True, doc="one HDF5 file of every output time (h5py)"),
         "frames": Flag(True, doc="PNG frames"),
         "frame_width": Number(800, low=64, high=8192, integer=True, doc="frame width in pixels"),
+        "frame_field": Choice(FRAME_FIELDS, "speed",
+                              doc="what colours the fluid in the frames (vorticity: the component "
+                                  "normal to the view, on a blue-red scale)"),
         "progress_every": Number(2.0, low=0, doc="seconds of wall time between progress lines; 0: none"),
         "checkpoint_every": Number(600.0, low=0, doc="seconds of wall time between checkpoints; 0: off"),
     }, default={}, doc="what a run writes"),

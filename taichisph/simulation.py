@@ -26,13 +26,14 @@ from .geometry import FLUID, build_particles, still_water_height
 from .output import atomic_path, checkpoint, remove_partials
 from .parallel import comm as mpi
 from .parallel.slabs import plan_slabs
-from .output.frames import FrameWriter
+from .output.frames import FrameField, FrameWriter
 from .output.hdf5 import HDF5Writer
 from .output.table import GaugeTable
 from .output.vtk import VTKWriter
 from .sph.cells import CellGrid
 from .sph.forces import Interaction
 from .sph.verlet import VerletList
+from .sph.vorticity import Vorticity
 from .sph.integrate import UnstableRun, make_integrator
 from .sph.params import grid_bounds, params_from_case
 from .state import ParticleState
@@ -148,12 +149,15 @@ class Simulation:
         self.excluded_total = 0  # over all ranks, as of the last health check (multi-process)
         self.gauges, points = make_gauges(case)
         self.probes = Probes(self.state, self.grid, self.forces, points)
+        self._vorticity = None  # made on first use (frames of the vorticity, particles(vorticity=True))
         self.timers = StageTimers(ti.sync, STAGE_SAMPLE_EVERY if self.arch == "cuda" else 1)
         self.time, self.steps, self.dt = 0.0, 0, float("nan")
         self.outputs = outputs
         self.view_lo = np.minimum(case.domain.min, particles.pos.min(axis=0) - case.dp / 2)
         self.view_hi = np.maximum(case.domain.max, particles.pos.max(axis=0) + case.dp / 2)
         self.writes = outputs and self.rank == 0  # rank 0 writes every file of the run
+        self.frame_field = FrameField(case.output.frame_field, case.dim, case.physics.gravity,
+                                      still_water_height(case), case.physics.rho0)
         self.writers = self._make_writers() if self.writes else []
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
                       if self.writes and self.gauges else None)
@@ -185,11 +189,18 @@ class Simulation:
             return self.excluded_total
         return int(self.integrator.n_excluded[None])
 
-    def particles(self):
+    def particles(self, vorticity=False):
         """Live particles (excluded ones left out), ordered by id: pos, vel, rho, press, mass,
-        kind (0 fluid, 1 boundary), id, body, as numpy arrays. Over several ranks: gathered on
-        rank 0 (every rank must call it), None on the others."""
-        snap = self.state.snapshot()
+        kind (0 fluid, 1 boundary), id, body, as numpy arrays; with `vorticity`, also the curl of
+        the velocity ((N,) in 2D, (N, 3) in 3D; 0 on boundary particles; sph/vorticity.py).
+        Over several ranks: gathered on rank 0 (every rank must call it), None on the others."""
+        extra = None
+        if vorticity:
+            self.update_neighbours(step=False)  # current cells (a no-op right after a step's NL)
+            if self._vorticity is None:
+                self._vorticity = Vorticity(self.state, self.grid, self.forces)
+            extra = {"vorticity": self._vorticity.compute()}
+        snap = self.state.snapshot(extra)
         if self.domain:
             snap = self.domain.gather_snapshot(snap)
             if snap is None:
@@ -407,10 +418,8 @@ class Simulation:
         if out.hdf5:
             writers.append(HDF5Writer(out.dir, case.name, case.raw, __version__))
         if out.frames:
-            g = math.sqrt(sum(x * x for x in case.physics.gravity))
-            scale = math.sqrt(2 * g * still_water_height(case)) if g > 0 else 1.0
             writers.append(FrameWriter(out.dir, case.name, self.view_lo, self.view_hi, case.dim,
-                                       case.dp, scale, out.frame_width,
+                                       case.dp, self.frame_field, out.frame_width,
                                        depth_range=(case.domain.min[1], case.domain.max[1])))
         return writers
 
@@ -508,7 +517,7 @@ class Simulation:
             self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
         if t >= self.next_output - 1e-12 or force_output:
             if self.writers or (self.domain and self.outputs):  # a gather needs every rank
-                snap = self.particles()
+                snap = self.particles(vorticity=self.frame_field.needs_vorticity and self.case.output.frames)
                 for w in self.writers:
                     w.write(snap, t, len(self.output_times))
             self.output_times.append(t)

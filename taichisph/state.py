@@ -149,8 +149,9 @@ class ParticleState:
         """(live slots, fluid slots): ghosts included in a multi-process run."""
         return int(self.n_live[None]), int(self.n_fluid[None])
 
-    def snapshot(self):
-        """Owned particles as numpy arrays, ordered by particle id: pos, vel, rho, mass, kind, id, body."""
+    def snapshot(self, extra=None):
+        """Owned particles as numpy arrays, ordered by particle id: pos, vel, rho, mass, kind, id,
+        body, and the fields in `extra` ({name: per-slot field}) under their names."""
         n_live, n_fluid = self.counts()
         keep = self.owned()
         pid = self.pid.to_numpy()[:n_live][keep]
@@ -160,6 +161,8 @@ class ParticleState:
         def live(field):
             return field.to_numpy()[:n_live][keep][order]
 
-        return {"pos": live(self.pos), "vel": live(self.vel), "rho": live(self.rho),
+        snap = {"pos": live(self.pos), "vel": live(self.vel), "rho": live(self.rho),
                 "mass": live(self.mass), "kind": kind[order], "id": pid[order],
                 "body": live(self.body)}
+        snap.update({name: live(field) for name, field in (extra or {}).items()})
+        return snap

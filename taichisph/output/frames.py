@@ -1,43 +1,86 @@
 """PNG frames rendered off-screen with Taichi's GUI canvas (no display needed).
 
-2D: the particles in the x-y plane, fluid coloured by speed, boundary grey. 3D: a side view (the
-projection onto x-z), far particles drawn first so the near side shows; walls outside the domain's
-y range (the tank's front and back) are left out so that the water and the structures show. The colour scale is fixed
-for the whole run, 0 to sqrt(2 |g| H_swl) (the free-fall speed over the water depth), so frames
-compare with each other; a colour bar and the time are drawn on every frame.
+2D: the particles in the x-y plane, fluid coloured by the chosen field, boundary grey. 3D: a side
+view (the projection onto x-z), far particles drawn first so the near side shows; walls outside
+the domain's y range (the tank's front and back) are left out so that the water and the
+structures show. `output.frame_field` picks the colour: the speed |v| or the pressure on viridis
+(perceptually uniform, readable in grey and by colour-blind readers; van der Walt & Smith 2015),
+or the vorticity normal to the view on a diverging blue-red map (ColorBrewer RdBu; Harrower &
+Brewer 2003), zero white. Each scale is fixed for the whole run so that frames compare with each
+other: speed 0 to U = sqrt(2 |g| H_swl) (the free-fall speed over the water depth), pressure 0 to
+rho0 |g| H_swl (the hydrostatic pressure at the bottom), vorticity -4 U/H_swl to 4 U/H_swl. A colour
+bar and the time are drawn on every frame.
 """
 from __future__ import annotations
 
+import math
 import os
 
 import numpy as np
 
 from . import atomic_path, remove_partials
 
-# A blue-cyan-green-yellow-red ramp (evenly spaced anchors), interpolated linearly.
-RAMP = np.array([[48, 18, 160], [30, 120, 230], [20, 200, 200], [110, 220, 60],
-                 [250, 200, 30], [220, 40, 20]], dtype=float)
+# Colour maps as evenly spaced anchors, interpolated linearly (sampled from the published maps).
+VIRIDIS = np.array([[68, 1, 84], [71, 45, 123], [59, 82, 139], [44, 114, 142], [33, 145, 140],
+                    [40, 174, 128], [94, 201, 98], [173, 220, 48], [253, 231, 37]], dtype=float)
+BLUE_RED = np.array([[5, 48, 97], [42, 113, 178], [107, 172, 209], [194, 221, 236], [247, 246, 246],
+                     [251, 204, 180], [228, 128, 102], [186, 40, 50], [103, 0, 31]], dtype=float)
 BOUNDARY_GREY = 0x9A9A9A
 MARGIN = 0.12  # right-hand share of the image kept for the colour bar
+FIELDS = ("speed", "pressure", "vorticity")
 
 
-def colours(values, vmax):
-    """uint32 0xRRGGBB for each value on the ramp over [0, vmax]."""
-    t = np.clip(np.nan_to_num(values) / vmax, 0.0, 1.0) * (len(RAMP) - 1)
-    k = np.minimum(t.astype(int), len(RAMP) - 2)
+def colours(values, lo, hi, ramp=VIRIDIS):
+    """uint32 0xRRGGBB for each value on `ramp` over [lo, hi] (clipped at both ends)."""
+    t = np.clip((np.nan_to_num(values) - lo) / (hi - lo), 0.0, 1.0) * (len(ramp) - 1)
+    k = np.minimum(t.astype(int), len(ramp) - 2)
     frac = (t - k)[:, None]
-    rgb = (RAMP[k] * (1 - frac) + RAMP[k + 1] * frac).astype(np.uint32)
+    rgb = np.rint(ramp[k] * (1 - frac) + ramp[k + 1] * frac).astype(np.uint32)
     return (rgb[:, 0] << 16) | (rgb[:, 1] << 8) | rgb[:, 2]
 
 
+class FrameField:
+    """What colours the fluid: the values of a snapshot, their fixed range, the map, the label."""
+
+    def __init__(self, name, dim, gravity, water_height, rho0):
+        g = math.sqrt(sum(x * x for x in gravity))
+        speed = math.sqrt(2 * g * water_height) if g > 0 else 1.0
+        self.name, self.dim = name, dim
+        self.ramp = BLUE_RED if name == "vorticity" else VIRIDIS
+        if name == "speed":
+            self.lo, self.hi, self.label = 0.0, speed, "|v| m/s"
+        elif name == "pressure":
+            self.lo, self.hi, self.label = 0.0, (rho0 * g * water_height if g > 0 else rho0), "p Pa"
+        elif name == "vorticity":
+            top = 4 * speed / water_height
+            self.lo, self.hi, self.label = -top, top, "w_z 1/s" if dim == 2 else "w_y 1/s"
+        else:
+            raise ValueError(f"unknown frame field {name!r}; expected one of {', '.join(FIELDS)}")
+
+    @property
+    def needs_vorticity(self):
+        return self.name == "vorticity"
+
+    def values(self, snap):
+        if self.name == "speed":
+            return np.linalg.norm(snap["vel"], axis=1)
+        if self.name == "pressure":
+            return snap["press"]
+        omega = snap["vorticity"]
+        return omega if self.dim == 2 else omega[:, 1]  # the side view looks along y
+
+    def colours(self, values):
+        return colours(values, self.lo, self.hi, self.ramp)
+
+
 class FrameWriter:
-    def __init__(self, out_dir, name, bounds_lo, bounds_hi, dim, dp, speed_scale, width, depth_range=None):
+    def __init__(self, out_dir, name, bounds_lo, bounds_hi, dim, dp, field, width, depth_range=None):
+        """`field`: a FrameField, what colours the fluid."""
         self.dir = os.path.join(out_dir, "frames")
-        self.name, self.dim, self.dp = name, dim, dp
+        self.name, self.dim, self.dp, self.field = name, dim, dp, field
         self.axes = (0, dim - 1)  # screen x, screen y
         self.lo = np.asarray(bounds_lo)[list(self.axes)]
         self.hi = np.asarray(bounds_hi)[list(self.axes)]
-        self.speed_scale = speed_scale
         self.depth_range = depth_range  # 3D: (y_min, y_max) of the boundary particles to draw
         span = self.hi - self.lo
         plot_w = int(width * (1 - MARGIN))
@@ -72,7 +115,7 @@ class FrameWriter:
         gui = self._canvas()
         gui.clear(0xFFFFFF)
         pos, kind = snap["pos"], snap["kind"]
-        speed = np.linalg.norm(snap["vel"], axis=1)
+        values = self.field.values(snap)
         radius = max(1.0, 0.5 * self.dp * self.scale)
         order = np.argsort(-pos[:, 1]) if self.dim == 3 else np.arange(len(pos))  # far (large y) first
         solid = order[kind[order] == 1]
@@ -83,7 +126,7 @@ class FrameWriter:
         if len(solid):
             gui.circles(self._to_screen(pos[solid]), radius=radius, color=BOUNDARY_GREY)
         if len(fluid):
-            gui.circles(self._to_screen(pos[fluid]), radius=radius, color=colours(speed[fluid], self.speed_scale))
+            gui.circles(self._to_screen(pos[fluid]), radius=radius, color=self.field.colours(values[fluid]))
         self._colour_bar(gui)
         gui.text(f"{self.name}   t = {time:.4f} s", (0.01, 0.99), font_size=15, color=0x000000)
         file = os.path.join(self.dir, f"{self.name}_{index:06d}.png")
@@ -93,12 +136,13 @@ class FrameWriter:
     def _colour_bar(self, gui):
         x0, x1 = 1 - MARGIN + 0.02, 1 - MARGIN + 0.05
         y0, y1 = 0.1, 0.85
-        levels = np.linspace(0, 1, 101)
-        ys = y0 + levels * (y1 - y0)
+        field = self.field
+        levels = np.linspace(field.lo, field.hi, 101)
+        ys = y0 + np.linspace(0, 1, 101) * (y1 - y0)
         begin = np.column_stack([np.full_like(ys, x0), ys])
         end = np.column_stack([np.full_like(ys, x1), ys])
-        gui.lines(begin, end, radius=max(2, self.res[1] * (y1 - y0) / 100), color=colours(levels, 1.0))
+        gui.lines(begin, end, radius=max(2, self.res[1] * (y1 - y0) / 100), color=field.colours(levels))
         for frac in (0.0, 0.5, 1.0):
-            gui.text(f"{frac * self.speed_scale:.2f}", (x1 + 0.01, y0 + frac * (y1 - y0) + 0.015),
-                     font_size=13, color=0x000000)
-        gui.text("|v| m/s", (x0 - 0.01, y1 + 0.07), font_size=13, color=0x000000)
+            value = field.lo + frac * (field.hi - field.lo)
+            gui.text(f"{value:.3g}", (x1 + 0.01, y0 + frac * (y1 - y0) + 0.015), font_size=13, color=0x000000)
+        gui.text(field.label, (x0 - 0.01, y1 + 0.07), font_size=13, color=0x000000)
