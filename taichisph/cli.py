@@ -1,4 +1,5 @@
-"""Command line: `taichisph run case.yaml`, `taichisph check case.yaml`, `taichisph info`.
+"""Command line: `taichisph run case.yaml`, `taichisph check case.yaml`, `taichisph movie out/<case>`,
+`taichisph info`.
 
 `mpiexec -n R taichisph run case.yaml` runs a case on R ranks, and `taichisph run case.yaml
 --ranks R` starts that mpiexec. On several ranks an error every rank meets alike (a bad case, an
@@ -70,6 +71,13 @@ def cmd_check(args):
           f"h = {smoothing_length(case):.4g} m, c0 = {sound_speed(case):.4g} m/s")
 
 
+def cmd_movie(args):
+    from .output.movie import make_movie
+
+    path = make_movie(args.run_dir, args.format, args.fps, args.output)
+    print(f"wrote {path}")
+
+
 def cmd_info(args):
     from .backend import cuda_available
 
@@ -100,6 +108,12 @@ def main(argv=None):
             p.add_argument("--ranks", type=int, metavar="R",
                            help="run on R MPI ranks (starts mpiexec -n R)")
         p.set_defaults(func=func)
+    movie = sub.add_parser("movie", help="a run's PNG frames as an MP4 or GIF (needs taichisph[movie])")
+    movie.add_argument("run_dir", help="the run's output folder, e.g. out/dambreak2d")
+    movie.add_argument("--format", choices=["mp4", "gif"], default="mp4")
+    movie.add_argument("--fps", type=float, default=20.0, help="frames per second (default 20)")
+    movie.add_argument("--output", help="the movie's path (default <run_dir>/<name>.<format>)")
+    movie.set_defaults(func=cmd_movie)
     sub.add_parser("info", help="versions and devices").set_defaults(func=cmd_info)
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parser.parse_args(argv)
@@ -112,6 +126,7 @@ def main(argv=None):
             return launch_ranks(argv, args.ranks)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     from .output.checkpoint import CheckpointError
+    from .output.movie import MovieError
     from .parallel.comm import world
     from .simulation import DiskFull, OutputDirInUse, RunInterrupted
     from .sph.integrate import UnstableRun
@@ -125,7 +140,7 @@ def main(argv=None):
 
     try:
         args.func(args)
-    except (CaseError, FileNotFoundError, CheckpointError, OutputDirInUse) as err:
+    except (CaseError, FileNotFoundError, CheckpointError, OutputDirInUse, MovieError) as err:
         say(f"error: {err}")
         return 2
     except UnstableRun:

@@ -74,3 +74,28 @@ def test_png_frames_and_run_log(finished_run):
     assert width == 320
     log = (out / "run.log").read_text()
     assert "time per stage: NL" in log and "particle-steps/s" in log
+
+
+@pytest.mark.parametrize("fmt", ["gif", "mp4"])
+def test_movie_holds_every_frame(finished_run, fmt, tmp_path):
+    """`taichisph movie` turns the run's six frames into a movie of six frames, at even sides for MP4."""
+    import imageio.v2 as imageio
+
+    from taichisph import cli
+
+    _, _, out = finished_run
+    movie = tmp_path / f"run.{fmt}"
+    assert cli.main(["movie", str(out), "--format", fmt, "--output", str(movie)]) == 0
+    reader = imageio.get_reader(str(movie))
+    frames = [frame for frame in reader]
+    assert len(frames) == 6
+    if fmt == "mp4":
+        assert frames[0].shape[0] % 2 == 0 and frames[0].shape[1] % 2 == 0
+    assert not [f for f in os.listdir(tmp_path) if "partial" in f]
+
+
+def test_movie_without_frames_is_a_clear_error(tmp_path, capsys):
+    from taichisph import cli
+
+    assert cli.main(["movie", str(tmp_path)]) == 2
+    assert "no PNG frames in" in capsys.readouterr().err
