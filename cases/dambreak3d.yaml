@@ -1,7 +1,8 @@
-# 3D dam break impacting a structure, the seed paper's test case (Yeh & Petroff, University of
-# Washington; as in Gomez-Gesteira & Dalrymple 2004 and the DualSPHysics test): a tank of
-# 1.6 x 0.61 x 0.75 m, a water column 0.4 m long and 0.3 m high across the tank, and a square
-# column of 0.12 x 0.12 m at x = 0.90-1.02 m on the centre line.
+# 3D dam break impacting a structure (Yeh & Petroff, University of Washington; as in
+# Gomez-Gesteira & Dalrymple 2004, the DualSPHysics test and Domínguez et al., "Optimisation and
+# SPH tricks", DualSPHysics Users Workshop 2015): a tank of 1.6 x 0.61 x 0.75 m, a water column
+# 0.4 m long and 0.3 m high across the tank, and a square column of 0.12 x 0.12 m at
+# x = 0.90-1.02 m on the centre line.
 name: dambreak3d
 dim: 3
 dp: 0.01                                  # 173k particles (73k fluid, 100k boundary)

@@ -1,7 +1,8 @@
 """Taichi runtime set-up from a case: arch (cpu | cuda | auto), CPU threads, precision.
 
 `auto` means CUDA when a CUDA device answers, else the CPU backend, said in one log line; a GPU API
-other than CUDA is never picked (Taichi's `ti.gpu` can land on a software Vulkan, TAICHI.md).
+other than CUDA is never picked (Taichi's `ti.gpu` can land on a software Vulkan driver, far
+slower than the CPU).
 Each call re-initialises the runtime, so one process can build many simulations (tests) without
 running into Taichi's limit on field trees; a previous Simulation's fields are invalid after it.
 """

@@ -5,7 +5,7 @@
   normalisation, f(x) = sum_b f_b V_b W(x - x_b) / sum_b V_b W(x - x_b), V_b = m_b/rho_b;
   0 where no fluid particle is within 2h. DBC keeps the fluid about 1.5h off a wall, so a sensor
   on a wall is given by its point on the wall face and `wall_normal` (towards the fluid): the probe
-  then sits 1.5h along the normal, whatever the resolution (PHYSICS.md).
+  then sits 1.5h along the normal, whatever the resolution (docs/formulation.md).
 - height along a vertical line: the highest point where the fluid fraction sum_b V_b W passes 0.5,
   sampled every dp/4 and interpolated linearly between samples (the bottom of the line if none).
 - force on a named boundary body: the sum over its particles of the force the fluid exerts on

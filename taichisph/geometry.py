@@ -46,7 +46,7 @@ class Particles:
 
 
 def smoothing_length(case):
-    """h = coefh * sqrt(dim) * dp (PHYSICS.md)."""
+    """h = coefh * sqrt(dim) * dp (docs/formulation.md)."""
     return case.physics.coefh * math.sqrt(case.dim) * case.dp
 
 

@@ -51,7 +51,7 @@ class StageTimers:
     kernels are queued and run asynchronously, that wait is a host round trip, so the stages of a
     step are timed only every `sample_every`-th step (synchronised at its start as well, so that
     it does not inherit the queue of the steps before it) and the totals are scaled to all steps:
-    the other steps run without a round trip (issue #4: none per step except outputs and gauges).
+    the other steps run without a round trip (none per step except outputs and gauges).
     On the CPU backend a kernel returns when done, the wait costs nothing and every step is
     timed. Outputs are always timed (they read the device anyway)."""
 

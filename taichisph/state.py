@@ -7,7 +7,8 @@ together with the counts they are the whole particle state, what a checkpoint sa
 
 With `layout: packed` (solver.layout) a particle's position and density sit side by side in
 memory, and its velocity and mass: the four things PI reads of every neighbour come in two
-records, not four arrays (the seed paper's section 4 packs pos+press and vel+rho as float4).
+records, not four arrays (Domínguez et al. 2015, "Optimisation and SPH tricks", section 4, pack
+pos+press and vel+rho as float4).
 
 In a multi-process run (parallel/domain.py) a rank's slots also hold ghosts, copies of the
 neighbouring ranks' particles within the halo width: they take part in PI as neighbours and are not
@@ -35,9 +36,9 @@ class ParticleState:
                  layout="packed"):
         """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
         ids (default 0..N-1); `roles`: allocate the role field (a multi-process run); `layout`:
-        'packed' interleaves (position, density) and (velocity, mass) per particle, the seed
-        paper's 4-vectors (section 4; pressure and sound speed are derived from the density, not
-        stored), 'separate' gives each its own array."""
+        'packed' interleaves (position, density) and (velocity, mass) per particle, the
+        4-vectors of Domínguez et al. 2015 (section 4; pressure and sound speed are derived from
+        the density, not stored), 'separate' gives each its own array."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real

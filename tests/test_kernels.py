@@ -1,4 +1,4 @@
-"""Smoothing kernels: unit integral, lattice sums near 1, gradient = dW/dr / r (PHYSICS.md)."""
+"""Smoothing kernels: unit integral, lattice sums near 1, gradient = dW/dr / r (docs/formulation.md)."""
 import math
 
 import numpy as np

@@ -22,7 +22,7 @@ exchanges two faces. Step time = compute + exchange + reductions, with
   reductions 2 log2(R) latencies (the time-step maxima, the health counts) + R latencies for the
              migration's all-to-all (this implementation sends R messages, most empty)
 Efficiency = compute / step time, for a CPU rank at the rate measured here and for a GPU rank at
-the seed paper's rate (1.015e9 particles x 237,055 steps in 79.1 h on 64 M2090 GPUs: 13.2M
+the rate in Domínguez et al. 2015 (1.015e9 particles x 237,055 steps in 79.1 h on 64 M2090 GPUs: 13.2M
 particle-steps/s per GPU).
 """
 import argparse
@@ -43,7 +43,7 @@ NETWORK_LATENCY = 2e-6      # s per message (InfiniBand class)
 NETWORK_BANDWIDTH = 12.5e9  # bytes/s (100 Gb/s)
 BALANCE_EVERY = 4  # steps: rebalances at 4 (by fluid count) and 8 (by time) before the clock starts
 WARM_UP = 11       # steps before the clock: compilation, and the faces set by the measured times
-GPU_RATE = 1.015e9 * 237_055 / (79.1 * 3600) / 64  # the seed paper's 10^9-particle run, per GPU
+GPU_RATE = 1.015e9 * 237_055 / (79.1 * 3600) / 64  # Domínguez et al. 2015's 10^9-particle run, per GPU
 
 
 def worker(args):
@@ -150,7 +150,7 @@ def report(args, single, pair, coarse):
                  f"halo {layers:.2f} dp wide, {full_bytes} bytes per particle sent at NL.")
     lines.append(f"Model: network {NETWORK_LATENCY * 1e6:g} us latency, {NETWORK_BANDWIDTH / 1e9:g} GB/s; "
                  f"cubic slabs; CPU rank {cpu_rate:,.0f} particle-steps/s (measured, 1 thread), "
-                 f"GPU rank {GPU_RATE:,.0f} (the seed paper's M2090).")
+                 f"GPU rank {GPU_RATE:,.0f} (the M2090 of Domínguez et al. 2015).")
     lines.append("")
     lines.append("| particles per rank | rank | 8 ranks | 64 ranks | 128 ranks |")
     lines.append("|---|---|---|---|---|")
@@ -160,7 +160,7 @@ def report(args, single, pair, coarse):
                      for R in (8, 64, 128)]
             lines.append(f"| {n / 1e6:.0f}M | {label} | " + " | ".join(cells) + " |")
     lines.append("")
-    lines.append("The seed paper: efficiency close to 100 % at 4M particles per GPU on 128 GPUs.")
+    lines.append("Domínguez et al. 2015 report efficiency close to 100 % at 4M particles per GPU on 128 GPUs.")
     return "\n".join(lines)
 
 

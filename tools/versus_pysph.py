@@ -2,7 +2,7 @@
 machine's speed does not (on a shared machine the hypervisor's steal moves both codes' wall rates
 by up to 2x within hours; see tools/bench.py).
 
-The reference is PySPH (Ramachandran et al. 2021): of the codes issue #4 quotes, the one that
+The reference is PySPH (Ramachandran et al. 2021): of the codes taichisph is compared with, the one that
 installs from PyPI. Its own 3D dam break, `pysph run dam_break_3d` (the SPHERIC test 2 tank, 143,051
 particles at its default dx = 0.02 m, WCSPH, Wendland quintic, h = 1.3 dx, EPEC integrator: two
 evaluations a step over about 74 neighbours each, 4/3 pi (2.6 dx)^3, so about 148 pair evaluations

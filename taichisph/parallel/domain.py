@@ -1,8 +1,9 @@
 """One rank's slab of a multi-process run: migration, halos, global reductions, gathered outputs.
 
-The seed paper's section 5, on MPI (mpi4py). Rank r owns the particles in its slab (slabs.py) and
-holds, as ghosts, the particles of its two neighbours within HALO_WIDTH of the faces; ghosts take
-part in PI as neighbours and are not integrated (state.py's role bits).
+Domínguez et al. 2015, "Optimisation and SPH tricks", section 5, on MPI (mpi4py). Rank r owns the
+particles in its slab (slabs.py) and holds, as ghosts, the particles of its two neighbours within
+HALO_WIDTH of the faces; ghosts take part in PI as neighbours and are not integrated (state.py's
+role bits).
 
 - NL, once a step (`redistribute`): owned particles that left the slab migrate to their new owner
   (all carried fields, so a Verlet integrator's v^{n-1} goes with them), the old ghosts go, the
@@ -317,8 +318,8 @@ class SlabDomain:
     # ------------------------------------------------------------------ balancing
     def rebalance(self, step):
         """New faces from the global weight histogram on the cell lattice along the axis: by
-        count, each fluid particle weighs 1 (the seed paper's first approach: fluid particles
-        carry the work); by time, each owned particle weighs its rank's PI seconds per owned
+        count, each fluid particle weighs 1 (the first approach of Domínguez et al. 2015: fluid
+        particles carry the work); by time, each owned particle weighs its rank's PI seconds per owned
         particle (the second). Each face moves RELAXATION of the way from where it is (measured
         times are noisy; a face that jumps to every estimate makes particles migrate to and fro)."""
         start = wallclock.perf_counter()

@@ -2,9 +2,10 @@
 
 Rank r owns the points with faces[r-1] <= x_axis < faces[r] (faces[-1] = -inf, faces[R-1] = +inf):
 R ranks have R-1 inner faces. The faces are placed so that every slab carries the same share of a
-weight (the seed paper's section 5: the particle count, or the particles weighted by the measured
-time per particle of their rank), on a lattice of `step` (dp/2), and no slab is thinner
-than `min_width`, so that a halo only ever comes from the two neighbouring slabs.
+weight (Domínguez et al. 2015, "Optimisation and SPH tricks", section 5: the particle count, or the
+particles weighted by the measured time per particle of their rank), on a lattice of `step`
+(dp/2), and no slab is thinner than `min_width`, so that a halo only ever comes from the two
+neighbouring slabs.
 """
 
 from dataclasses import dataclass

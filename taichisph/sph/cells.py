@@ -1,4 +1,5 @@
-"""NL stage: the cell-linked neighbour list (Domínguez et al. 2011; the seed paper, section 2.2).
+"""NL stage: the cell-linked neighbour list (Domínguez et al. 2011; Domínguez et al. 2015,
+"Optimisation and SPH tricks", section 2.2).
 
 Every step: each live particle gets a bin key = group * n_cells + cell, group 0 for fluid and 1 for
 boundary (an excluded particle gets the last bin); bins are counted with atomics, an exclusive prefix
@@ -107,8 +108,8 @@ class CellGrid:
     def comes_after(self, a, b):
         """The order inside a cell: by x, then by particle id (solver.cell_order: x), or by id
         alone (cell_order: id, the plain counting sort's order made deterministic). By x, the slots
-        then run in x order, so the r < 2h test changes outcome rarely (branch prediction;
-        TAICHI.md measured 1.4x for a spatial order over an arbitrary one); the id makes the
+        then run in x order, so the r < 2h test changes outcome rarely and the branch is well
+        predicted (docs/performance.md measures the orders against each other); the id makes the
         order, and so every sum, independent of thread timing."""
         s = self.state
         after = s.pid[a] > s.pid[b]

@@ -1,13 +1,13 @@
-"""PI stage: momentum and continuity over neighbours (PHYSICS.md; Crespo et al. 2015).
+"""PI stage: momentum and continuity over neighbours (docs/formulation.md; Crespo et al. 2015).
 
-As the seed paper does on GPU, fluid particles run one kernel over fluid and boundary neighbours
-(momentum, continuity, density diffusion), and boundary particles a separate, simpler one
-(continuity from fluid neighbours only: DBC, Crespo et al. 2007). Both gather (no atomics on pair
-terms), so a step does not depend on thread timing: `solver.pairs: gather`, the default.
-`solver.pairs: symmetric` evaluates each fluid-fluid pair once, from its lower slot, and adds the
-partner's share with atomics (the seed paper's symmetric CPU evaluation, section 3; the fluid's
-share on a boundary particle, its continuity term, likewise): half the pair work, but sums in
-thread-timing order, so not bit-reproducible.
+As Domínguez et al. 2015 ("Optimisation and SPH tricks") do on GPU, fluid particles run one
+kernel over fluid and boundary neighbours (momentum, continuity, density diffusion), and boundary
+particles a separate, simpler one (continuity from fluid neighbours only: DBC, Crespo et al.
+2007). Both gather (no atomics on pair terms), so a step does not depend on thread timing:
+`solver.pairs: gather`, the default. `solver.pairs: symmetric` evaluates each fluid-fluid pair
+once, from its lower slot, and adds the partner's share with atomics (their symmetric CPU
+evaluation, section 3; the fluid's share on a boundary particle, its continuity term, likewise):
+half the pair work, but sums in thread-timing order, so not bit-reproducible.
 
 - Momentum: dv_a/dt = -sum_b m_b ((P_a + P_b)/(rho_a rho_b) + Pi_ab) grad_a W_ab
   (+ the tensile correction of Monaghan 2000 for the cubic spline)
@@ -61,7 +61,7 @@ class Interaction:
             self.inv_w_dp = 1.0 / self._kernel_value(params.dp ** 2)
         self.stats = ti.field(state.real, 3)
         self.symmetric = params.pairs == "symmetric"
-        self.block_dim = params.block_dim or None  # CUDA only: CPU loops chunk adaptively (TAICHI.md)
+        self.block_dim = params.block_dim or None  # CUDA only: Taichi's CPU loops chunk adaptively
 
     def _kernel_value(self, r2):
         out = ti.field(self.state.real, ())

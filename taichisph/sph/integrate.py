@@ -1,6 +1,7 @@
 """SU stage: time integration, the variable time step and the exclusion of bad particles.
 
-- Symplectic (Leimkuhler et al. 1996, as in DualSPHysics; PHYSICS.md), two PI evaluations a step:
+- Symplectic (Leimkuhler et al. 1996, as in DualSPHysics; docs/formulation.md), two PI
+  evaluations a step:
   predictor rho, r, v over dt/2 with forces at n; corrector v^{n+1} = v^n + dt a^{n+1/2},
   r^{n+1} = r^n + dt (v^{n+1} + v^n)/2, rho^{n+1} = rho^n (2 - eps)/(2 + eps),
   eps = -(drho^{n+1/2}/rho^{n+1/2}) dt.
@@ -9,8 +10,9 @@
   v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt drho^n keeps the two sequences coupled.
 - Time step (Monaghan & Kos 1999): dt = CFL min(sqrt(h/max|a|), h/(c + max|mu_ab|)),
   c = max(c0, 10 v_max), and with laminar viscosity at most 0.125 h^2/nu (Morris et al. 1997);
-  below dt_min = 0.05 h/c0 the run is unstable. dt and the clock live on the device (the seed
-  paper's section 4: no host round trip per step); the host reads them when it needs to.
+  below dt_min = 0.05 h/c0 the run is unstable. dt and the clock live on the device (Domínguez
+  et al. 2015, "Optimisation and SPH tricks", section 4: no host round trip per step); the host
+  reads them when it needs to.
 - Optional particle shifting (Lind et al. 2012): dr = A h |v| dt grad C added to the position update.
 - Boundary particles do not move; their density follows continuity, kept >= rho0 (DBC).
 - Ghosts (copies of another rank's particles, parallel/domain.py) are left to their owner.

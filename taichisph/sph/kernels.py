@@ -1,8 +1,9 @@
-"""Smoothing kernels W(r, h) with support 2h, as Taichi functions of r^2 (PHYSICS.md).
+"""Smoothing kernels W(r, h) with support 2h, as Taichi functions of r^2 (docs/formulation.md).
 
 Each kernel gives `w(r2)` and `grad_factor(r2)`, the factor F with grad_a W_ab = F * r_ab: folding
 1/|r| into the derivative keeps the pair loop free of a square root where it is not needed and of a
-division by zero at r = 0 (TAICHI.md: folded constants made the pair loop 1.35x faster).
+division by zero at r = 0, and its constants are folded once per kernel (the pair loop is most of a
+step's time).
 """
 import math
 

@@ -1,4 +1,4 @@
-"""The numbers the stages need, derived once from a case (PHYSICS.md): h, c0, B, eta^2, cell size."""
+"""The numbers the stages need, derived once from a case (docs/formulation.md): h, c0, B, eta^2, cell size."""
 
 from dataclasses import dataclass
 
@@ -45,7 +45,7 @@ class SPHParams:
 
     @property
     def dt_min(self):
-        """Below this time step the run is unstable (PHYSICS.md: 0.05 h / c0; with laminar
+        """Below this time step the run is unstable (docs/formulation.md: 0.05 h / c0; with laminar
         viscosity, at most 0.05 of the viscous limit 0.125 h^2/nu too)."""
         dt = 0.05 * self.h / self.c0
         if self.viscosity == "laminar" and self.nu > 0:

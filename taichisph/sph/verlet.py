@@ -1,4 +1,5 @@
-"""NL alternative: Verlet neighbour lists (Verlet 1967; the seed paper, section 2.1).
+"""NL alternative: Verlet neighbour lists (Verlet 1967; Domínguez et al. 2015, "Optimisation and
+SPH tricks", section 2.1).
 
 Each particle stores the slots of its neighbours within 2h + skin, found through the cell grid
 (whose cells are enlarged by the skin): fluid particles their fluid neighbours, then their boundary
