@@ -2,7 +2,8 @@
 # (Koshizuka & Oka 1996; Martin & Moyce 1952 for n^2 = 2). The surge front is the `front` gauge.
 name: dambreak2d
 dim: 2
-dp: 0.01                                  # initial particle spacing [m]: 20k fluid particles
+dp: 0.02                                  # initial particle spacing [m]: 5k fluid particles, about 2 minutes on 2 cores;
+                                          # --set dp=0.01 for the published comparisons (20k, 4x the particles, 2x the steps)
 domain: {min: [0, 0], max: [4.0, 3.0]}    # fluid particles leaving it are excluded
 physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, coefh: 1.0,
           kernel: wendland, viscosity: {type: artificial, alpha: 0.1},

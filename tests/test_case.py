@@ -67,9 +67,9 @@ def test_bad_case_names_key_value_and_expectation(changes, path, expected):
 
 def test_overrides_take_dotted_keys_and_list_indices():
     case = load_case(case_path("dambreak2d.yaml"),
-                     overrides={"dp": 0.02, "time.end": 0.5, "geometry.2.name": "block",
+                     overrides={"dp": 0.04, "time.end": 0.5, "geometry.2.name": "block",
                                 "gauges.3.body": "block"})
-    assert case.dp == 0.02 and case.time.end == 0.5
+    assert case.dp == 0.04 and case.time.end == 0.5
     assert case.geometry[2].name == "block"
     with pytest.raises(CaseError, match="'geometry.9'"):
         load_case(case_path("dambreak2d.yaml"), overrides={"geometry.9.name": "x"})
