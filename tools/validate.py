@@ -6,6 +6,7 @@ folder (running one case updates its section only).
     python tools/validate.py --quick                 # all cases, coarse: a few minutes on 2 cores
     python tools/validate.py dambreak2d poiseuille   # chosen cases, full resolution (long)
     python tools/validate.py --quick --out report/   # where the report goes (default out/validation)
+    python tools/validate.py --quick --docs          # the report as docs/validation.md
 
 Plots need matplotlib (`pip install -e ".[validate]"`); without it the tables are still written.
 Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (front and residual height at three
@@ -342,8 +343,24 @@ def markdown(result, image, quick, seconds):
              "| measure | taichisph | reference | error |", "|---|---|---|---|"]
     lines += [f"| {m} | {fmt(s)} | {fmt(rf)} | {pct(e)} |" for m, s, rf, e in result.rows]
     if image:
-        lines += ["", f"![{result.name}]({os.path.basename(image)})"]
+        lines += ["", f"![{result.name}]({image})"]
     return "\n".join(lines) + "\n"
+
+
+REPORT_INTRO = """# Validation
+
+Each physical behaviour of taichisph is measured against an exact solution or a published
+experiment. `tools/validate.py` runs the cases below, writes a table of error measures (each
+defined under its heading) and a plot per case, and gathers them into one report; the tests in
+`tests/` run the same comparisons at coarser resolution with tolerances, on every change.
+
+Every section names the command that produced it, the date, the resolution (dp and particle count)
+and the time it took. The measurements come with the package (`taichisph/data/`, each file with
+its source); for the two 3D cases no measurements are shipped, so their tables give the model's own
+figures. `--quick` runs coarse resolutions (about 10 minutes on 2 cores); without it the
+resolutions are those of the published comparisons (hours; SPHERIC test 2 about half a day).
+`python tools/validate.py --quick --docs` rewrites this page and its figures in `docs/validation/`.
+"""
 
 
 def main(argv=None):
@@ -351,24 +368,29 @@ def main(argv=None):
     parser.add_argument("names", nargs="*", choices=[[]] + list(VALIDATIONS), default=[],
                         help="cases to run (default: all)")
     parser.add_argument("--quick", action="store_true", help="coarse resolution, a few minutes")
-    parser.add_argument("--out", default=os.path.join("out", "validation"))
+    parser.add_argument("--out", default=os.path.join("out", "validation"),
+                        help="the runs' outputs, and the report unless --docs")
+    parser.add_argument("--docs", action="store_true",
+                        help="write the report to docs/validation.md and its figures to docs/validation/")
     parser.add_argument("--no-plots", action="store_true")
     args = parser.parse_args(argv)
     names = args.names or list(VALIDATIONS)
-    os.makedirs(args.out, exist_ok=True)
+    figures = os.path.join(ROOT, "docs", "validation") if args.docs else args.out
+    report = os.path.join(ROOT, "docs", "validation.md") if args.docs else os.path.join(args.out, "README.md")
+    os.makedirs(figures, exist_ok=True)
     for name in names:
         start = time.perf_counter()
         result = VALIDATIONS[name](args.quick, os.path.join(args.out, "runs", name))
-        image = None if args.no_plots else plot(result, os.path.join(args.out, f"{name}.png"))
-        section = markdown(result, image, args.quick, time.perf_counter() - start)
-        with open(os.path.join(args.out, f"{name}.md"), "w") as f:
+        image = None if args.no_plots else plot(result, os.path.join(figures, f"{name}.png"))
+        link = image and os.path.relpath(image, os.path.dirname(report))
+        section = markdown(result, link, args.quick, time.perf_counter() - start)
+        with open(os.path.join(figures, f"{name}.md"), "w") as f:
             f.write(section)
         print(section, flush=True)
-    report = os.path.join(args.out, "README.md")
-    sections = [open(os.path.join(args.out, f"{n}.md")).read() for n in VALIDATIONS
-                if os.path.exists(os.path.join(args.out, f"{n}.md"))]
-    with open(report, "w") as f:  # every case run into this folder so far, the newest run of each
-        f.write("# taichisph validation report\n\n" + "\n".join(sections))
+    sections = [open(os.path.join(figures, f"{n}.md")).read() for n in VALIDATIONS
+                if os.path.exists(os.path.join(figures, f"{n}.md"))]
+    with open(report, "w") as f:  # every case run so far, the newest run of each
+        f.write(REPORT_INTRO + "\n" + "\n".join(sections))
     print(f"report: {report}")
 
 
