@@ -39,8 +39,8 @@ def even_sides(image):
 
 
 def make_movie(run_dir, fmt="mp4", fps=20.0, output=None, progress=sys.stderr):
-    """Write the frames of `run_dir` as a movie; returns its path. `progress`: a stream for the
-    progress bar, or None."""
+    """Write the frames of `run_dir` as a movie, by default <run_dir>/<case>.<fmt>; returns its
+    path. `progress`: a terminal stream for the progress bar, or None."""
     if fmt not in FORMATS:
         raise MovieError(f"movie format {fmt!r}: expected one of {', '.join(FORMATS)}")
     files = frame_files(run_dir)
@@ -48,8 +48,10 @@ def make_movie(run_dir, fmt="mp4", fps=20.0, output=None, progress=sys.stderr):
         import imageio.v2 as imageio
     except ImportError:
         raise MovieError('taichisph movie needs imageio: pip install "taichisph[movie]"') from None
-    name = os.path.basename(os.path.normpath(run_dir))
+    name = os.path.basename(files[0]).rsplit("_", 1)[0]  # frames are <case>_NNNNNN.png
     output = output or os.path.join(run_dir, f"{name}.{fmt}")
+    if progress is not None and not progress.isatty():
+        progress = None  # a bar redrawn in place is for a terminal, not a log
     with atomic_path(output) as tmp:
         options = {"fps": fps, "macro_block_size": 1, "format": "FFMPEG"} if fmt == "mp4" else \
             {"duration": 1000.0 / fps, "loop": 0, "format": "GIF"}
