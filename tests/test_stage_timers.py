@@ -5,7 +5,7 @@ import itertools
 import pytest
 
 from taichisph import simulation
-from taichisph.simulation import StageTimers
+from taichisph.timers import StageTimers
 
 
 @pytest.fixture

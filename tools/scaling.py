@@ -63,7 +63,8 @@ def worker(args):
     sim.set_fluid(velocity=lambda pos: np.tile(flow, (len(pos), 1)))
     sim.advance(WARM_UP)
     domain = sim.domain
-    before = dict(domain.seconds, bytes=domain.bytes_sent, compute=domain.total_compute) if domain else {}
+    slabs = domain.size > 1  # the slab counters exist on ranks of a multi-process run
+    before = dict(domain.seconds, bytes=domain.bytes_sent, compute=domain.total_compute) if slabs else {}
     sim.timers.reset()
     start = time.perf_counter()
     sim.advance(args.steps)
@@ -71,7 +72,7 @@ def worker(args):
     n_live = sim.state.counts()[0]
     row = {"wall": wall, "steps": args.steps, "particles": sim.n_initial, "stages": sim.timers.totals(),
            "slots": n_live, "owned": int(sim.state.owned().sum())}
-    if domain:
+    if slabs:
         row.update({k: domain.seconds[k] - before[k] for k in domain.seconds})
         row.update(bytes=domain.bytes_sent - before["bytes"], compute=domain.total_compute - before["compute"],
                    ghosts=n_live - row["owned"], halo_width=domain.halo_width,

@@ -33,3 +33,12 @@ def ranks_on_this_node(comm):
     return comm.Split_type(MPI.COMM_TYPE_SHARED).Get_size()
 
 
+
+
+def threads_for(comm, case):
+    """CPU threads for this process: the case's `solver.threads`, or with 0 all cores, shared
+    between the ranks on this machine."""
+    threads = case.solver.threads
+    if comm is not None and not threads:
+        threads = max(1, (os.cpu_count() or 1) // ranks_on_this_node(comm))
+    return threads

@@ -46,7 +46,7 @@ FROM_TAG = {LOWER: TAG[UPPER], UPPER: TAG[LOWER]}  # ... so what the lower one s
 
 @ti.data_oriented
 class SlabDomain:
-    def __init__(self, comm, state, grid, forces, plan, balance, balance_every):
+    def __init__(self, comm, state, grid, forces, plan, balance, balance_every, integrator):
         from mpi4py import MPI
 
         self.MPI, self.comm = MPI, comm
@@ -56,6 +56,8 @@ class SlabDomain:
         self.faces = np.asarray(plan.faces, dtype=np.float64)
         self.halo_width = plan.halo_width
         self.balance, self.balance_every = balance, balance_every
+        self.integrator = integrator
+        self.excluded_total = 0      # over all ranks, as of the last count (health checks)
         self.neighbours = {LOWER: self.rank - 1 if self.rank > 0 else None,
                            UPPER: self.rank + 1 if self.rank < self.size - 1 else None}
         self.real_columns, self.int_columns = self._columns(state)
@@ -205,6 +207,13 @@ class SlabDomain:
                 "the mean share of particles per rank)")
         self._append(reals, ints, origin)
 
+    def update_neighbours(self, steps, step, force):
+        """NL over ranks: at a step due for it, rebalance the faces; then migrate, refresh the
+        ghosts and sort (cell lists only: `force` is for Verlet lists, refused on slabs)."""
+        if step and self.balance != "none" and steps and steps % self.balance_every == 0:
+            self.rebalance(steps)
+        self.redistribute()
+
     def redistribute(self):
         """NL's multi-process part and the sort: migrate, replace the ghosts, sort once, index
         the halo."""
@@ -343,6 +352,31 @@ class SlabDomain:
         self.seconds["balance"] += wallclock.perf_counter() - start
 
     # ------------------------------------------------------------------ reductions and gathers
+    def excluded(self):
+        """Fluid particles excluded so far over all ranks, as of the last `count_excluded`."""
+        return self.excluded_total
+
+    def count_excluded(self):
+        """Sum the ranks' excluded counts (every rank must call it)."""
+        self.excluded_total = self.sum(int(self.integrator.n_excluded[None]))
+        return self.excluded_total
+
+    def resume_excluded(self, total):
+        """A checkpoint's excluded count: the total over ranks, carried on by rank 0's integrator."""
+        self.excluded_total = total
+        return total if self.rank == 0 else 0
+
+    def bcast(self, value):
+        """Rank 0's `value` on every rank."""
+        return self.comm.bcast(value, root=0)
+
+    def allgather(self, value):
+        return self.comm.allgather(value)
+
+    def describe(self):
+        return (f", {self.size} ranks: slabs along {'xyz'[self.axis]}, faces "
+                f"{np.round(self.plan.faces, 4).tolist()}")
+
     def sum(self, value):
         return self.comm.allreduce(value, op=self.MPI.SUM)
 

@@ -1,0 +1,77 @@
+"""The domain of a run in one process: the interface of SlabDomain (domain.py) with nothing to
+exchange. Every reduction and gather returns its argument, so the driver (simulation.py) has one
+code path for one rank and for R."""
+
+import numpy as np
+
+
+class LocalDomain:
+    rank, size = 0, 1
+
+    def __init__(self, state, grid, forces, verlet, integrator):
+        self.state, self.grid, self.forces, self.verlet = state, grid, forces, verlet
+        self.integrator = integrator
+
+    # ------------------------------------------------------------------ the stages
+    def update_neighbours(self, steps, step, force):
+        """NL: the cell sort, or with Verlet lists a rebuild when due or `force`d."""
+        if self.verlet is None:
+            self.grid.update()
+        else:
+            self.verlet.update(step, force)
+
+    def interact(self):
+        self.forces.compute()
+
+    def excluded(self):
+        """Fluid particles excluded so far."""
+        return int(self.integrator.n_excluded[None])
+
+    def count_excluded(self):
+        return self.excluded()
+
+    def resume_excluded(self, total):
+        """The excluded count this process's integrator carries on from a checkpoint's total."""
+        return total
+
+    # ------------------------------------------------------------------ reductions and gathers
+    def sum(self, value):
+        return value
+
+    def max(self, value):
+        return value
+
+    def sum_array(self, array):
+        return np.asarray(array, dtype=np.float64)
+
+    def bcast(self, value):
+        return value
+
+    def allgather(self, value):
+        return [value]
+
+    def owns(self, points):
+        """Every point is this process's."""
+        return np.ones(np.asarray(points).reshape(-1, self.state.dim).shape[0], dtype=bool)
+
+    def gather_snapshot(self, snap):
+        return snap
+
+    def gather_state(self, arrays):
+        return arrays
+
+    def share_of(self, arrays):
+        return arrays
+
+    def agree(self, stop, save):
+        return stop, save
+
+    # ------------------------------------------------------------------ reports
+    def describe(self):
+        return ""
+
+    def gather_reports(self, steps):
+        return []
+
+    def write_balance_table(self, folder):
+        """One process has no slabs to balance: no table."""

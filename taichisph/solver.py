@@ -1,0 +1,218 @@
+"""The step: the particle state and the three stages NL -> PI -> SU, on one rank or many.
+
+A `Solver` builds the particles, the Taichi runtime and every stage at once, and advances them;
+what happens around the steps (outputs, gauges, checkpoints, signals) is the driver's, in
+simulation.py. The stages receive the state and return nothing but dt; PI is handed to the
+integrator as the `evaluate` callable, the seam where a multi-process run refreshes its halo
+before each PI. The domain (parallel/local.py for one process, parallel/domain.py for a slab of an
+MPI run) does what differs between one rank and many: NL's migration and halos, the reductions
+and the gathers; on one rank each of them is the identity.
+"""
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from . import backend
+from .gauges import Probes, Readings, make_gauges
+from .geometry import build_particles
+from .parallel import comm as mpi
+from .parallel import make_domain, partition
+from .sph.cells import CellGrid
+from .sph.forces import Interaction
+from .sph.integrate import UnstableRun, make_integrator
+from .sph.params import grid_bounds, params_from_case
+from .sph.verlet import VerletList
+from .sph.vorticity import Vorticity
+from .timers import STAGE_SAMPLE_EVERY, StageTimers
+
+log = logging.getLogger("taichisph")
+
+
+class Solver:
+    """A case's particles and stages, ready to step."""
+
+    def __init__(self, case):
+        import taichi as ti
+
+        self.case = case
+        self.comm = mpi.world()
+        self.rank = self.comm.Get_rank() if self.comm else 0
+        if self.rank:
+            log.setLevel(logging.WARNING)  # rank 0 speaks for the run
+        self.arch, self.real, self.threads = backend.init(case.solver.arch, mpi.threads_for(self.comm, case),
+                                                          case.solver.precision)
+        self.params = params_from_case(case)
+        particles = build_particles(case)
+        self.n_initial, self.n_fluid0 = particles.n, particles.n_fluid
+        lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
+        self.grid_lo = lo
+        self.state, self.plan = partition(self.comm, case, self.params, particles, self.real, (lo, ncell, cell_sizes))
+        self.integrator = make_integrator(case, self.state, self.params)
+        self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
+        self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
+                       if self.params.verlet_skin > 0 else None)
+        self.forces = Interaction(self.state, self.grid, self.params, self.verlet)
+        self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
+                                  self.integrator)
+        self.gauges, points = make_gauges(case)
+        self.probes = Probes(self.state, self.grid, self.forces, points)
+        self._vorticity = None  # made on first use (frames of the vorticity, particles(vorticity=True))
+        self.timers = StageTimers(ti.sync, STAGE_SAMPLE_EVERY if self.arch == "cuda" else 1)
+        self.time, self.steps, self.dt = 0.0, 0, float("nan")
+        self.view_lo = np.minimum(case.domain.min, particles.pos.min(axis=0) - case.dp / 2)
+        self.view_hi = np.maximum(case.domain.max, particles.pos.max(axis=0) + case.dp / 2)
+
+    # ------------------------------------------------------------------ public
+    @property
+    def excluded(self):
+        """Fluid particles excluded so far (over all ranks: as of the last health check)."""
+        return self.domain.excluded()
+
+    def particles(self, vorticity=False):
+        """Live particles (excluded ones left out), ordered by id: pos, vel, rho, press, mass,
+        kind (0 fluid, 1 boundary), id, body, as numpy arrays; with `vorticity`, also the curl of
+        the velocity ((N,) in 2D, (N, 3) in 3D; 0 on boundary particles; sph/vorticity.py).
+        Over several ranks: gathered on rank 0 (every rank must call it), None on the others."""
+        extra = None
+        if vorticity:
+            self.update_neighbours(step=False)  # current cells (a no-op right after a step's NL)
+            if self._vorticity is None:
+                self._vorticity = Vorticity(self.state, self.grid, self.forces)
+            extra = {"vorticity": self._vorticity.compute()}
+        snap = self.domain.gather_snapshot(self.state.snapshot(extra))
+        if snap is not None:
+            snap["press"] = self.params.pressure(snap["rho"])
+        return snap
+
+    def set_fluid(self, velocity=None, pressure=None):
+        """Set the fluid's velocity and/or pressure from functions of the positions (an (N, dim)
+        array) before a run starts; a pressure sets the density through the inverse of the Tait
+        equation, rho = rho0 (1 + P/B)^(1/gamma). For initial fields no box can express (a vortex)."""
+        state, p = self.state, self.params
+        n_fluid = state.counts()[1]
+        pos = state.pos.to_numpy()[:n_fluid].astype(np.float64)
+        if velocity is not None:
+            vel = state.vel.to_numpy()
+            vel[:n_fluid] = velocity(pos)
+            state.vel.from_numpy(vel.astype(state.np_real))
+        if pressure is not None:
+            rho = state.rho.to_numpy()
+            rho[:n_fluid] = p.rho0 * (1.0 + np.asarray(pressure(pos)) / p.eos_b) ** (1.0 / p.gamma)
+            state.rho.from_numpy(rho.astype(state.np_real))
+        self.integrator.restart()
+
+    def step(self):
+        """One step; then the clock is read back (run() reads it once per batch of steps)."""
+        return self.advance(1)
+
+    def advance(self, steps):
+        """`steps` steps with no outputs and nothing read back from the device in between; then
+        the clock. Returns the last dt."""
+        for _ in range(steps):
+            self._advance()
+        self._read_clock()
+        return self.dt
+
+    def boundary_forces(self):
+        """{body index: net force (dim,)} that the fluid exerts on each boundary body now
+        (summed over ranks: every rank must call it)."""
+        self.forces.boundary_forces()
+        n_live, n_fluid = self.state.counts()
+        owned = self.state.owned()[n_fluid:n_live]
+        acc = self.state.acc.to_numpy()[n_fluid:n_live][owned]
+        mass = self.state.mass.to_numpy()[n_fluid:n_live][owned]
+        body = self.state.body.to_numpy()[n_fluid:n_live][owned]
+        force = acc * mass[:, None]
+        bodies = [i for i, b in enumerate(self.case.geometry) if b.role == "boundary"]
+        local = np.array([force[body == b].sum(axis=0) for b in bodies]).reshape(len(bodies), -1)
+        return dict(zip(bodies, self.domain.sum_array(local)))
+
+    def probe_sums(self):
+        """The gauges' kernel sums at their points (sum V W, sum P V W, sum v V W), each point's
+        from the rank that owns it (every rank must call it)."""
+        mine = self.domain.owns(self.probes.points_np)
+        return tuple(self.domain.sum_array(a * mine.reshape(-1, *[1] * (a.ndim - 1))) for a in self.probes.read())
+
+    def front(self):
+        """The largest x of the fluid particles (NaN without fluid)."""
+        n_fluid = self.state.counts()[1]
+        x = self.state.pos.to_numpy()[:n_fluid][self.state.owned()[:n_fluid], 0]
+        front = self.domain.max(float(x.max()) if len(x) else -np.inf)
+        return front if np.isfinite(front) else float("nan")
+
+    def gauge_values(self):
+        """{column: value} of every gauge now (the neighbour list must be current)."""
+        readings = Readings(self)
+        values = {}
+        for g in self.gauges:
+            values.update(zip(g.columns, g.values(readings)))
+        return values
+
+    def update_neighbours(self, step=True, force=False):
+        """NL: the cell sort (with migration and halos over ranks), or with Verlet lists a rebuild
+        when due (sph/verlet.py) or forced (a checkpoint saves a freshly sorted state). Between
+        steps (`step` False) the cells are fit for probes either way: Verlet-list cells cover
+        2h + skin, and no particle has moved half the skin since the last sort."""
+        self.domain.update_neighbours(self.steps, step, force)
+
+    def check_health(self):
+        """Stop (UnstableRun) on failed boundary particles or too many excluded fluid particles."""
+        when = f"at t = {self.time:.6g} s, step {self.steps}"
+        failed = int(self.integrator.n_boundary_failed[None])
+        example = None
+        if failed:
+            pid = int(self.integrator.failed_id[None])
+            slot = int(np.nonzero(self.state.pid.to_numpy() == pid)[0][0])
+            example = (pid, np.round(self.state.pos.to_numpy()[slot], 4).tolist())
+        failed = self.domain.sum(failed)
+        example = next((e for e in self.domain.allgather(example) if e is not None), None)
+        excluded = self.domain.count_excluded()
+        if failed:
+            raise UnstableRun(f"{failed} boundary particle density updates were not finite or above "
+                              f"{self.params.rho_max:g} kg/m^3 {when}; e.g. boundary particle id "
+                              f"{example[0]} at {example[1]}")
+        limit = self.case.solver.max_excluded * self.n_fluid0
+        if excluded > limit:
+            raise UnstableRun(f"{excluded} fluid particles excluded {when}, more than "
+                              f"solver.max_excluded = {self.case.solver.max_excluded:g} of the fluid "
+                              f"(out of the domain, not finite, density out of "
+                              f"{self.params.rho_min:g}-{self.params.rho_max:g} kg/m^3, or too fast)")
+
+    # ------------------------------------------------------------------ internals
+    def _advance(self):
+        """One step, queued on the device: nothing is read back."""
+        self.timers.begin_step()
+        with self.timers("NL"):
+            self.update_neighbours()
+        with self.timers("SU"):
+            self.integrator.step(self._evaluate, self.forces.stats)
+        self.steps += 1
+
+    def _evaluate(self):
+        with self.timers("PI"):
+            self.domain.interact()
+
+    def _read_clock(self):
+        """Time and dt from the device; UnstableRun if a failure froze the run, with its step."""
+        self.time = float(self.integrator.clock[None])
+        self.dt = float(self.integrator.dt[None])
+        failure = self.integrator.failure_message()
+        if failure:
+            self.steps = self.integrator.step_count = int(self.integrator.failure_step[None])
+            raise UnstableRun(f"{failure}, at t = {self.time:.6g} s, step {self.steps}; "
+                              f"{self._fastest_particle()}")
+
+    def _fastest_particle(self):
+        """Where a blow-up starts: the fluid particle with the largest acceleration (of all ranks)."""
+        n_fluid = self.state.counts()[1]
+        acc = np.nan_to_num(self.state.acc.to_numpy()[:n_fluid], nan=np.inf)
+        acc2 = np.where(self.state.owned()[:n_fluid], (acc * acc).sum(axis=1), -1.0)
+        candidate = (-1.0, 0, [])
+        if len(acc2):
+            k = int(np.argmax(acc2))
+            candidate = (float(acc2[k]), int(self.state.pid.to_numpy()[k]),
+                         np.round(self.state.pos.to_numpy()[k], 4).tolist())
+        candidate = max(self.domain.allgather(candidate), key=lambda c: c[0])
+        return f"largest acceleration at particle id {candidate[1]}, position {candidate[2]}"
