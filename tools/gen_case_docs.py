@@ -14,7 +14,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from taichisph import case as schema  # noqa: E402
+from taichisph import case, schema  # noqa: E402
 
 TARGET = os.path.join(ROOT, "docs", "cases.md")
 
@@ -77,14 +77,14 @@ def table(spec, path, title, intro=""):
 
 
 def document():
-    top = schema.Section({k: v for k, v in schema.SCHEMA.fields.items() if k not in ("geometry", "gauges")})
+    top = schema.Section({k: v for k, v in case.SCHEMA.fields.items() if k not in ("geometry", "gauges")})
     lines = [INTRO]
     lines += table(top, "", "Top level and sections")
-    lines += [""] + table(schema.GEOMETRY_ENTRY, "geometry[]", "`geometry`: the bodies",
-                          "A list; " + schema.GEOMETRY_ENTRY.doc + ". A fluid entry: "
-                          + schema.FLUID.doc + "; a boundary entry: " + schema.BOUNDARY.doc + ".")
-    lines += [""] + table(schema.GAUGE, "gauges[]", "`gauges`: measurements",
-                          "A list; " + schema.GAUGE.doc + ".")
+    lines += [""] + table(case.GEOMETRY_ENTRY, "geometry[]", "`geometry`: the bodies",
+                          "A list; " + case.GEOMETRY_ENTRY.doc + ". A fluid entry: "
+                          + case.FLUID.doc + "; a boundary entry: " + case.BOUNDARY.doc + ".")
+    lines += [""] + table(case.GAUGE, "gauges[]", "`gauges`: measurements",
+                          "A list; " + case.GAUGE.doc + ".")
     return "\n".join(lines) + "\n"
 
 
