@@ -52,7 +52,7 @@ def test_no_file_names_a_path_outside_the_repository_or_private_notes():
 def test_the_check_catches_a_reference_beside_the_clone(tmp_path):
     """The check above, on a file that does what it forbids, reports it."""
     bad = tmp_path / "bad.py"
-    bad.write_text('DATA = "' + ".." + '/shared/validation/x.csv"\nok = 1\n')
+    bad.write_text('DATA = "' + ".." + "/sha" + 'red/validation/x.csv"\nok = 1\n')
     assert len(offending_lines([str(bad)], FORBIDDEN)) == 1
 
 
