@@ -1,0 +1,61 @@
+"""Linear wave theory for wavemakers (pure numpy): the dispersion relation, the paddle stroke that
+makes a wave of a given height, and the second-order correction of a piston's motion.
+
+- Dispersion: omega^2 = g k tanh(k d) (Airy), solved for k by Newton's method.
+- First-order wavemaker theory (Biesel & Suquet 1951, "Les appareils générateurs de houle en
+  laboratoire", La Houille Blanche 6; in the form of Dean & Dalrymple 1991, "Water Wave Mechanics
+  for Engineers and Scientists", section 6.3): a paddle whose horizontal displacement is
+  S/2 f(z) sin(omega t), f = 1 at the still-water surface, makes far from it a progressive wave
+  of height
+
+      H / S = 4 sinh(kd) / (sinh(2kd) + 2kd) * k * integral_{-d}^{0} f(z) cosh(k (d + z)) dz,
+
+  which gives 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) for a piston (f = 1) and
+  4 sinh(kd) / (kd) (kd sinh kd - cosh kd + 1) / (sinh 2kd + 2kd) for a flap hinged at the floor.
+  A flap hinged at depth l below the surface has f = (z + l) / l above the hinge, 0 below, for
+  which the integral is sinh(kd) - (cosh(kd) - cosh(k (d - l))) / (k l).
+- Second-order piston motion (Madsen 1971, "On the generation of long waves", Journal of
+  Geophysical Research 76): adding
+      X2(t) = H^2 / (32 d) (3 cosh(kd) / sinh^3(kd) - 2 / m1) sin(2 omega t),  m1 = H / S,
+  to the first-order motion suppresses the spurious free second harmonic that a sinusoidal
+  piston sheds.
+"""
+import math
+
+G = 9.81
+
+
+def wavenumber(period, depth, g=G):
+    """k from omega^2 = g k tanh(k d), omega = 2 pi / period."""
+    omega = 2 * math.pi / period
+    k = omega * omega / g / math.sqrt(math.tanh(omega * omega * depth / g))  # Eckart's estimate
+    for _ in range(50):
+        f = g * k * math.tanh(k * depth) - omega * omega
+        df = g * math.tanh(k * depth) + g * k * depth / math.cosh(k * depth) ** 2
+        step = f / df
+        k -= step
+        if abs(step) < 1e-15 * k:
+            break
+    return k
+
+
+def wavelength(period, depth, g=G):
+    return 2 * math.pi / wavenumber(period, depth, g)
+
+
+def height_over_stroke(k, depth, hinge_depth=None):
+    """H/S of first-order theory: a piston (`hinge_depth` None) or a flap hinged `hinge_depth`
+    below the still-water surface (= depth for a flap hinged at the floor)."""
+    kd = k * depth
+    front = 4 * math.sinh(kd) / (math.sinh(2 * kd) + 2 * kd)
+    if hinge_depth is None:
+        return front * math.sinh(kd)
+    l = hinge_depth
+    return front * (math.sinh(kd) - (math.cosh(kd) - math.cosh(k * (depth - l))) / (k * l))
+
+
+def madsen_second_order(height, k, depth, ratio):
+    """Amplitude of Madsen's second-harmonic piston displacement, for a wave of `height` and the
+    first-order H/S `ratio`."""
+    kd = k * depth
+    return height ** 2 / (32 * depth) * (3 * math.cosh(kd) / math.sinh(kd) ** 3 - 2 / ratio)
