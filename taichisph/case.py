@@ -13,6 +13,7 @@ import os
 import yaml
 
 from .output.frames import FIELDS as FRAME_FIELDS
+from .case_motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from .schema import Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join
 
 # ---------------------------------------------------------------------------- the schema
@@ -37,6 +38,8 @@ GEOMETRY_ENTRY = Section({
     "boundary": Raw(default=None, values="a boundary shape (below)", then=BOUNDARY,
                     doc="this entry makes a wall or a structure"),
     "name": Text(default=None, doc="the body's name, for force gauges and outputs"),
+    "motion": Raw(default=None, values="a motion, or a list of motions run one after another (below)",
+                  then=MOTION, doc="a boundary body that moves as prescribed; default fixed"),
 }, doc="each entry holds one of `fluid` or `boundary`; fluid inside a boundary solid is removed")
 GAUGE = Section({
     "type": Choice(["front", "pressure", "velocity", "height", "force"],
@@ -133,6 +136,7 @@ SCHEMA = Section({
     }, doc="simulated time"),
     "geometry": ListOf(GEOMETRY_ENTRY, min_items=1, doc="the bodies of the case, fluid and boundary"),
     "gauges": ListOf(GAUGE, default=[], doc="measurements"),
+    "damping": DAMPING_LIST,
     "parallel": Section({
         "axis": Choice(["auto", "x", "y", "z"], "auto",
                        doc="slab axis of a multi-process run; auto: the domain's longest non-periodic axis"),
@@ -148,6 +152,8 @@ SCHEMA = Section({
         "hdf5": Flag(True, doc="one HDF5 file of every output time (h5py)"),
         "frames": Flag(True, doc="PNG frames"),
         "frame_width": Number(800, low=64, high=8192, integer=True, doc="frame width in pixels"),
+        "bodies": Flag(None, doc="bodies.csv: every boundary body's centre, velocity, rotation, force "
+                                 "and torque at each gauge time; default on when a body moves"),
         "frame_field": Choice(FRAME_FIELDS, "speed",
                               doc="what colours the fluid in the frames (vorticity: the component "
                                   "normal to the view, on a blue-red scale)"),
@@ -218,7 +224,7 @@ def case_from_dict(raw, overrides=None, source="<dict>"):
     dim = raw.get("dim")
     if dim not in (2, 3) or isinstance(dim, bool):
         raise CaseError("dim", dim, "2 or 3")
-    ctx = {"dim": dim}
+    ctx = {"dim": dim, "case_dir": os.path.dirname(os.path.abspath(source)) if os.path.isfile(source) else "."}
     case = SCHEMA.check(raw, "", ctx)
     case.dim = dim
     case.name = case.name or "case"
@@ -239,6 +245,11 @@ def _check_geometry(entry, path, ctx):
     body = GEOMETRY_ENTRY.fields[kind].then.check(getattr(entry, kind), _join(path, kind), ctx)
     body.role, body.path = kind, path
     body.name = entry.name
+    body.motion = []
+    if entry.motion is not None:
+        if kind == "fluid":
+            raise CaseError(_join(path, "motion"), entry.motion, "no motion on a fluid entry (boundary bodies move)")
+        body.motion = check_motions(entry.motion, _join(path, "motion"), ctx, ctx["case_dir"])
     if kind == "fluid" and body.kind == "tank":
         raise CaseError(_join(path, "fluid"), "tank", "a box (a tank is a boundary shape)")
     return body
@@ -308,6 +319,15 @@ def _check_consistency(case):
                                 f"a fluid box inside the domain {lo} - {hi}")
     if case.parallel.axis != "auto" and "xyz".index(case.parallel.axis) >= case.dim:
         raise CaseError("parallel.axis", case.parallel.axis, f"auto or an axis of a {case.dim}D case")
+    moving = [b for b in case.geometry if b.motion]
+    if moving and case.solver.neighbour_list == "verlet":
+        raise CaseError("solver.neighbour_list", "verlet", f"cells with moving bodies ({moving[0].path}.motion)")
+    fluids = [b for b in case.geometry if b.role == "fluid"]
+    for body in moving:
+        check_wavemaker_depth(body, fluids, case.dp)
+    for k, zone in enumerate(case.damping):
+        if zone.to == getattr(zone, "from"):
+            raise CaseError(f"damping[{k}].to", zone.to, "a point other than 'from'")
     if case.solver.neighbour_list == "verlet" and case.solver.pairs == "symmetric":
         raise CaseError("solver.pairs", "symmetric", "gather with solver.neighbour_list: verlet")
     if not any(b.role == "fluid" for b in case.geometry):

@@ -1,0 +1,184 @@
+"""The case keys of moving boundaries and wave absorption: `geometry[].motion` and `damping`.
+
+A motion is one mapping or a list of them, run one after another: each moves the body during
+[start, stop) and holds what it did afterwards. Translations (linear, sinusoidal, table of
+displacements, piston) add up; rotations (rotation, sinusoidal with `angle`, table of angles,
+flap) turn the body about one centre (and in 3D one axis) for the whole list, the centre moving
+with the translations. Every check names the key, the value and what was expected; a table's file
+is read here, so that a missing or unordered file stops the run before any work.
+"""
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+
+from .schema import CaseError, Choice, ListOf, Number, Raw, Section, Vector, _join
+
+TRANSLATIONS = ("linear", "sinusoidal", "table", "piston")
+ROTATIONS = ("rotation", "flap")
+TYPES = ("linear", "rotation", "sinusoidal", "table", "piston", "flap")
+
+MOTION = Section({
+    "type": Choice(TYPES, doc="linear: constant velocity (and acceleration); rotation: constant angular "
+                              "velocity (and acceleration) about `centre`; sinusoidal: a translation "
+                              "`amplitude` or a rotation `angle`; table: displacement or angle from a CSV "
+                              "file; piston, flap: a wavemaker for regular waves of `wave_height` and "
+                              "`period` (first-order theory of Biesel & Suquet 1951, docs/formulation.md)"),
+    "start": Number(0.0, low=0, doc="time the motion begins [s]"),
+    "stop": Number(None, low=0, doc="time it ends [s]; default never"),
+    "velocity": Vector(None, doc="linear: velocity [m/s]"),
+    "acceleration": Raw(None, values="linear: a list of dim numbers [m/s^2]; rotation: a number [rad/s^2]",
+                        doc="default 0"),
+    "omega": Number(None, doc="rotation: angular velocity [rad/s], counter-clockwise about `axis` (2D: "
+                              "from x towards y)"),
+    "centre": Vector(None, doc="rotation, sinusoidal angle, table of angles: the centre of rotation; "
+                               "flap: its hinge [m]"),
+    "axis": Raw(None, values="a list of 3 numbers (3D only)", doc="3D rotations: the axis (default [0, 1, 0])"),
+    "amplitude": Vector(None, doc="sinusoidal: translation amplitude [m]"),
+    "angle": Number(None, doc="sinusoidal: rotation amplitude [rad]"),
+    "period": Number(None, low=0, low_open=True, doc="sinusoidal, piston, flap: period [s]"),
+    "phase": Number(0.0, doc="sinusoidal, piston, flap: phase [rad]"),
+    "file": Raw(None, values="a path, relative to the case file",
+                doc="table: a CSV of time and displacement (dim columns) or time and angle, `#` lines "
+                    "and a header line allowed; times increasing"),
+    "of": Choice(["displacement", "angle"], "displacement", doc="table: what the columns after time hold"),
+    "wave_height": Number(None, low=0, low_open=True, doc="piston, flap: target wave height H [m]"),
+    "depth": Number(None, low=0, low_open=True,
+                    doc="piston, flap: still-water depth in front of the paddle [m]"),
+    "order": Number(1, low=1, high=2, integer=True,
+                    doc="piston: 1, or 2 for second-order generation (Madsen 1971)"),
+    "ramp": Number(2.0, low=0, doc="piston, flap: periods over which the motion grows from rest"),
+    "hinge_depth": Number(None, low=0, low_open=True,
+                          doc="flap: depth of the hinge below the still-water surface [m]; default "
+                              "`depth` (hinged at the floor)"),
+}, doc="prescribed motion of a boundary body: one motion, or a list run one after another")
+
+DAMPING = Section({
+    "from": Vector(doc="a point on the plane where damping begins [m]"),
+    "to": Vector(doc="a point on the plane where it is full; the zone's normal is to - from"),
+    "strength": Number(10.0, low=0, doc="v <- v (1 - dt strength f^2), f the fraction of the way from "
+                                        "`from` to `to`"),
+}, doc="zones where the fluid's velocity is damped, to absorb waves (DualSPHysics' damping zone)")
+DAMPING_LIST = ListOf(DAMPING, default=[], doc="wave absorption zones")
+
+# the keys each type takes beyond type, start and stop (with the ones it needs first)
+KEYS = {
+    "linear": (("velocity",), ("acceleration",)),
+    "rotation": (("omega", "centre"), ("acceleration", "axis")),
+    "sinusoidal": (("period",), ("amplitude", "angle", "centre", "axis", "phase")),
+    "table": (("file",), ("of", "centre", "axis")),
+    "piston": (("wave_height", "period", "depth"), ("phase", "order", "ramp")),
+    "flap": (("wave_height", "period", "depth", "centre"), ("phase", "ramp", "hinge_depth", "axis")),
+}
+
+
+def check_motions(raw, path, ctx, case_dir):
+    """A boundary entry's `motion` (one mapping or a list) as a list of checked motions."""
+    items = raw if isinstance(raw, list) else [raw]
+    if not items:
+        raise CaseError(path, raw, "a motion or a list of motions")
+    motions = []
+    for k, item in enumerate(items):
+        where = f"{path}[{k}]" if isinstance(raw, list) else path
+        motions.append(_check_motion(MOTION.check(item, where, ctx), item, where, ctx, case_dir))
+    rotating = [m for m in motions if m.rotates]
+    for m in rotating[1:]:
+        if m.centre != rotating[0].centre or m.axis != rotating[0].axis:
+            raise CaseError(_join(m.path, "centre"), m.centre, f"the centre and axis of the body's first rotation "
+                                                              f"({rotating[0].centre}, axis {rotating[0].axis})")
+    return motions
+
+
+def _check_motion(m, raw, path, ctx, case_dir):
+    needed, optional = KEYS[m.type]
+    allowed = set(needed) | set(optional) | {"type", "start", "stop"}
+    for key in raw:
+        if key not in allowed:
+            raise CaseError(_join(path, key), raw[key], f"no '{key}' for a {m.type} motion; it takes "
+                                                        + ", ".join(sorted(allowed)))
+    for key in needed:
+        if getattr(m, key) is None:
+            raise CaseError(_join(path, key), None, f"a value (a {m.type} motion needs it)")
+    if m.stop is not None and m.stop <= m.start:
+        raise CaseError(_join(path, "stop"), m.stop, f"a time after start ({m.start})")
+    m.path = path
+    m.rotates = m.type in ROTATIONS or (m.type == "sinusoidal" and m.angle is not None) or \
+        (m.type == "table" and m.of == "angle")
+    if m.type == "sinusoidal" and (m.amplitude is None) == (m.angle is None):
+        raise CaseError(path, raw, "exactly one of 'amplitude' (a translation) or 'angle' (a rotation)")
+    if m.rotates and m.centre is None:
+        raise CaseError(_join(path, "centre"), None, "the centre of rotation")
+    if not m.rotates and m.centre is not None and m.type != "flap":
+        raise CaseError(_join(path, "centre"), m.centre, f"no centre for a {m.type} translation")
+    m.axis = _axis(m, path, ctx) if m.rotates else None
+    if m.type == "linear":
+        m.acceleration = Vector(default=None).check(m.acceleration, _join(path, "acceleration"), ctx) \
+            if m.acceleration is not None else [0.0] * ctx["dim"]
+    elif m.type == "rotation":
+        m.acceleration = 0.0 if m.acceleration is None else Number().check(m.acceleration,
+                                                                            _join(path, "acceleration"), ctx)
+    if m.type == "flap" and m.hinge_depth is not None and m.hinge_depth > m.depth + 1e-12:
+        raise CaseError(_join(path, "hinge_depth"), m.hinge_depth, f"at most the depth ({m.depth} m)")
+    if m.type == "table":
+        m.times, m.values = _read_table(m, _join(path, "file"), ctx, case_dir)
+        m.start, m.stop = float(m.times[0]), float(m.times[-1])
+    return m
+
+
+def _axis(m, path, ctx):
+    """The unit axis of a rotation: [0, 0, 1] in 2D (counter-clockwise from x towards y)."""
+    if ctx["dim"] == 2:
+        if m.axis is not None:
+            raise CaseError(_join(path, "axis"), m.axis, "no axis in 2D (rotations turn from x towards y)")
+        return [0.0, 0.0, 1.0]
+    axis = Vector().check(m.axis, _join(path, "axis"), ctx) if m.axis is not None else [0.0, 1.0, 0.0]
+    norm = math.sqrt(sum(a * a for a in axis))
+    if norm == 0:
+        raise CaseError(_join(path, "axis"), m.axis, "a non-zero vector")
+    return [a / norm for a in axis]
+
+
+def _read_table(m, path, ctx, case_dir):
+    """(times, values (n, columns)) of a motion table; columns = dim for displacements, 1 for angles."""
+    file = m.file if isinstance(m.file, str) else None
+    full = os.path.join(case_dir, file) if file and not os.path.isabs(file) else file
+    if full is None or not os.path.isfile(full):
+        raise CaseError(path, m.file, "an existing CSV file (relative to the case file)")
+    columns = ctx["dim"] if m.of == "displacement" else 1
+    rows = []
+    with open(full) as f:
+        for line in f:
+            cells = [c.strip() for c in line.split(",")]
+            if not line.strip() or line.lstrip().startswith("#"):
+                continue
+            try:
+                rows.append([float(c) for c in cells])
+            except ValueError:
+                if rows:
+                    raise CaseError(path, m.file, f"numbers on every line after the header (line {line.strip()!r})")
+    data = np.array(rows, dtype=np.float64)
+    if data.ndim != 2 or data.shape[0] < 2 or data.shape[1] != 1 + columns or not np.all(np.isfinite(data)):
+        raise CaseError(path, m.file, f"at least 2 rows of {1 + columns} finite numbers (time and "
+                                      f"{'the displacement' if columns > 1 else 'the angle'})")
+    if np.any(np.diff(data[:, 0]) <= 0):
+        raise CaseError(path, m.file, "times that increase from row to row")
+    return data[:, 0], data[:, 1:]
+
+
+def check_wavemaker_depth(body, fluids, dp):
+    """A piston's or flap's `depth` against the still water in front of the paddle (within dp)."""
+    dim = len(body.shape.min)
+    front = body.shape.max[0]
+    for m in body.motion:
+        if m.type not in ("piston", "flap"):
+            continue
+        ahead = [f.shape for f in fluids if f.shape.min[0] >= front - dp and f.shape.min[0] <= front + 2 * dp]
+        if not ahead:
+            raise CaseError(_join(m.path, "depth"), m.depth, f"water in front of the paddle (a fluid box starting "
+                                                             f"at x = {front:g} m)")
+        still = max(s.max[dim - 1] for s in ahead) - min(s.min[dim - 1] for s in ahead)
+        if abs(still - m.depth) > dp:
+            raise CaseError(_join(m.path, "depth"), m.depth, f"the still-water depth in front of the paddle, "
+                                                             f"{still:g} m (within dp = {dp:g} m)")
