@@ -33,12 +33,13 @@ SEND = SEND_LOWER | SEND_UPPER
 @ti.data_oriented
 class ParticleState:
     def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False,
-                 layout="packed"):
+                 layout="packed", reference=False):
         """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
         ids (default 0..N-1); `roles`: allocate the role field (a multi-process run); `layout`:
         'packed' interleaves (position, density) and (velocity, mass) per particle, the
         4-vectors of Domínguez et al. 2015 (section 4; pressure and sound speed are derived from
-        the density, not stored), 'separate' gives each its own array."""
+        the density, not stored), 'separate' gives each its own array. `reference`: keep every
+        particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; motion.py)."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real
@@ -70,15 +71,18 @@ class ParticleState:
                         "pid": self.pid, "body": self.body}
         if roles:
             self.carried["role"] = self.role
+        if reference:
+            self.pos_ref = ti.Vector.field(dim, real, cap)
+            self.carried["pos_ref"] = self.pos_ref
         order = np.argsort(particles.kind, kind="stable")  # fluid (0) before boundary (1)
         self.np_real = np.float64 if real == ti.f64 else np.float32
         ids = np.arange(n) if ids is None else np.asarray(ids)
         initial = {"pos": particles.pos, "vel": particles.vel, "rho": particles.rho,
-                   "mass": particles.mass, "pid": ids, "body": particles.body}
+                   "mass": particles.mass, "pid": ids, "body": particles.body, "pos_ref": particles.pos}
         if roles:
             initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
-        for name, values in initial.items():
-            self._fill(self.carried[name], values[order], n)
+        for name, field in self.carried.items():
+            self._fill(field, initial[name][order], n)
         self.excluded.fill(0)
         self.n_live[None] = n
         self.n_fluid[None] = particles.n_fluid

@@ -18,12 +18,13 @@ def partition(comm, case, params, particles, real, grid):
     from .slabs import plan_slabs
 
     shifting = params.shift_coef != 0
+    reference = any(b.motion for b in case.geometry)
     if comm is None:
-        return ParticleState(particles, real, shifting, layout=case.solver.layout), None
+        return ParticleState(particles, real, shifting, layout=case.solver.layout, reference=reference), None
     plan = plan_slabs(case, params.h, comm.Get_size(), particles.pos, particles.kind == FLUID, *grid)
     mine = plan.owns(particles.pos, comm.Get_rank())
     state = ParticleState(particles.subset(mine), real, shifting, capacity=plan.capacity,
-                          ids=np.nonzero(mine)[0], roles=True, layout=case.solver.layout)
+                          ids=np.nonzero(mine)[0], roles=True, layout=case.solver.layout, reference=reference)
     return state, plan
 
 

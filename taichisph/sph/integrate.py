@@ -24,6 +24,7 @@
 
 import math
 
+import numpy as np
 import taichi as ti
 
 from .forces import ACC2, MU, VEL2
@@ -40,8 +41,11 @@ FAIL_NOT_FINITE, FAIL_DT = 1, 2  # Integrator.failure codes
 class Integrator:
     """What both schemes share: gravity, the exclusion test, the boundary density rule, dt."""
 
-    def __init__(self, state, params, domain_lo, domain_hi):
+    def __init__(self, state, params, domain_lo, domain_hi, motions, damping=()):
+        """`motions`: the moving bodies (motion.py); `damping`: the case's damping zones."""
         self.state, self.p = state, params
+        self.motions = motions
+        self.zones = [_zone(z) for z in damping]
         self.dim = params.dim
         self.gravity = list(params.gravity)
         self.lo, self.hi = [float(v) for v in domain_lo], [float(v) for v in domain_hi]
@@ -167,6 +171,17 @@ class Integrator:
         return dr
 
     @ti.func
+    def damp(self, pos, vel, dt):
+        """The velocity after the damping zones (DualSPHysics' damping): v (1 - dt strength f^2),
+        f the fraction of the way from a zone's `from` plane to its `to` plane (0 before, 1 past)."""
+        factor = 1.0
+        for start, normal, length, strength in ti.static(self.zones):
+            depth = (pos - ti.Vector(start, dt=self.state.real)).dot(ti.Vector(normal, dt=self.state.real))
+            f = ti.min(ti.max(depth / length, 0.0), 1.0)
+            factor *= ti.max(1.0 - dt * strength * f * f, 0.0)
+        return vel * factor
+
+    @ti.func
     def boundary_density(self, i, rho):
         s = self.state
         if not (self.finite(rho) and rho <= self.rho_max):
@@ -181,8 +196,8 @@ class Integrator:
 
 @ti.data_oriented
 class Symplectic(Integrator):
-    def __init__(self, state, params, domain_lo, domain_hi):
-        super().__init__(state, params, domain_lo, domain_hi)
+    def __init__(self, state, params, domain_lo, domain_hi, motions, damping=()):
+        super().__init__(state, params, domain_lo, domain_hi, motions, damping)
         n, dim, real = state.capacity, params.dim, state.real
         self.pos_n = ti.Vector.field(dim, real, n)   # values at t^n, set in the predictor
         self.vel_n = ti.Vector.field(dim, real, n)
@@ -213,6 +228,7 @@ class Symplectic(Integrator):
                 s.rho[i] += half * s.drho[i]
             else:
                 self.boundary_density(i, s.rho[i] + half * s.drho[i])
+                self.motions.move(i, self.clock[None] + half)
 
     @ti.kernel
     def corrector(self):
@@ -228,18 +244,19 @@ class Symplectic(Integrator):
                 vel = self.vel_n[i] + dt * (s.acc[i] + g)
                 moved = dt * 0.5 * (vel + self.vel_n[i]) + self.shift(i, vel, dt)
                 s.pos[i] = self.pos_n[i] + moved
-                s.vel[i] = vel
+                s.vel[i] = self.damp(s.pos[i], vel, dt)
                 s.rho[i] = rho
                 self.exclude_if_bad(i, moved)
             else:
                 self.boundary_density(i, rho)
+                self.motions.move(i, self.clock[None] + dt)
         self.advance_clock()
 
 
 @ti.data_oriented
 class Verlet(Integrator):
-    def __init__(self, state, params, domain_lo, domain_hi, euler_every=40):
-        super().__init__(state, params, domain_lo, domain_hi)
+    def __init__(self, state, params, domain_lo, domain_hi, motions, damping=(), euler_every=40):
+        super().__init__(state, params, domain_lo, domain_hi, motions, damping)
         n, dim, real = state.capacity, params.dim, state.real
         self.euler_every = euler_every
         self.vel_prev = ti.Vector.field(dim, real, n)   # v^{n-1}
@@ -273,17 +290,25 @@ class Verlet(Integrator):
                 vel_base = s.vel[i] if euler else self.vel_prev[i]
                 moved = dt * s.vel[i] + 0.5 * dt * dt * a + self.shift(i, s.vel[i], dt)
                 self.vel_prev[i] = s.vel[i]
-                s.vel[i] = vel_base + (1.0 if euler else 2.0) * dt * a
                 s.pos[i] += moved
+                s.vel[i] = self.damp(s.pos[i], vel_base + (1.0 if euler else 2.0) * dt * a, dt)
                 s.rho[i] = rho
                 self.exclude_if_bad(i, moved)
             else:
                 self.boundary_density(i, rho)
+                self.motions.move(i, self.clock[None] + dt)
         self.advance_clock()
 
 
-def make_integrator(case, state, params):
+def make_integrator(case, state, params, motions):
     lo, hi = case.domain.min, case.domain.max
     if case.solver.integrator == "verlet":
-        return Verlet(state, params, lo, hi, case.solver.verlet_euler_every)
-    return Symplectic(state, params, lo, hi)
+        return Verlet(state, params, lo, hi, motions, case.damping, case.solver.verlet_euler_every)
+    return Symplectic(state, params, lo, hi, motions, case.damping)
+
+
+def _zone(spec):
+    """A damping zone as (from, unit normal, length, strength)."""
+    start, end = np.asarray(getattr(spec, "from"), dtype=float), np.asarray(spec.to, dtype=float)
+    length = float(np.linalg.norm(end - start))
+    return start.tolist(), ((end - start) / length).tolist(), length, float(spec.strength)

@@ -1,0 +1,305 @@
+"""Prescribed motion of boundary bodies, evaluated on the device from the simulated time.
+
+A moving body's particle sits at
+    x(t) = c + D(t) + R(theta(t)) (x_ref - c),     v(t) = D'(t) + theta'(t) a x (x(t) - c - D(t)),
+x_ref its place at t = 0, c the centre of the body's rotations, a their unit axis (z in 2D), D the
+sum of the body's translations and theta the sum of its rotation angles (case_motion.py: each
+motion acts during [start, stop) and holds what it did afterwards). Positions follow the law
+exactly (to the rounding of the run's precision: its constants are of that precision, the clock and
+the law's arithmetic f64), never integrated from forces; velocities are the law's derivative, so the
+pair terms see v_a - v_wall. SU places the particles at the times of its stages (symplectic:
+t + dt/2, then t + dt); nothing is read back from the device.
+
+Wavemakers make first-order regular waves: the paddle's surface displacement is
+X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from waves.py, r(t) = (1 - cos(pi t / T_r)) / 2
+for t < T_r = ramp x period (then 1), plus Madsen's second harmonic for `order: 2` (piston). A
+flap turns about its hinge by atan(X / l), l the hinge's depth below the still-water surface.
+"""
+
+import math
+
+import numpy as np
+import taichi as ti
+
+from . import waves
+
+
+@ti.data_oriented
+class Segment:
+    """One motion of a body: its translation D(tau) and angle theta(tau), tau = t - start while
+    active, with their derivatives. Subclasses give `law(tau)` -> (D, D', theta, theta')."""
+
+    def __init__(self, spec, dim):
+        self.dim = dim
+        self.start = float(spec.start)
+        self.stop = float(spec.stop) if spec.stop is not None else 1e30
+
+    @ti.func
+    def evaluate(self, t):
+        tau = ti.min(ti.max(t, self.start), self.stop) - self.start
+        d, v, angle, omega = self.law(tau)
+        if t < self.start or t >= self.stop:  # before: at rest; after: held where it stopped
+            v = ti.Vector.zero(ti.f64, self.dim)
+            omega = ti.cast(0.0, ti.f64)
+        return d, v, angle, omega
+
+
+@ti.data_oriented
+class Linear(Segment):
+    def __init__(self, spec, dim):
+        super().__init__(spec, dim)
+        self.velocity, self.acceleration = list(spec.velocity), list(spec.acceleration)
+
+    @ti.func
+    def law(self, tau):
+        v0 = ti.Vector(self.velocity, dt=ti.f64)
+        a = ti.Vector(self.acceleration, dt=ti.f64)
+        return v0 * tau + 0.5 * a * tau * tau, v0 + a * tau, 0.0, 0.0
+
+
+@ti.data_oriented
+class Rotation(Segment):
+    def __init__(self, spec, dim):
+        super().__init__(spec, dim)
+        self.omega, self.alpha = float(spec.omega), float(spec.acceleration)
+
+    @ti.func
+    def law(self, tau):
+        zero = ti.Vector.zero(ti.f64, self.dim)
+        return zero, zero, self.omega * tau + 0.5 * self.alpha * tau * tau, self.omega + self.alpha * tau
+
+
+@ti.data_oriented
+class Sinusoidal(Segment):
+    """A sin(omega tau + phase) - A sin(phase): no jump at the start."""
+
+    def __init__(self, spec, dim):
+        super().__init__(spec, dim)
+        self.w, self.phase = 2 * math.pi / spec.period, float(spec.phase)
+        self.rotates = spec.angle is not None
+        self.amplitude = [0.0] * dim if self.rotates else list(spec.amplitude)
+        self.angle = float(spec.angle) if self.rotates else 0.0
+
+    @ti.func
+    def law(self, tau):
+        s = ti.sin(self.w * tau + self.phase) - ti.sin(self.phase)
+        c = self.w * ti.cos(self.w * tau + self.phase)
+        amp = ti.Vector(self.amplitude, dt=ti.f64)
+        return amp * s, amp * c, self.angle * s, self.angle * c
+
+
+@ti.data_oriented
+class Table(Segment):
+    """Linear interpolation in a table of (time, displacement) or (time, angle), relative to the
+    first row; held at the last row."""
+
+    def __init__(self, spec, dim):
+        super().__init__(spec, dim)
+        self.rotates = spec.of == "angle"
+        self.n = len(spec.times)
+        values = np.asarray(spec.values, dtype=np.float64)
+        values = values - values[0]
+        self.times = ti.field(ti.f64, self.n)
+        self.times.from_numpy(np.asarray(spec.times, dtype=np.float64))
+        self.values = ti.Vector.field(values.shape[1], ti.f64, self.n)
+        self.values.from_numpy(values)
+
+    @ti.func
+    def law(self, tau):
+        t = self.start + tau
+        lo, hi = 0, self.n - 1
+        while hi - lo > 1:  # the row interval that holds t
+            mid = (lo + hi) // 2
+            if self.times[mid] <= t:
+                lo = mid
+            else:
+                hi = mid
+        span = self.times[hi] - self.times[lo]
+        w = ti.min(ti.max((t - self.times[lo]) / span, 0.0), 1.0)
+        value = self.values[lo] * (1.0 - w) + self.values[hi] * w
+        slope = (self.values[hi] - self.values[lo]) / span
+        d = ti.Vector.zero(ti.f64, self.dim)
+        v = ti.Vector.zero(ti.f64, self.dim)
+        angle, omega = ti.cast(0.0, ti.f64), ti.cast(0.0, ti.f64)
+        if ti.static(self.rotates):
+            angle, omega = value[0], slope[0]
+        else:
+            d, v = value, slope
+        return d, v, angle, omega
+
+
+@ti.data_oriented
+class Wavemaker(Segment):
+    """A piston (a translation along x) or a flap (a rotation about its hinge) for regular waves."""
+
+    def __init__(self, spec, dim):
+        super().__init__(spec, dim)
+        self.flap = spec.type == "flap"
+        k = waves.wavenumber(spec.period, spec.depth)
+        self.hinge_depth = (spec.hinge_depth or spec.depth) if self.flap else None
+        ratio = waves.height_over_stroke(k, spec.depth, self.hinge_depth)
+        self.stroke = spec.wave_height / ratio
+        self.w, self.phase = 2 * math.pi / spec.period, float(spec.phase)
+        self.ramp_time = spec.ramp * spec.period
+        self.ramp_rate = math.pi / self.ramp_time if self.ramp_time > 0 else 0.0
+        self.second = (waves.madsen_second_order(spec.wave_height, k, spec.depth, ratio)
+                       if not self.flap and spec.order == 2 else 0.0)
+        # a flap's positive surface displacement (towards +x) turns it clockwise seen along +z in 2D
+        self.turn = -1.0 if dim == 2 else 1.0
+
+    @ti.func
+    def ramp(self, tau):
+        r, dr = ti.cast(1.0, ti.f64), ti.cast(0.0, ti.f64)
+        if tau < self.ramp_time:
+            x = self.ramp_rate
+            r = 0.5 * (1.0 - ti.cos(x * tau))
+            dr = 0.5 * x * ti.sin(x * tau)
+        return r, dr
+
+    @ti.func
+    def law(self, tau):
+        r, dr = self.ramp(tau)
+        arg = self.w * tau + self.phase
+        x = 0.5 * self.stroke * ti.sin(arg) + self.second * ti.sin(2.0 * arg)
+        dx = 0.5 * self.stroke * self.w * ti.cos(arg) + 2.0 * self.w * self.second * ti.cos(2.0 * arg)
+        surface, speed = r * x, dr * x + r * dx
+        d = ti.Vector.zero(ti.f64, self.dim)
+        v = ti.Vector.zero(ti.f64, self.dim)
+        angle, omega = ti.cast(0.0, ti.f64), ti.cast(0.0, ti.f64)
+        if ti.static(self.flap):
+            l = self.hinge_depth
+            angle = self.turn * ti.atan2(surface, l)
+            omega = self.turn * l * speed / (l * l + surface * surface)
+        else:
+            d[0], v[0] = surface, speed
+        return d, v, angle, omega
+
+
+SEGMENTS = {"linear": Linear, "rotation": Rotation, "sinusoidal": Sinusoidal, "table": Table,
+            "piston": Wavemaker, "flap": Wavemaker}
+
+
+@ti.data_oriented
+class BodyMotion:
+    """The motion of one body (geometry entry `index`): its segments, centre and axis."""
+
+    def __init__(self, index, body, dim):
+        self.index, self.dim = index, dim
+        self.segments = [SEGMENTS[m.type](m, dim) for m in body.motion]
+        rotation = next((m for m in body.motion if m.rotates), None)
+        self.centre = list(rotation.centre) if rotation else [0.0] * dim
+        self.axis = list(rotation.axis) if rotation else [0.0, 0.0, 1.0]
+
+    @ti.func
+    def state(self, t):
+        """(D, D', theta, theta') at time t: the sums over the segments."""
+        d = ti.Vector.zero(ti.f64, self.dim)
+        v = ti.Vector.zero(ti.f64, self.dim)
+        angle, omega = ti.cast(0.0, ti.f64), ti.cast(0.0, ti.f64)
+        for seg in ti.static(self.segments):
+            sd, sv, sa, so = seg.evaluate(t)
+            d += sd
+            v += sv
+            angle += sa
+            omega += so
+        return d, v, angle, omega
+
+    @ti.func
+    def rotate(self, r, angle):
+        """R(angle) r about the body's axis (Rodrigues' formula; in 2D about z)."""
+        c, s = ti.cos(angle), ti.sin(angle)
+        out = r
+        if ti.static(self.dim == 2):
+            out = ti.Vector([c * r[0] - s * r[1], s * r[0] + c * r[1]], dt=ti.f64)
+        else:
+            a = ti.Vector(self.axis, dt=ti.f64)
+            out = r * c + a.cross(r) * s + a * a.dot(r) * (1.0 - c)
+        return out
+
+    @ti.func
+    def spin(self, omega, r):
+        """omega a x r (in 2D, omega z x r)."""
+        out = r
+        if ti.static(self.dim == 2):
+            out = ti.Vector([-omega * r[1], omega * r[0]], dt=ti.f64)
+        else:
+            out = omega * ti.Vector(self.axis, dt=ti.f64).cross(r)
+        return out
+
+    @ti.func
+    def place(self, ref, t):
+        """(position, velocity) at time t of the body point whose place at t = 0 is `ref`."""
+        d, v, angle, omega = self.state(t)
+        c = ti.Vector(self.centre, dt=ti.f64)
+        arm = self.rotate(ti.cast(ref, ti.f64) - c, angle)
+        return c + d + arm, v + self.spin(omega, arm)
+
+
+@ti.data_oriented
+class Motions:
+    """Every moving body of a case; `move(i, t)` places particle i if it belongs to one.
+    `centroids`: {geometry index: the body's centroid at t = 0}, the point `states` reports."""
+
+    def __init__(self, case, state, centroids):
+        self.state, self.dim = state, case.dim
+        self.bodies = [BodyMotion(k, b, case.dim) for k, b in enumerate(case.geometry) if b.motion]
+        self.active = bool(self.bodies)
+        self.centroids = [list(map(float, centroids[body.index])) for body in self.bodies]
+        d = case.dim
+        self.columns = 2 * d + 2 + d * d  # centre, velocity, angle, angular velocity, rotation matrix
+        self.reported = ti.field(ti.f64, (max(1, len(self.bodies)), self.columns))
+
+    @ti.func
+    def move(self, i, t):
+        """Set the position and velocity of particle i (a boundary particle) at time t, if its
+        body moves."""
+        if ti.static(self.active):
+            s = self.state
+            b = s.body[i]
+            for body in ti.static(self.bodies):
+                if b == body.index:
+                    pos, vel = body.place(s.pos_ref[i], t)
+                    s.pos[i] = ti.cast(pos, s.real)
+                    s.vel[i] = ti.cast(vel, s.real)
+
+    @ti.kernel
+    def place_all(self, t: ti.f64):
+        """Every moving particle at time t (the start of a run)."""
+        s = self.state
+        for i in range(s.n_fluid[None], s.n_live[None]):
+            self.move(i, t)
+
+    @ti.kernel
+    def _report(self, t: ti.f64):
+        d = ti.static(self.dim)
+        for k in ti.static(range(len(self.bodies))):
+            body = self.bodies[k]
+            centre, velocity = body.place(ti.Vector(self.centroids[k], dt=ti.f64), t)
+            _, _, angle, omega = body.state(t)
+            for a in ti.static(range(d)):
+                self.reported[k, a] = centre[a]
+                self.reported[k, d + a] = velocity[a]
+            self.reported[k, 2 * d] = angle
+            self.reported[k, 2 * d + 1] = omega
+            for col in ti.static(range(d)):
+                unit = ti.Vector.zero(ti.f64, d)
+                unit[col] = 1.0
+                turned = body.rotate(unit, angle)
+                for row in ti.static(range(d)):
+                    self.reported[k, 2 * d + 2 + row * d + col] = turned[row]
+
+    def states(self, t):
+        """{geometry index: (centre, velocity, angle, angular velocity, rotation matrix)} of every
+        moving body at time t, as numpy: the centre is where the body's initial centroid is now,
+        the velocity that point's, the angular velocity about the body's axis."""
+        if not self.active:
+            return {}
+        self._report(t)
+        table, d = self.reported.to_numpy(), self.dim
+        return {body.index: (table[k, :d], table[k, d:2 * d], float(table[k, 2 * d]), float(table[k, 2 * d + 1]),
+                             table[k, 2 * d + 2:].reshape(d, d))
+                for k, body in enumerate(self.bodies)}
+
+    def axis(self, index):
+        """The unit rotation axis of body `index` ([0, 0, 1] for a body that does not move, or in 2D)."""
+        return next((b.axis for b in self.bodies if b.index == index), [0.0, 0.0, 1.0])
