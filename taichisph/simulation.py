@@ -22,6 +22,7 @@ from contextlib import contextmanager
 import numpy as np
 
 from . import __version__
+from . import bodies as body_report
 from .geometry import still_water_height
 from .output import atomic_path, checkpoint, remove_partials
 from .output.frames import FrameField, FrameWriter
@@ -50,6 +51,9 @@ class Simulation(Solver):
         self.gathers_outputs = self.domain.bcast(bool(self.writers))  # rank 0 writes: the others send
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
                       if self.writes and self.gauges else None)
+        self.track_bodies = case.output.bodies if case.output.bodies is not None else self.motions.active
+        self.body_table = (GaugeTable(case.output.dir, body_report.columns(case), "bodies.csv")
+                           if self.writes and self.track_bodies and self.body_names else None)
         self.output_times = []      # simulated times of the outputs written so far
         self.outputs_started = False  # the writers have begun their files (or resumed them)
         self.next_output = 0.0
@@ -176,8 +180,9 @@ class Simulation(Solver):
         if self.writes:
             for w in self.writers:
                 w.resume(len(self.output_times), self.output_times)
-            if self.table:
-                self.table.resume(self.time)
+            for table in (self.table, self.body_table):
+                if table:
+                    table.resume(self.time)
         self.outputs_started = True
         log.info("resumed from %s at t = %.6g s, step %d", path, self.time, self.steps)
 
@@ -233,8 +238,9 @@ class Simulation(Solver):
             checkpoint.clear(self.case.output.dir)
         for w in self.writers:
             w.start()
-        if self.table:
-            self.table.start()
+        for table in (self.table, self.body_table):
+            if table:
+                table.start()
         self.outputs_started = True
 
     def _observe(self, force_output=False):
@@ -245,10 +251,15 @@ class Simulation(Solver):
 
     def _record(self, force_output):
         t = self.time
-        if self.outputs and self.gauges and (t >= self.next_gauge - 1e-12 or force_output):
+        measures = self.gauges or (self.track_bodies and self.body_names)
+        if self.outputs and measures and (t >= self.next_gauge - 1e-12 or force_output):
             values = self.gauge_values()  # on every rank: the sums are global
             if self.table:
                 self.table.write(t, [values[c] for c in self.table.columns])
+            if self.track_bodies and self.body_names:
+                report = self.bodies()
+                if self.body_table:
+                    self.body_table.write(t, body_report.row(self.case, report))
             self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
         if t >= self.next_output - 1e-12 or force_output:
             if self.gathers_outputs:  # on every rank: a gather needs them all

@@ -15,7 +15,9 @@ import logging
 import numpy as np
 
 from . import backend
+from . import bodies as body_report
 from .gauges import Probes, Readings, make_gauges
+from .motion import Motions
 from .geometry import build_particles
 from .parallel import comm as mpi
 from .parallel import make_domain, partition
@@ -49,7 +51,12 @@ class Solver:
         lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
         self.grid_lo = lo
         self.state, self.plan = partition(self.comm, case, self.params, particles, self.real, (lo, ncell, cell_sizes))
-        self.integrator = make_integrator(case, self.state, self.params)
+        self.body_names = body_report.names(case)
+        self.centroids = body_report.centroids(case, particles)
+        self.motions = Motions(case, self.state, self.centroids)
+        if self.motions.active:
+            self.motions.place_all(0.0)  # velocities of the moving bodies at t = 0
+        self.integrator = make_integrator(case, self.state, self.params, self.motions)
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
         self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
                        if self.params.verlet_skin > 0 else None)
@@ -118,16 +125,37 @@ class Solver:
     def boundary_forces(self):
         """{body index: net force (dim,)} that the fluid exerts on each boundary body now
         (summed over ranks: every rank must call it)."""
+        indices = list(self.body_names)
+        force, _ = self._body_loads(indices, np.array([self.centroids[k] for k in indices]))
+        return dict(zip(indices, force))
+
+    def bodies(self):
+        """{name: {centre, velocity, rotation, omega, force, torque}} of every boundary body now,
+        as numpy (bodies.py; over ranks: every rank must call it)."""
+        dim, indices = self.case.dim, list(self.body_names)
+        moving = self.motions.states(self.time)
+        still = (np.zeros(dim), 0.0, 0.0, np.eye(dim))
+        states = {k: moving.get(k, (np.asarray(self.centroids[k], dtype=float), *still)) for k in indices}
+        force, torque = self._body_loads(indices, np.array([states[k][0] for k in indices]))
+        report = {}
+        for n, k in enumerate(indices):
+            centre, velocity, angle, omega, matrix = states[k]
+            axis = np.asarray(self.motions.axis(k))
+            report[self.body_names[k]] = {
+                "centre": centre, "velocity": velocity, "rotation": angle if dim == 2 else matrix,
+                "omega": omega if dim == 2 else omega * axis, "force": force[n], "torque": torque[n]}
+        return report
+
+    def _body_loads(self, indices, centres):
+        """(force, torque about `centres`) of the fluid on the bodies `indices`, summed over ranks."""
         self.forces.boundary_forces()
         n_live, n_fluid = self.state.counts()
         owned = self.state.owned()[n_fluid:n_live]
-        acc = self.state.acc.to_numpy()[n_fluid:n_live][owned]
-        mass = self.state.mass.to_numpy()[n_fluid:n_live][owned]
-        body = self.state.body.to_numpy()[n_fluid:n_live][owned]
-        force = acc * mass[:, None]
-        bodies = [i for i, b in enumerate(self.case.geometry) if b.role == "boundary"]
-        local = np.array([force[body == b].sum(axis=0) for b in bodies]).reshape(len(bodies), -1)
-        return dict(zip(bodies, self.domain.sum_array(local)))
+        part = lambda field: field.to_numpy()[n_fluid:n_live][owned]  # noqa: E731
+        mass = part(self.state.mass)
+        force, torque = body_report.loads(indices, centres, part(self.state.pos).astype(np.float64),
+                                          part(self.state.acc) * mass[:, None], part(self.state.body))
+        return self.domain.sum_array(force), self.domain.sum_array(torque)
 
     def probe_sums(self):
         """The gauges' kernel sums at their points (sum V W, sum P V W, sum v V W), each point's

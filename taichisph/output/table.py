@@ -1,4 +1,5 @@
-"""Gauge time series as CSV: a header `time,<columns...>`, then one row per gauge time.
+"""Time series as CSV (gauges.csv, bodies.csv): a header `time,<columns...>`, then one row per
+gauge time.
 
 Each row goes to the file in one write() of one short line, so a killed run leaves whole rows
 only; a resumed run first drops the rows after its checkpoint (rewriting the file atomically).
@@ -9,8 +10,8 @@ from . import atomic_path
 
 
 class GaugeTable:
-    def __init__(self, out_dir, columns):
-        self.path = os.path.join(out_dir, "gauges.csv")
+    def __init__(self, out_dir, columns, name="gauges.csv"):
+        self.path = os.path.join(out_dir, name)
         self.columns = columns
 
     def header(self):

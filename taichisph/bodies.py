@@ -1,0 +1,71 @@
+"""The boundary bodies as a user sees them: `sim.bodies()` and the columns of bodies.csv.
+
+For every boundary body (fixed or moving): its centre (where its centroid at t = 0 is now), the
+velocity of that point, its rotation (an angle in 2D, a 3x3 matrix in 3D), its angular velocity
+(a number in 2D, a vector in 3D), and the fluid's force on it and torque about its centre (the
+momentum equation's pressure and viscous terms on each of its particles, sph/forces.py, times the
+particle's mass; the torque sums (x - centre) x f over the particles).
+"""
+import numpy as np
+
+FLUID_ROLE = "fluid"
+
+
+def names(case):
+    """{geometry index: name} of the boundary bodies (an unnamed one is 'body<index>')."""
+    return {k: b.name or f"body{k}" for k, b in enumerate(case.geometry) if b.role != FLUID_ROLE}
+
+
+def centroids(case, particles):
+    """{geometry index: centroid at t = 0} of the boundary bodies, from all initial particles."""
+    return {k: particles.pos[particles.body == k].mean(axis=0) if np.any(particles.body == k)
+            else np.zeros(case.dim) for k in names(case)}
+
+
+def cross(r, f):
+    """r x f row by row: (N,) in 2D (the z component), (N, 3) in 3D."""
+    if r.shape[1] == 2:
+        return r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
+    return np.cross(r, f)
+
+
+def loads(indices, centres, pos, force, body):
+    """(force (B, dim), torque (B,) or (B, 3)) on each body of `indices` from its particles'
+    forces, the torque about `centres` (B, dim)."""
+    dim = pos.shape[1]
+    total = np.zeros((len(indices), dim))
+    torque = np.zeros((len(indices),) if dim == 2 else (len(indices), 3))
+    for k, index in enumerate(indices):
+        mine = body == index
+        total[k] = force[mine].sum(axis=0)
+        torque[k] = cross(pos[mine] - centres[k], force[mine]).sum(axis=0)
+    return total, torque
+
+
+def columns(case):
+    """The bodies.csv columns after time, body by body."""
+    axes = "xyz"[:case.dim]
+    out = []
+    for name in names(case).values():
+        out += [f"{name}_{a}" for a in axes] + [f"{name}_v{a}" for a in axes]
+        if case.dim == 2:
+            out += [f"{name}_angle", f"{name}_omega", f"{name}_F{axes[0]}", f"{name}_F{axes[1]}", f"{name}_T"]
+        else:
+            out += [f"{name}_R{i}{j}" for i in range(1, 4) for j in range(1, 4)]
+            out += [f"{name}_omega_{a}" for a in axes] + [f"{name}_F{a}" for a in axes]
+            out += [f"{name}_T{a}" for a in axes]
+    return out
+
+
+def row(case, report):
+    """The bodies.csv values of `report` (what sim.bodies() returns), in the order of `columns`."""
+    values = []
+    for name in names(case).values():
+        b = report[name]
+        values += list(b["centre"]) + list(b["velocity"])
+        if case.dim == 2:
+            values += [b["rotation"], b["omega"], *b["force"], b["torque"]]
+        else:
+            values += list(np.asarray(b["rotation"]).ravel()) + list(b["omega"]) + list(b["force"])
+            values += list(b["torque"])
+    return [float(v) for v in values]
