@@ -25,4 +25,4 @@ gauges:
   - {type: height, name: H_a, at: [2.0]}           # a pair L/4 apart for the reflection
   - {type: height, name: H_b, at: [2.6]}           # (two-gauge method, Goda & Suzuki 1976)
   - {type: force, name: F_paddle, body: paddle}
-output:  {dir: out/wave_flume2d}
+output:  {dir: out/wave_flume2d, frame_range: [0, 0.4], frame_width: 1600}

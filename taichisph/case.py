@@ -157,6 +157,9 @@ SCHEMA = Section({
         "frame_field": Choice(FRAME_FIELDS, "speed",
                               doc="what colours the fluid in the frames (vorticity: the component "
                                   "normal to the view, on a blue-red scale)"),
+        "frame_range": Raw(None, values="[low, high]",
+                           doc="the frames' colour scale; default speed 0 to sqrt(2 g H), pressure 0 to "
+                               "rho0 g H, vorticity -4 to 4 sqrt(2 g H) / H (H the still-water height)"),
         "progress_every": Number(2.0, low=0, doc="seconds of wall time between progress lines; 0: none"),
         "checkpoint_every": Number(600.0, low=0, doc="seconds of wall time between checkpoints; 0: off"),
     }, default={}, doc="what a run writes"),
@@ -325,6 +328,11 @@ def _check_consistency(case):
     fluids = [b for b in case.geometry if b.role == "fluid"]
     for body in moving:
         check_wavemaker_depth(body, fluids, case.dp)
+    scale = case.output.frame_range
+    if scale is not None and not (isinstance(scale, list) and len(scale) == 2
+                                  and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in scale)
+                                  and scale[0] < scale[1]):
+        raise CaseError("output.frame_range", scale, "[low, high] with low < high")
     for k, zone in enumerate(case.damping):
         if zone.to == getattr(zone, "from"):
             raise CaseError(f"damping[{k}].to", zone.to, "a point other than 'from'")

@@ -46,7 +46,7 @@ class Simulation(Solver):
         self.outputs = outputs
         self.writes = outputs and self.rank == 0  # rank 0 writes every file of the run
         self.frame_field = FrameField(case.output.frame_field, case.dim, case.physics.gravity,
-                                      still_water_height(case), case.physics.rho0)
+                                      still_water_height(case), case.physics.rho0, case.output.frame_range)
         self.writers = self._make_writers() if self.writes else []
         self.gathers_outputs = self.domain.bcast(bool(self.writers))  # rank 0 writes: the others send
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
@@ -164,7 +164,8 @@ class Simulation(Solver):
         if out.frames:
             writers.append(FrameWriter(out.dir, case.name, self.view_lo, self.view_hi, case.dim,
                                        case.dp, self.frame_field, out.frame_width,
-                                       depth_range=(case.domain.min[1], case.domain.max[1])))
+                                       depth_range=(case.domain.min[1], case.domain.max[1]),
+                                       moving=[k for k, b in enumerate(case.geometry) if b.motion]))
         return writers
 
     def _resume(self):

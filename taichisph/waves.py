@@ -31,7 +31,8 @@ def wavenumber(period, depth, g=G):
     k = omega * omega / g / math.sqrt(math.tanh(omega * omega * depth / g))  # Eckart's estimate
     for _ in range(50):
         f = g * k * math.tanh(k * depth) - omega * omega
-        df = g * math.tanh(k * depth) + g * k * depth / math.cosh(k * depth) ** 2
+        th = math.tanh(k * depth)
+        df = g * th + g * k * depth * (1.0 - th * th)  # d/dk of g k tanh(kd), with no cosh to overflow
         step = f / df
         k -= step
         if abs(step) < 1e-15 * k:

@@ -152,3 +152,29 @@ def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
                        timeout=180)
     assert result.returncode != 0
     assert "rank 0 of 2: error: IsADirectoryError" in result.stderr, result.stderr[-2000:]
+
+
+def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
+    """The wave flume's piston on 1 and 2 ranks (slabs along x, the paddle moving on rank 0): the
+    same particles to the bit, the same paddle motion in bodies.csv and its
+    force to rounding (partial sums over ranks)."""
+    flume = case_path("wave_flume2d.yaml")
+    sets = ["--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.2",
+            "--set", "time.gauge_every=0.05", "--set", "output.frames=false", "--set", "output.vtk=false",
+            "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1", "--end", "0.6"]
+    outs = {}
+    for ranks in (1, 2):
+        out = str(tmp_path / f"r{ranks}")
+        result = taichisph("run", flume, *sets, "--ranks", str(ranks), "--set", f"output.dir={out}")
+        assert result.returncode == 0, result.stderr[-2000:]
+        with h5py.File(os.path.join(out, "wave_flume2d.h5")) as f:
+            last = f["frames"][sorted(f["frames"])[-1]]
+            outs[ranks] = ({k: last[k][()] for k in ("pos", "vel", "rho", "id")},
+                           np.genfromtxt(os.path.join(out, "bodies.csv"), delimiter=",", names=True))
+    (one, bodies_one), (two, bodies_two) = outs[1], outs[2]
+    for key in ("pos", "vel", "rho", "id"):
+        np.testing.assert_array_equal(one[key], two[key])
+    np.testing.assert_array_equal(bodies_one["paddle_x"], bodies_two["paddle_x"])
+    assert np.ptp(bodies_one["paddle_x"]) > 0.001 and np.ptp(bodies_one["paddle_Fx"]) > 0
+    scale = np.abs(bodies_one["paddle_Fx"]).max()
+    np.testing.assert_allclose(bodies_two["paddle_Fx"], bodies_one["paddle_Fx"], rtol=0, atol=1e-11 * scale)

@@ -1,6 +1,7 @@
 """PNG frames rendered off-screen with Taichi's GUI canvas (no display needed).
 
-2D: the particles in the x-y plane, fluid coloured by the chosen field, boundary grey. 3D: a side
+2D: the particles in the x-y plane, fluid coloured by the chosen field, boundary grey (bodies that
+move darker). 3D: a side
 view (the projection onto x-z), far particles drawn first so the near side shows; walls outside
 the domain's y range (the tank's front and back) are left out so that the water and the
 structures show. `output.frame_field` picks the colour: the speed |v| or the pressure on viridis
@@ -26,6 +27,7 @@ VIRIDIS = np.array([[68, 1, 84], [71, 45, 123], [59, 82, 139], [44, 114, 142], [
 BLUE_RED = np.array([[5, 48, 97], [42, 113, 178], [107, 172, 209], [194, 221, 236], [247, 246, 246],
                      [251, 204, 180], [228, 128, 102], [186, 40, 50], [103, 0, 31]], dtype=float)
 BOUNDARY_GREY = 0x9A9A9A
+MOVING_GREY = 0x4A4A4A  # bodies with a prescribed motion, darker than the fixed walls
 MARGIN = 0.12  # right-hand share of the image kept for the colour bar
 FIELDS = ("speed", "pressure", "vorticity")
 
@@ -42,7 +44,8 @@ def colours(values, lo, hi, ramp=VIRIDIS):
 class FrameField:
     """What colours the fluid: the values of a snapshot, their fixed range, the map, the label."""
 
-    def __init__(self, name, dim, gravity, water_height, rho0):
+    def __init__(self, name, dim, gravity, water_height, rho0, value_range=None):
+        """`value_range`: [low, high] of the colour scale instead of the field's default."""
         g = math.sqrt(sum(x * x for x in gravity))
         speed = math.sqrt(2 * g * water_height) if g > 0 else 1.0
         self.name, self.dim = name, dim
@@ -56,6 +59,8 @@ class FrameField:
             self.lo, self.hi, self.label = -top, top, "w_z 1/s" if dim == 2 else "w_y 1/s"
         else:
             raise ValueError(f"unknown frame field {name!r}; expected one of {', '.join(FIELDS)}")
+        if value_range is not None:
+            self.lo, self.hi = (float(v) for v in value_range)
 
     @property
     def needs_vorticity(self):
@@ -74,8 +79,11 @@ class FrameField:
 
 
 class FrameWriter:
-    def __init__(self, out_dir, name, bounds_lo, bounds_hi, dim, dp, field, width, depth_range=None):
-        """`field`: a FrameField, what colours the fluid."""
+    def __init__(self, out_dir, name, bounds_lo, bounds_hi, dim, dp, field, width, depth_range=None,
+                 moving=()):
+        """`field`: a FrameField, what colours the fluid; `moving`: the geometry indices of the
+        bodies that move (drawn darker)."""
+        self.moving = np.asarray(list(moving), dtype=np.int64)
         self.dir = os.path.join(out_dir, "frames")
         self.name, self.dim, self.dp, self.field = name, dim, dp, field
         self.axes = (0, dim - 1)  # screen x, screen y
@@ -124,7 +132,8 @@ class FrameWriter:
             solid = solid[(y > self.depth_range[0]) & (y < self.depth_range[1])]
         fluid = order[kind[order] == 0]
         if len(solid):
-            gui.circles(self._to_screen(pos[solid]), radius=radius, color=BOUNDARY_GREY)
+            shade = np.where(np.isin(snap["body"][solid], self.moving), MOVING_GREY, BOUNDARY_GREY)
+            gui.circles(self._to_screen(pos[solid]), radius=radius, color=shade.astype(np.uint32))
         if len(fluid):
             gui.circles(self._to_screen(pos[fluid]), radius=radius, color=self.field.colours(values[fluid]))
         self._colour_bar(gui)
