@@ -22,6 +22,8 @@ makes a wave of a given height, and the second-order correction of a piston's mo
 """
 import math
 
+import numpy as np
+
 G = 9.81
 
 
@@ -60,3 +62,19 @@ def madsen_second_order(height, k, depth, ratio):
     first-order H/S `ratio`."""
     kd = k * depth
     return height ** 2 / (32 * depth) * (3 * math.cosh(kd) / math.sinh(kd) ** 3 - 2 / ratio)
+
+
+def incident_and_reflected(t, eta_a, eta_b, x_a, x_b, period, k):
+    """Amplitudes (incident, reflected) of a regular wave from two gauges at x_a and x_b (Goda &
+    Suzuki 1976, "Estimation of incident and reflected waves in random wave experiments", Coastal
+    Engineering 1976): each record's complex amplitude at omega over whole periods,
+    Z = a_i exp(-i k x) + a_r exp(i k x), solved for a_i and a_r (k |x_b - x_a| must not be a
+    multiple of pi; a quarter wavelength apart is best)."""
+    omega = 2 * math.pi / period
+    t = np.asarray(t, dtype=float)
+    whole = t < t[0] + period * math.floor((t[-1] - t[0]) / period)
+    phase = np.exp(-1j * omega * t[whole])
+    z = [2 * np.mean((np.asarray(e)[whole] - np.mean(np.asarray(e)[whole])) * phase) for e in (eta_a, eta_b)]
+    m = np.array([[np.exp(-1j * k * x_a), np.exp(1j * k * x_a)], [np.exp(-1j * k * x_b), np.exp(1j * k * x_b)]])
+    incident, reflected = np.linalg.solve(m, np.array(z))
+    return abs(incident), abs(reflected)

@@ -71,3 +71,15 @@ def test_the_paddle_moves_with_the_wavemakers_stroke(flume):
     stroke = 0.1 / waves.height_over_stroke(k, 0.4)
     assert np.ptp(bodies["paddle_x"][late]) == pytest.approx(stroke, rel=0.01)
     assert np.abs(bodies["paddle_Fx"][late]).max() > 100  # the water pushes back on it
+
+
+def test_two_gauges_split_a_known_standing_pattern():
+    """Incident amplitude 0.05 and reflected 0.01 (20 %), sampled over 5 periods at two gauges
+    L/4 apart: the two-gauge method gives both back."""
+    period, depth = 1.4, 0.4
+    k, omega = waves.wavenumber(period, depth), 2 * math.pi / period
+    t = np.arange(0.0, 7.0, 0.01)
+    eta = lambda x: 0.05 * np.cos(k * x - omega * t) + 0.01 * np.cos(k * x + omega * t + 0.7)  # noqa: E731
+    x_a, x_b = 2.0, 2.0 + math.pi / (2 * k)
+    incident, reflected = waves.incident_and_reflected(t, eta(x_a), eta(x_b), x_a, x_b, period, k)
+    assert incident == pytest.approx(0.05, rel=1e-3) and reflected == pytest.approx(0.01, rel=1e-2)

@@ -11,7 +11,8 @@ folder (running one case updates its section only).
 Plots need matplotlib (`pip install -e ".[validate]"`); without it the tables are still written.
 Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (front and residual height at three
 resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velocity; no data
-shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped).
+shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped),
+wave_flume2d (a piston's waves: period, height at one and two wavelengths, reflection).
 The measurements come with the package (taichisph/data/, each file naming its source).
 The full runs take hours (spheric2 about half a day on 2 cores); --quick about 15 minutes.
 """
@@ -297,9 +298,48 @@ def spheric2(quick, out):
     return r
 
 
+def wave_flume2d(quick, out):
+    from taichisph import waves
+
+    r = Result("wave_flume2d", "Regular waves from a piston (cases/wave_flume2d.yaml): H = 0.1 m, T = 1.4 s, d = 0.4 m",
+               "period: mean of the zero up-crossing periods at one wavelength (L = 2.39 m) after the ramp's front "
+               "has passed (t >= 4.2 s); height: crest to trough over the same window at one wavelength, and at "
+               "two wavelengths for t >= 6.5 s, against the paddle's target H (first-order theory); reflection: "
+               "reflected over incident amplitude from the gauges at x = 2.0 and 2.6 m (two-gauge method, Goda & "
+               "Suzuki 1976) for t >= 5 s, with the damping zone one wavelength long at the end")
+    target, period = 0.1, 1.4
+    k = waves.wavenumber(period, 0.4)
+    r.panel("t [s]", "free surface [m]", "surface elevation at one and two wavelengths")
+    for dp in ((0.02,) if quick else (0.02, 0.0125, 0.01)):
+        case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, f"dp{dp:g}"),
+                             {"dp": dp, "time.end": 9.0})
+        r.ran(case, sim)
+        sim.run()
+        data = gauges(case)
+        t = data["time"]
+        res = f"H/dp = {target / dp:.0f}"
+        for name, start in (("H_1L", 4.2), ("H_2L", 6.5)):
+            late = t >= start
+            h = data[name][late]
+            height = float(h.max() - h.min())
+            r.row(f"{name[2:]} wave height [m], {res}", height, target, abs(height / target - 1))
+            if name == "H_1L":
+                x = h - h.mean()
+                up = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
+                crossings = t[late][up] - x[up] * (t[late][up + 1] - t[late][up]) / (x[up + 1] - x[up])
+                measured = float(np.diff(crossings).mean())
+                r.row(f"period at 1L [s], {res}", measured, period, abs(measured / period - 1))
+            r.curve(f"{name[2:]}, {res}", t, data[name] - 0.4)
+        late = t >= 5.0
+        incident, reflected = waves.incident_and_reflected(t[late], data["H_a"][late], data["H_b"][late],
+                                                           2.0, 2.6, period, k)
+        r.row(f"reflection coefficient, {res}", reflected / incident)
+    return r
+
+
 VALIDATIONS = {"hydrostatic": hydrostatic, "poiseuille": poiseuille, "taylor_green": taylor_green,
                "dambreak2d": dambreak2d, "lobovsky2d": lobovsky2d, "yeh_petroff3d": yeh_petroff3d,
-               "spheric2": spheric2}
+               "spheric2": spheric2, "wave_flume2d": wave_flume2d}
 
 
 def plot(result, path):
