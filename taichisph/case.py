@@ -32,7 +32,7 @@ BOUNDARY = OneOf(
            "layers": Number(None, low=1, integer=True,
                             doc="wall thickness in particles; default enough to cover 2h; a box with "
                                 "layers is hollow (its outer layers only)")},
-    doc="dynamic boundary particles: they hold the water and never move")
+    doc="dynamic boundary particles: they hold the water; fixed, or moved by a prescribed `motion`")
 GEOMETRY_ENTRY = Section({
     "fluid": Raw(default=None, values="a fluid shape (below)", then=FLUID, doc="this entry makes water"),
     "boundary": Raw(default=None, values="a boundary shape (below)", then=BOUNDARY,

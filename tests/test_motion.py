@@ -225,3 +225,39 @@ def test_the_bundled_flume_has_its_paddle_where_the_water_begins():
     water = next(b for b in case.geometry if b.role == "fluid")
     assert paddle.shape.max[0] == water.shape.min[0]
     assert os.path.basename(case.source) == "wave_flume2d.yaml"
+
+
+def test_a_rotation_about_a_tilted_axis_in_3d(quiet):
+    """theta = 1.2 t about the axis (1, 1, 1)/sqrt 3 through (2.1, 0.5, 0.5): Rodrigues' formula,
+    written here independently, to f64 rounding."""
+    motion = {"type": "rotation", "omega": 1.2, "centre": [2.1, 0.5, 0.5], "axis": [1, 1, 1]}
+    sim = ts.Simulation(box_case(motion, quiet, dim=3), outputs=False)
+    x0, _, _ = block_particles(sim)
+    centre, axis = np.array([2.1, 0.5, 0.5]), np.ones(3) / math.sqrt(3)
+    sim.advance(40)
+    angle = 1.2 * sim.time
+    r = x0 - centre
+    turned = (r * math.cos(angle) + np.cross(axis, r) * math.sin(angle)
+              + np.outer(r @ axis, axis) * (1 - math.cos(angle)))
+    x, v, _ = block_particles(sim)
+    np.testing.assert_allclose(x, centre + turned, rtol=0, atol=1e-13)
+    np.testing.assert_allclose(v, 1.2 * np.cross(axis, turned), rtol=0, atol=1e-12)
+    block = sim.bodies()["block"]
+    rotation = block["rotation"]
+    np.testing.assert_allclose(rotation @ rotation.T, np.eye(3), atol=1e-13)
+    np.testing.assert_allclose(rotation @ r[0], turned[0], atol=1e-13)
+    np.testing.assert_allclose(block["omega"], 1.2 * axis, atol=1e-15)
+
+
+def test_the_3d_wave_case_runs_and_loads_its_column(quiet):
+    """cases/wave_column3d.yaml, coarsened to dp = 0.1 m, a few steps: the paddle moves along x
+    only and the still water presses on the column from every side (net horizontal force small
+    against the vertical one)."""
+    case = ts.load_case(case_path("wave_column3d.yaml"), {**quiet, "dp": 0.1, "output.frames": False,
+                                                           "output.vtk": False, "output.hdf5": False})
+    sim = ts.Simulation(case, outputs=False)
+    sim.advance(60)
+    report = sim.bodies()
+    assert report["paddle"]["velocity"][0] != 0 and np.all(report["paddle"]["velocity"][1:] == 0)
+    force = report["column"]["force"]
+    assert np.all(np.isfinite(force)) and abs(force[1]) < 0.05 * abs(force[2])
