@@ -1,5 +1,5 @@
 # Regular waves against a vertical cylinder's square stand-in: a 3D flume 0.6 m wide with 0.4 m of
-# water, a piston wavemaker (H = 0.08 m, T = 1.2 s, L = 1.95 m by linear theory) at x = 0, a square
+# water, a piston wavemaker (H = 0.08 m, T = 1.2 s, L = 1.94 m by linear theory) at x = 0, a square
 # column 0.1 m x 0.1 m at x = 2.5 m on the centre line, piercing the surface, with a force gauge,
 # wave gauges before and beside it, and a damping zone over the last wavelength. About 200k
 # particles at dp = 0.025 (H/dp = 3.2; for accurate heights use dp <= 0.01): hours on 2 cores.
@@ -19,9 +19,9 @@ geometry:
     motion: {type: piston, wave_height: 0.08, period: 1.2, depth: 0.4, ramp: 2}
   - {boundary: {box: {min: [2.45, 0.25, 0], max: [2.55, 0.35, 0.7]}}, name: column}
 damping:
-  - {from: [4.05, 0, 0], to: [6.0, 0, 0], strength: 10}
+  - {from: [4.06, 0, 0], to: [6.0, 0, 0], strength: 10}
 gauges:
-  - {type: height, name: H_front, at: [1.95, 0.3]}        # one wavelength from the paddle
+  - {type: height, name: H_front, at: [1.94, 0.3]}        # one wavelength from the paddle
   - {type: height, name: H_side, at: [2.5, 0.15]}         # beside the column
   - {type: force, name: F_column, body: column}
   - {type: pressure, name: P_front, at: [2.45, 0.3, 0.3], wall_normal: [-1, 0, 0]}
