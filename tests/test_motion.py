@@ -15,7 +15,8 @@ G = 9.81
 
 
 def box_case(motion, quiet, dim=2, **extra):
-    """A small pool and, beside it in the air, a 0.2 m block (dp = 0.04) that moves, f64."""
+    """A small pool and, beside it in the air, a 0.2 m block (dp = 0.04) that moves, f64 (`extra`:
+    more top-level keys, e.g. a solver section)."""
     lo, hi = [0.0] * dim, [3.0] + [1.0] * (dim - 1)
     block_lo, block_hi = [2.0] + [0.4] * (dim - 1), [2.2] + [0.6] * (dim - 1)
     raw = {"dim": dim, "dp": 0.04, "domain": {"min": lo, "max": hi}, "time": {"end": 1.0},
@@ -38,13 +39,14 @@ def rotate2d(r, angle):
     return np.column_stack([c * r[:, 0] - s * r[:, 1], s * r[:, 0] + c * r[:, 1]])
 
 
-def test_translation_and_rotation_follow_the_law_exactly(quiet):
+@pytest.mark.parametrize("integrator", ["symplectic", "verlet"])
+def test_translation_and_rotation_follow_the_law_exactly(integrator, quiet):
     """linear (v = (0.3, 0.1) m/s) with a rotation (2 rad/s about (2.1, 0.5)): at every step
     x = c + v t + R(omega t)(x0 - c), v = v0 + omega z x (x - c - v0 t), to f64 rounding; the
     distances between the block's particles never change."""
     motion = [{"type": "linear", "velocity": [0.3, 0.1]},
               {"type": "rotation", "omega": 2.0, "centre": [2.1, 0.5]}]
-    sim = ts.Simulation(box_case(motion, quiet), outputs=False)
+    sim = ts.Simulation(box_case(motion, quiet, solver={"precision": "f64", "integrator": integrator}), outputs=False)
     x0, _, ids = block_particles(sim)
     centre = np.array([2.1, 0.5])
     d0 = np.linalg.norm(x0[:, None] - x0[None], axis=-1)
