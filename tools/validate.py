@@ -303,22 +303,22 @@ def wave_flume2d(quick, out):
 
     r = Result("wave_flume2d", "Regular waves from a piston (cases/wave_flume2d.yaml): H = 0.1 m, T = 1.4 s, d = 0.4 m",
                "period: mean of the zero up-crossing periods at one wavelength (L = 2.39 m) after the ramp's front "
-               "has passed (t >= 4.2 s); height: crest to trough over the same window at one wavelength, and at "
-               "two wavelengths for t >= 6.5 s, against the paddle's target H (first-order theory); reflection: "
+               "has passed (t >= 5.5 s); height: crest to trough over the same window at one wavelength, and at "
+               "two wavelengths for t >= 8 s, against the paddle's target H (first-order theory); reflection: "
                "reflected over incident amplitude from the gauges at x = 2.0 and 2.6 m (two-gauge method, Goda & "
-               "Suzuki 1976) for t >= 5 s, with the damping zone one wavelength long at the end")
+               "Suzuki 1976) for t >= 6 s, with the damping zone one wavelength long at the end")
     target, period = 0.1, 1.4
     k = waves.wavenumber(period, 0.4)
     r.panel("t [s]", "free surface [m]", "surface elevation at one and two wavelengths")
     for dp in ((0.02,) if quick else (0.02, 0.0125, 0.01)):
         case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, f"dp{dp:g}"),
-                             {"dp": dp, "time.end": 9.0})
+                             {"dp": dp, "time.end": 12.0})
         r.ran(case, sim)
         sim.run()
         data = gauges(case)
         t = data["time"]
         res = f"H/dp = {target / dp:.0f}"
-        for name, start in (("H_1L", 4.2), ("H_2L", 6.5)):
+        for name, start in (("H_1L", 5.5), ("H_2L", 8.0)):
             late = t >= start
             h = data[name][late]
             height = float(h.max() - h.min())
@@ -330,7 +330,7 @@ def wave_flume2d(quick, out):
                 measured = float(np.diff(crossings).mean())
                 r.row(f"period at 1L [s], {res}", measured, period, abs(measured / period - 1))
             r.curve(f"{name[2:]}, {res}", t, data[name] - 0.4)
-        late = t >= 5.0
+        late = t >= 6.0
         incident, reflected = waves.incident_and_reflected(t[late], data["H_a"][late], data["H_b"][late],
                                                            2.0, 2.6, period, k)
         r.row(f"reflection coefficient, {res}", reflected / incident)
