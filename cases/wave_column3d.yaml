@@ -8,7 +8,7 @@ dim: 3
 dp: 0.025
 domain: {min: [-0.3, 0, 0], max: [6.0, 0.6, 0.8]}
 physics: {gravity: [0, 0, -9.81], rho0: 1000, coefsound: 20, hswl: 0.4,
-          viscosity: {type: artificial, alpha: 0.01}, density_diffusion: {type: fourtakas, delta: 0.1}}
+          viscosity: {type: laminar, nu: 1.0e-6}, density_diffusion: {type: fourtakas, delta: 0.1}}
 solver:  {integrator: symplectic, cfl: 0.2}
 time:    {end: 8.0, output_every: 0.1, gauge_every: 0.01}
 geometry:

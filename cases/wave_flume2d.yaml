@@ -1,14 +1,15 @@
 # A 2D wave flume: a piston wavemaker makes regular waves (H = 0.1 m, T = 1.4 s) in 0.4 m of
 # water; they travel down the flume past gauges one and two wavelengths (L = 2.39 m, linear
 # theory) from the paddle and die out in a damping zone one wavelength long at the far end.
-# bodies.csv holds the paddle's motion and the force of the water on it. About 10k particles:
-# some 15 minutes on 2 cores to t = 12 s.
+# bodies.csv holds the paddle's motion and the force of the water on it. Water's own (laminar)
+# viscosity: artificial viscosity (alpha = 0.01) takes some 15 % of the height within one
+# wavelength at this resolution. About 10k particles: some 15 minutes on 2 cores to t = 12 s.
 name: wave_flume2d
 dim: 2
 dp: 0.02
 domain: {min: [-0.3, 0], max: [8.0, 0.8]}
 physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, hswl: 0.4,
-          viscosity: {type: artificial, alpha: 0.01}, density_diffusion: {type: fourtakas, delta: 0.1}}
+          viscosity: {type: laminar, nu: 1.0e-6}, density_diffusion: {type: fourtakas, delta: 0.1}}
 solver:  {integrator: symplectic, cfl: 0.2}
 time:    {end: 12.0, output_every: 0.1, gauge_every: 0.01}
 geometry:

@@ -30,10 +30,10 @@ def test_wavemaker_transfer_functions_have_their_limits():
 
 @pytest.fixture(scope="module")
 def flume(tmp_path_factory):
-    """cases/wave_flume2d.yaml at dp = 0.04 m (H/dp = 2.5) to t = 7.2 s."""
+    """cases/wave_flume2d.yaml at dp = 0.04 m (H/dp = 2.5) to t = 8.6 s."""
     out = tmp_path_factory.mktemp("flume")
     case = ts.load_case(case_path("wave_flume2d.yaml"),
-                        {"dp": 0.04, "time.end": 7.2, "solver.arch": "cpu", "solver.threads": 2,
+                        {"dp": 0.04, "time.end": 8.6, "solver.arch": "cpu", "solver.threads": 2,
                          "output.progress_every": 0, "output.dir": str(out), "output.vtk": False,
                          "output.hdf5": False, "output.frames": False})
     ts.Simulation(case).run()
@@ -49,18 +49,19 @@ def crossings(t, h):
 
 
 def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(flume):
-    """At one wavelength, once the ramp's front has passed (t >= 4.2 s): the period within 1 % of
-    the paddle's 1.4 s; the height between 0.6 and 1.05 of the target 0.1 m. At H/dp = 2.5 SPH
-    loses about a third of the height over a wavelength to numerical dissipation (0.69 H here,
-    0.82 H at H/dp = 5); the 5 % check at H/dp >= 8 is tools/validate.py's."""
+    """At one wavelength, once the ramp's front has passed (t >= 4.2 s): the mean period over the
+    last two within 1 % of the paddle's 1.4 s (single periods jitter by 1.5 % at this coarse
+    surface); the height between 0.75 and 1.05 of the target 0.1 m: at H/dp = 2.5 the waves lose
+    some of it to numerical dissipation on the way (0.84 H was measured here, 0.95 H at H/dp = 5;
+    tools/validate.py wave_flume2d runs the finer resolutions)."""
     gauges, _ = flume
     late = gauges["time"] >= 4.2
     t, h = gauges["time"][late], gauges["H_1L"][late]
     up = crossings(t, h)
-    assert len(up) >= 2
-    assert np.diff(up).mean() == pytest.approx(1.4, rel=0.01)
+    assert len(up) >= 3
+    assert (up[-1] - up[-3]) / 2 == pytest.approx(1.4, rel=0.01)
     height = h.max() - h.min()
-    assert 0.06 < height < 0.105, height
+    assert 0.075 < height < 0.105, height
 
 
 def test_the_paddle_moves_with_the_wavemakers_stroke(flume):
