@@ -16,7 +16,6 @@ import numpy as np
 
 from .schema import CaseError, Choice, ListOf, Number, Raw, Section, Vector, _join
 
-TRANSLATIONS = ("linear", "sinusoidal", "table", "piston")
 ROTATIONS = ("rotation", "flap")
 TYPES = ("linear", "rotation", "sinusoidal", "table", "piston", "flap")
 
@@ -110,7 +109,7 @@ def _check_motion(m, raw, path, ctx, case_dir):
         raise CaseError(path, raw, "exactly one of 'amplitude' (a translation) or 'angle' (a rotation)")
     if m.rotates and m.centre is None:
         raise CaseError(_join(path, "centre"), None, "the centre of rotation")
-    if not m.rotates and m.centre is not None and m.type != "flap":
+    if not m.rotates and m.centre is not None:
         raise CaseError(_join(path, "centre"), m.centre, f"no centre for a {m.type} translation")
     m.axis = _axis(m, path, ctx) if m.rotates else None
     if m.type == "linear":

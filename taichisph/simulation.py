@@ -51,9 +51,10 @@ class Simulation(Solver):
         self.gathers_outputs = self.domain.bcast(bool(self.writers))  # rank 0 writes: the others send
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
                       if self.writes and self.gauges else None)
-        self.track_bodies = case.output.bodies if case.output.bodies is not None else self.motions.active
+        wanted = case.output.bodies if case.output.bodies is not None else self.motions.active
+        self.track_bodies = bool(wanted and self.body_names)  # bodies.csv rows at gauge times
         self.body_table = (GaugeTable(case.output.dir, body_report.columns(case), "bodies.csv")
-                           if self.writes and self.track_bodies and self.body_names else None)
+                           if self.writes and self.track_bodies else None)
         self.output_times = []      # simulated times of the outputs written so far
         self.outputs_started = False  # the writers have begun their files (or resumed them)
         self.next_output = 0.0
@@ -252,12 +253,11 @@ class Simulation(Solver):
 
     def _record(self, force_output):
         t = self.time
-        measures = self.gauges or (self.track_bodies and self.body_names)
-        if self.outputs and measures and (t >= self.next_gauge - 1e-12 or force_output):
+        if self.outputs and (self.gauges or self.track_bodies) and (t >= self.next_gauge - 1e-12 or force_output):
             values = self.gauge_values()  # on every rank: the sums are global
             if self.table:
                 self.table.write(t, [values[c] for c in self.table.columns])
-            if self.track_bodies and self.body_names:
+            if self.track_bodies:
                 report = self.bodies()
                 if self.body_table:
                     self.body_table.write(t, body_report.row(self.case, report))

@@ -64,6 +64,14 @@ def madsen_second_order(height, k, depth, ratio):
     return height ** 2 / (32 * depth) * (3 * math.cosh(kd) / math.sinh(kd) ** 3 - 2 / ratio)
 
 
+def up_crossings(t, eta):
+    """Times where eta - mean(eta) crosses zero upwards, interpolated between samples."""
+    t, x = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
+    x = x - x.mean()
+    up = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
+    return t[up] - x[up] * (t[up + 1] - t[up]) / (x[up + 1] - x[up])
+
+
 def incident_and_reflected(t, eta_a, eta_b, x_a, x_b, period, k):
     """Amplitudes (incident, reflected) of a regular wave from two gauges at x_a and x_b (Goda &
     Suzuki 1976, "Estimation of incident and reflected waves in random wave experiments", Coastal

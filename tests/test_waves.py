@@ -41,13 +41,6 @@ def flume(tmp_path_factory):
         out / "bodies.csv", delimiter=",", names=True)
 
 
-def crossings(t, h):
-    """Times where h - mean(h) crosses zero upwards (interpolated)."""
-    x = h - h.mean()
-    up = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
-    return t[up] - x[up] * (t[up + 1] - t[up]) / (x[up + 1] - x[up])
-
-
 def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(flume):
     """At one wavelength, once the ramp's front has passed (t >= 4.2 s): the mean period over the
     last two within 1 % of the paddle's 1.4 s (single periods jitter by 1.5 % at this coarse
@@ -57,7 +50,7 @@ def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(
     gauges, _ = flume
     late = gauges["time"] >= 4.2
     t, h = gauges["time"][late], gauges["H_1L"][late]
-    up = crossings(t, h)
+    up = waves.up_crossings(t, h)
     assert len(up) >= 3
     assert (up[-1] - up[-3]) / 2 == pytest.approx(1.4, rel=0.01)
     height = h.max() - h.min()

@@ -152,7 +152,8 @@ def row_text(r):
 
 # The study's variants (Domínguez et al. 2015, "Optimisation and SPH tricks", sections 2-3), each
 # as overrides of the defaults: the first is the unoptimised version that the speedups are
-# relative to; the last is the default path. Verlet lists have a skin of 0.1 x 2h; the classic one is kept 10 steps whatever happens.
+# relative to; the last is the default path. Verlet lists have a skin of 0.1 x 2h; the classic one
+# is kept 10 steps whatever happens.
 STUDY_VARIANTS = {
     "unoptimised: 2h cells, id order": {"solver.cell": "2h", "solver.cell_order": "id"},
     "2h cells, x order": {"solver.cell": "2h"},

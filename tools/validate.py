@@ -324,10 +324,7 @@ def wave_flume2d(quick, out):
             height = float(h.max() - h.min())
             r.row(f"{name[2:]} wave height [m], {res}", height, target, abs(height / target - 1))
             if name == "H_1L":
-                x = h - h.mean()
-                up = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
-                crossings = t[late][up] - x[up] * (t[late][up + 1] - t[late][up]) / (x[up + 1] - x[up])
-                measured = float(np.diff(crossings).mean())
+                measured = float(np.diff(waves.up_crossings(t[late], h)).mean())
                 r.row(f"period at 1L [s], {res}", measured, period, abs(measured / period - 1))
             r.curve(f"{name[2:]}, {res}", t, data[name] - 0.4)
         late = t >= 6.0
