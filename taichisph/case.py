@@ -16,6 +16,7 @@ from .bodies import moves
 from .output.frames import FIELDS as FRAME_FIELDS
 from .case_floating import BODY_KEYS, FLOATING, check_floating
 from .case_motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
+from .shapes import make_shape
 from .schema import Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join
 
 # ---------------------------------------------------------------------------- the schema
@@ -254,6 +255,7 @@ def _check_geometry(entry, path, ctx):
     kind = kinds[0]
     body = GEOMETRY_ENTRY.fields[kind].then.check(getattr(entry, kind), _join(path, kind), ctx)
     body.role, body.path = kind, path
+    body.shape = make_shape(body)
     body.name = entry.name
     body.motion = []
     check_floating(entry, body, path, ctx)

@@ -1,12 +1,10 @@
 """Geometry entries of a case -> initial particles as numpy arrays (no Taichi).
 
-Lattices are square/cubic with spacing dp. A fluid box holds the points min + (i + 1/2) dp inside it;
-a boundary box (an obstacle) or a floating box is filled the same way, so its faces lie on the box
-faces (with `layers`, only its outer rows: a hollow obstacle); a tank's walls
-are the layers outside its interior box (the interior is where the fluid goes), so a fluid box that
-touches a tank wall sits dp from the first wall layer, as the particles inside the fluid do.
-Fluid particles that fall inside a solid box, or within dp/2 of it, are removed (a fluid box may
-contain an obstacle or a floating body).
+Each entry's shape (shapes.py) says which lattice points it holds: a fluid box its inside, a
+boundary box (an obstacle) or a floating box the same, filled, so its faces lie on the box faces; a
+tank the layers outside its interior box, so a fluid box that touches a tank wall sits dp from the
+first wall layer, as the particles inside the fluid do. Fluid points that a solid covers are
+removed (a fluid box may contain an obstacle or a floating body).
 
 The fluid starts at hydrostatic density (DualSPHysics does the same): depth is measured from the top
 of each fluid box, P = rho0 g depth (g the downward component of gravity), and rho follows from inverting the Tait equation of state.
@@ -56,48 +54,6 @@ def default_layers(case):
     return max(1, math.ceil(2 * smoothing_length(case) / case.dp - 1e-9))
 
 
-def _lattice(lo, hi, dp):
-    """Points lo + (i + 1/2) dp that lie inside [lo, hi] (a half-cell tolerance on the far side)."""
-    axes = []
-    for a, b in zip(lo, hi):
-        n = max(1, int(math.floor((b - a) / dp + 1e-6)))
-        axes.append(a + (np.arange(n) + 0.5) * dp)
-    grids = np.meshgrid(*axes, indexing="ij")
-    # x varies fastest after the transpose below: ids then follow rows along x, like the cell order
-    return np.stack([g.transpose().ravel() for g in grids], axis=1)
-
-
-def tank_walls(lo, hi, dp, layers, open_faces):
-    """Layers of particles outside the box [lo, hi], without the faces named in `open_faces`.
-    Lower walls are aligned to lo and upper walls to hi (lo - (k + 1/2) dp and hi + (k + 1/2) dp),
-    so a tank whose size is not a whole number of dp still gets every wall whole."""
-    axes, outside = [], []
-    for a in range(len(lo)):
-        n = max(1, int(math.floor((hi[a] - lo[a]) / dp + 1e-6)))
-        k = np.arange(layers) + 0.5
-        lower = lo[a] - k * dp if f"{'xyz'[a]}min" not in open_faces else np.zeros(0)
-        upper = hi[a] + k * dp if f"{'xyz'[a]}max" not in open_faces else np.zeros(0)
-        inner = lo[a] + (np.arange(n) + 0.5) * dp
-        axes.append(np.concatenate([lower[::-1], inner, upper]))
-        outside.append(np.concatenate([np.ones(len(lower), bool), np.zeros(n, bool), np.ones(len(upper), bool)]))
-    grids = np.meshgrid(*axes, indexing="ij")
-    flags = np.meshgrid(*outside, indexing="ij")
-    pts = np.stack([g.transpose().ravel() for g in grids], axis=1)
-    wall = np.any(np.stack([f.transpose().ravel() for f in flags], axis=1), axis=1)
-    return pts[wall]
-
-
-def inside_solid(points, body, dp):
-    """Points inside a solid box (an obstacle or a floating body), or less than dp/2 outside it: a
-    fluid point there would sit closer than dp/2 to the solid's outer particles (a box whose faces
-    are not on the fluid's lattice), and which side keeps such points would hang on rounding.
-    Tanks: none (their walls are outside the interior where the fluid goes)."""
-    margin = 0.5 * dp * (1.0 - 1e-6)
-    lo, hi = np.asarray(body.shape.min) - margin, np.asarray(body.shape.max) + margin
-    in_box = np.all((points > lo) & (points < hi), axis=1)
-    return in_box if body.kind == "box" else np.zeros(len(points), bool)
-
-
 def build_particles(case):
     """All initial particles of a case, fluid first, then boundary, in lattice order."""
     dp, dim = case.dp, case.dim
@@ -113,23 +69,15 @@ def build_particles(case):
 
     for index, body in enumerate(case.geometry):
         if body.role == "fluid":
-            pts = _lattice(body.shape.min, body.shape.max, dp)
+            pts = body.shape.fill(dp)
             for _, solid in boundaries:
-                pts = pts[~inside_solid(pts, solid, dp)]
+                pts = pts[~solid.shape.covers(pts, dp)]
             rho = hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1])
             vel = np.tile(np.asarray(body.velocity or [0.0] * dim), (len(pts), 1))
             parts.append((pts, vel, rho, FLUID, index))
     reach = 2 * smoothing_length(case)
     for index, body in boundaries:
-        layers = body.layers or default_layers(case)
-        if body.kind == "tank":
-            pts = tank_walls(body.shape.min, body.shape.max, dp, layers, body.open)
-        else:
-            pts = _lattice(body.shape.min, body.shape.max, dp)
-            if body.layers:  # a hollow obstacle: only the outer `layers` rows of particles
-                lo, hi = np.asarray(body.shape.min), np.asarray(body.shape.max)
-                depth = np.minimum(pts - lo, hi - pts).min(axis=1)
-                pts = pts[depth < body.layers * dp]
+        pts = body.shape.boundary_points(dp, body.layers, default_layers(case))
         depth = np.zeros(len(pts))
         for fluid in fluids:
             lo, hi = np.asarray(fluid.shape.min[:-1]), np.asarray(fluid.shape.max[:-1])

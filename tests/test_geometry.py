@@ -2,12 +2,13 @@
 import numpy as np
 
 from taichisph.case import case_from_dict
-from taichisph.geometry import build_particles, tank_walls
+from taichisph.geometry import build_particles
+from taichisph.shapes import TankShape
 
 
 def test_tank_walls_are_whole_when_the_tank_is_not_a_multiple_of_dp():
     dp, layers = 0.1, 2
-    walls = tank_walls([0.0, 0.0], [1.0, 0.67], dp, layers, open_faces=[])
+    walls = TankShape([0.0, 0.0], [1.0, 0.67], open_faces=[]).boundary_points(dp, layers, layers)
     for axis, (lo, hi) in enumerate(((0.0, 1.0), (0.0, 0.67))):
         below = np.unique(np.round(walls[walls[:, axis] < lo, axis], 9))
         above = np.unique(np.round(walls[walls[:, axis] > hi, axis], 9))

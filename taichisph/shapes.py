@@ -1,0 +1,100 @@
+"""The shapes of geometry entries: each one says which points of the dp lattice it holds.
+
+Every shape offers the same four things, so geometry.py builds particles without knowing which
+shape it has, and a new shape touches nothing but this module and the schema:
+- `min`, `max`: its bounding box (a tank's is its interior, where the water goes);
+- `fill(dp)`: the lattice points inside it (a fluid, or a solid block);
+- `boundary_points(dp, layers, default_layers)`: the particles of a wall or structure made from it;
+- `covers(points, dp)`: which fluid points it takes away (a solid; a tank takes none).
+
+Lattices are square/cubic with spacing dp. A box holds the points min + (i + 1/2) dp inside it, so its
+particles' faces lie on the box faces; a tank's walls are the layers outside its interior box.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def lattice(lo, hi, dp):
+    """Points lo + (i + 1/2) dp that lie inside [lo, hi] (a half-cell tolerance on the far side),
+    x varying fastest, like the cell order."""
+    axes = []
+    for a, b in zip(lo, hi):
+        n = max(1, int(math.floor((b - a) / dp + 1e-6)))
+        axes.append(a + (np.arange(n) + 0.5) * dp)
+    grids = np.meshgrid(*axes, indexing="ij")
+    return np.stack([g.transpose().ravel() for g in grids], axis=1)
+
+
+class BoxShape:
+    """An axis-aligned block `{min, max}`: filled on its own lattice; with `layers`, hollow (its
+    outer rows only)."""
+
+    kind = "box"
+
+    def __init__(self, lo, hi):
+        self.min, self.max = list(lo), list(hi)
+
+    def fill(self, dp):
+        return lattice(self.min, self.max, dp)
+
+    def boundary_points(self, dp, layers, default_layers):
+        pts = self.fill(dp)
+        if layers:  # a hollow obstacle
+            depth = np.minimum(pts - np.asarray(self.min), np.asarray(self.max) - pts).min(axis=1)
+            pts = pts[depth < layers * dp]
+        return pts
+
+    def covers(self, points, dp):
+        """Points inside the box or less than dp/2 outside it: a fluid point there would sit closer
+        than dp/2 to the box's outer particles (a box whose faces are not on the fluid's lattice),
+        and which side keeps such points would hang on rounding."""
+        margin = 0.5 * dp * (1.0 - 1e-6)
+        lo, hi = np.asarray(self.min) - margin, np.asarray(self.max) + margin
+        return np.all((points > lo) & (points < hi), axis=1)
+
+
+class TankShape:
+    """Walls around the box `{min, max}`, outside it, without the faces named in `open_faces`."""
+
+    kind = "tank"
+
+    def __init__(self, lo, hi, open_faces):
+        self.min, self.max, self.open = list(lo), list(hi), list(open_faces)
+
+    def fill(self, dp):
+        raise ValueError("a tank is walls around a box, not a region to fill")
+
+    def boundary_points(self, dp, layers, default_layers):
+        """`layers` rows outside the interior box. Lower walls are aligned to min and upper walls to
+        max (min - (k + 1/2) dp and max + (k + 1/2) dp), so a tank whose size is not a whole number
+        of dp still gets every wall whole."""
+        layers = layers or default_layers
+        lo, hi = self.min, self.max
+        axes, outside = [], []
+        for a in range(len(lo)):
+            n = max(1, int(math.floor((hi[a] - lo[a]) / dp + 1e-6)))
+            k = np.arange(layers) + 0.5
+            lower = lo[a] - k * dp if f"{'xyz'[a]}min" not in self.open else np.zeros(0)
+            upper = hi[a] + k * dp if f"{'xyz'[a]}max" not in self.open else np.zeros(0)
+            inner = lo[a] + (np.arange(n) + 0.5) * dp
+            axes.append(np.concatenate([lower[::-1], inner, upper]))
+            outside.append(np.concatenate([np.ones(len(lower), bool), np.zeros(n, bool), np.ones(len(upper), bool)]))
+        grids = np.meshgrid(*axes, indexing="ij")
+        flags = np.meshgrid(*outside, indexing="ij")
+        pts = np.stack([g.transpose().ravel() for g in grids], axis=1)
+        wall = np.any(np.stack([f.transpose().ravel() for f in flags], axis=1), axis=1)
+        return pts[wall]
+
+    def covers(self, points, dp):
+        """None: the walls are outside the interior, where the fluid goes."""
+        return np.zeros(len(points), bool)
+
+
+def make_shape(body):
+    """The shape object of a checked geometry entry (its `kind` and the namespace the schema made)."""
+    if body.kind == "tank":
+        return TankShape(body.shape.min, body.shape.max, body.open)
+    return BoxShape(body.shape.min, body.shape.max)
