@@ -15,6 +15,7 @@ import yaml
 from .bodies import moves
 from .output.frames import FIELDS as FRAME_FIELDS
 from .case_floating import BODY_KEYS, FLOATING, check_floating
+from .case_mesh import MeshEntry, check_closed
 from .case_motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from .shapes import make_shape
 from .schema import Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join
@@ -25,16 +26,21 @@ def _default_gravity(ctx):
     return [0.0] * (ctx["dim"] - 1) + [-9.81]
 
 
-FLUID = OneOf({"box": Box(doc="the lattice points min + (i + 1/2) dp inside the box")},
+FLUID = OneOf({"box": Box(doc="the lattice points min + (i + 1/2) dp inside the box"),
+               "mesh": MeshEntry(doc="the inside of a closed surface, on the case's lattice "
+                                     "domain.min + (i + 1/2) dp")},
               extra={"velocity": Vector(default=None, doc="initial velocity [m/s]; default at rest")},
               doc="water: particles on the dp lattice, at hydrostatic density below the top of the box")
 BOUNDARY = OneOf(
     {"box": Box(doc="a solid block (an obstacle), filled on the dp lattice"),
-     "tank": Box(doc="walls around this box, outside it: the box is the inside of the tank")},
+     "tank": Box(doc="walls around this box, outside it: the box is the inside of the tank"),
+     "mesh": MeshEntry(doc="a solid from a closed surface: its shell of `layers` particles inside the "
+                           "surface (or all of it with `solid`), on the case's lattice domain.min + (i + 1/2) dp")},
     extra={"open": Faces(default=[], doc="tank faces left without a wall"),
            "layers": Number(None, low=1, integer=True,
                             doc="wall thickness in particles; default enough to cover 2h; a box with "
-                                "layers is hollow (its outer layers only)")},
+                                "layers is hollow (its outer layers only)"),
+           "solid": Flag(False, doc="mesh: the whole solid, not its shell")},
     doc="dynamic boundary particles: they hold the water; fixed, or moved by a prescribed `motion`")
 GEOMETRY_ENTRY = Section({
     "fluid": Raw(default=None, values="a fluid shape (below)", then=FLUID, doc="this entry makes water"),
@@ -236,6 +242,7 @@ def case_from_dict(raw, overrides=None, source="<dict>"):
         raise CaseError("dim", dim, "2 or 3")
     ctx = {"dim": dim, "case_dir": os.path.dirname(os.path.abspath(source)) if os.path.isfile(source) else "."}
     case = SCHEMA.check(raw, "", ctx)
+    ctx["origin"] = case.domain.min
     case.dim = dim
     case.name = case.name or "case"
     case.source = source
@@ -255,7 +262,13 @@ def _check_geometry(entry, path, ctx):
     kind = kinds[0]
     body = GEOMETRY_ENTRY.fields[kind].then.check(getattr(entry, kind), _join(path, kind), ctx)
     body.role, body.path = kind, path
-    body.shape = make_shape(body)
+    if getattr(body, "solid", False) and body.kind != "mesh":
+        raise CaseError(_join(path, f"{kind}.solid"), True, "solid only on a mesh (a box is filled unless it has layers)")
+    if getattr(body, "solid", False) and body.layers:
+        raise CaseError(_join(path, f"{kind}.layers"), body.layers, "no layers on a solid mesh (it is filled)")
+    if body.kind == "mesh":
+        check_closed(body, path)
+    body.shape = make_shape(body, ctx["origin"])
     body.name = entry.name
     body.motion = []
     check_floating(entry, body, path, ctx)
@@ -325,12 +338,16 @@ def _check_consistency(case):
                             f"< {3 * support:g} m)")
     for body in case.geometry:
         if body.role != "fluid":
+            if body.kind == "mesh" and any(body.shape.max[a] < lo[a] or body.shape.min[a] > hi[a] for a in range(3)):
+                raise CaseError(_join(body.path, f"{body.role}.mesh.file"), body.shape.file,
+                                f"a mesh that reaches into the domain {lo} - {hi} (its bounding box is "
+                                f"{body.shape.min} - {body.shape.max})")
             continue
         for axis in range(case.dim):
             if body.shape.min[axis] < lo[axis] or body.shape.max[axis] > hi[axis]:
-                raise CaseError(_join(body.path, "fluid.box"),
+                raise CaseError(_join(body.path, f"fluid.{body.kind}"),
                                 {"min": body.shape.min, "max": body.shape.max},
-                                f"a fluid box inside the domain {lo} - {hi}")
+                                f"a fluid {body.kind} inside the domain {lo} - {hi}")
     if case.parallel.axis != "auto" and "xyz".index(case.parallel.axis) >= case.dim:
         raise CaseError("parallel.axis", case.parallel.axis, f"auto or an axis of a {case.dim}D case")
     placed = [b for b in case.geometry if moves(b)]

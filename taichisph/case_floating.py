@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from .case_mesh import MeshEntry
 from .schema import Axes, Box, CaseError, Number, OneOf, Raw, Section, Vector, _join
 
 FLOATING = OneOf(
-    {"box": Box(doc="a solid block, filled on the dp lattice")},
+    {"box": Box(doc="a solid block, filled on the dp lattice"),
+     "mesh": MeshEntry(doc="a solid from a closed surface, filled on the case's lattice domain.min + (i + 1/2) dp")},
     extra={"velocity": Vector(default=None, doc="initial velocity of its centre of mass [m/s]; default at rest"),
            "omega": Raw(None, values="a number in 2D, a list of 3 numbers in 3D",
                         doc="initial angular velocity [rad/s] (2D: counter-clockwise from x towards y); "

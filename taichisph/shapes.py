@@ -16,6 +16,8 @@ import math
 
 import numpy as np
 
+from .mesh import winding_numbers
+
 
 def lattice(lo, hi, dp):
     """Points lo + (i + 1/2) dp that lie inside [lo, hi] (a half-cell tolerance on the far side),
@@ -93,8 +95,68 @@ class TankShape:
         return np.zeros(len(points), bool)
 
 
-def make_shape(body):
-    """The shape object of a checked geometry entry (its `kind` and the namespace the schema made)."""
+
+class MeshShape:
+    """A closed triangle surface read from a file (mesh.py), on the lattice origin + (i + 1/2) dp
+    of the whole case (origin: the domain's lower corner), so meshes, and boxes whose corners lie on
+    that lattice, share one lattice and keep dp from each other. Inside is a winding number above
+    1/2. As a boundary it is the solid's shell: the lattice points inside within `layers` dp of the
+    surface (of a point outside it), or the whole solid with `solid`."""
+
+    kind = "mesh"
+
+    def __init__(self, vertices, triangles, origin, solid=False, file=None):
+        self.vertices, self.triangles, self.file = vertices, triangles, file
+        self.origin = np.asarray(origin, dtype=np.float64)
+        self.solid = solid
+        self.min, self.max = vertices.min(axis=0).tolist(), vertices.max(axis=0).tolist()
+
+    def _grid(self, dp, pad):
+        """The lattice nodes over the bounding box and `pad` nodes beyond it, as (points with x
+        fastest, the grid's shape (nz, ny, nx))."""
+        lo = np.floor((np.asarray(self.min) - self.origin) / dp - 0.5).astype(np.int64) - pad
+        hi = np.ceil((np.asarray(self.max) - self.origin) / dp - 0.5).astype(np.int64) + pad
+        axes = [self.origin[a] + (np.arange(lo[a], hi[a] + 1) + 0.5) * dp for a in range(3)]
+        grids = np.meshgrid(*axes, indexing="ij")
+        points = np.stack([g.transpose().ravel() for g in grids], axis=1)
+        return points, tuple(len(a) for a in axes[::-1])
+
+    def _inside(self, points, dp):
+        return winding_numbers(self.vertices, self.triangles, points, dp) > 0.5
+
+    def fill(self, dp):
+        points, _ = self._grid(dp, 0)
+        return points[self._inside(points, dp)]
+
+    def boundary_points(self, dp, layers, default_layers):
+        layers = layers or default_layers
+        if self.solid:
+            return self.fill(dp)
+        points, shape = self._grid(dp, layers + 1)
+        inside = self._inside(points, dp).reshape(shape)
+        near_outside = np.zeros_like(inside)
+        outside = ~inside
+        reach = range(-layers, layers + 1)
+        for dz in reach:
+            for dy in reach:
+                for dx in reach:
+                    if 0 < dx * dx + dy * dy + dz * dz <= layers * layers:
+                        near_outside |= np.roll(outside, (dz, dy, dx), axis=(0, 1, 2))
+        return points[(inside & near_outside).ravel()]
+
+    def covers(self, points, dp):
+        """Points inside the solid. Fluid on the same lattice keeps dp from the solid's particles."""
+        covered = np.zeros(len(points), bool)
+        near = np.all((points >= np.asarray(self.min) - dp) & (points <= np.asarray(self.max) + dp), axis=1)
+        covered[near] = self._inside(points[near], dp)
+        return covered
+
+def make_shape(body, origin):
+    """The shape object of a checked geometry entry (its `kind` and the namespace the schema made);
+    `origin`: the lattice origin of shapes that have no corner of their own (the domain's min)."""
     if body.kind == "tank":
         return TankShape(body.shape.min, body.shape.max, body.open)
+    if body.kind == "mesh":
+        return MeshShape(body.shape.vertices, body.shape.triangles, origin, solid=getattr(body, "solid", False),
+                         file=body.shape.file)
     return BoxShape(body.shape.min, body.shape.max)

@@ -6,6 +6,7 @@ per stage (NL, PI, SU). Speed is measured here, never asserted in tests.
     python tools/bench.py --sizes 50000 --threads 2 --steps 10
     python tools/bench.py --case cases/bench/dambreak3d_dsph.yaml --sizes 0   # the case's own dp
     python tools/bench.py --study --steps 10   # every optimisation variant at 4 sizes, PNG plots
+    python tools/bench.py --geometry           # a 1.3M-triangle sphere sampled onto 10M lattice nodes
 
 Columns: particles (all, fluid and boundary), particle-steps per second (all particles over the
 wall time of the steps), neighbours per fluid particle within 2h, pairs/s (fluid neighbour pairs
@@ -247,6 +248,30 @@ def plot_study(results, out):
     print(f"plots: {path}")
 
 
+def geometry(level, nodes):
+    """Sample a sphere of 20 * 4^level triangles (taichisph.primitives.icosphere) onto about
+    `nodes` lattice nodes over its bounding box, as a fluid fill and as a 3-layer boundary shell;
+    print the seconds each takes and the filled volume against the sphere's."""
+    from taichisph.primitives import icosphere
+    from taichisph.shapes import MeshShape
+
+    t0 = time.perf_counter()
+    vertices, triangles = icosphere(level)
+    dp = 2.0 / round(nodes ** (1 / 3))
+    shape = MeshShape(vertices, triangles, origin=[-1.0 - 0.5 * dp] * 3)
+    t1 = time.perf_counter()
+    filled = shape.fill(dp)
+    t2 = time.perf_counter()
+    shell = shape.boundary_points(dp, 3, 3)
+    t3 = time.perf_counter()
+    grid = round(2.0 / dp) ** 3
+    print(f"sphere of {len(triangles):,} triangles (made in {t1 - t0:.1f} s), dp = {dp:.5g}, "
+          f"{grid:,} lattice nodes over its bounding box")
+    print(f"fill: {t2 - t1:.1f} s, {len(filled):,} points, volume {len(filled) * dp ** 3 / (4 / 3 * np.pi):.5f} "
+          f"of the sphere's")
+    print(f"shell of 3 layers: {t3 - t2:.1f} s, {len(shell):,} points")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--case", default=CASE, help="the case file (default: the 3D dam break)")
@@ -260,9 +285,17 @@ def main(argv=None):
                         help="case overrides, e.g. --set solver.cell=h")
     parser.add_argument("--study", action="store_true", help="the optimisation study: every variant, plots")
     parser.add_argument("--out", default=os.path.join("out", "bench"), help="where --study writes")
+    parser.add_argument("--geometry", action="store_true",
+                        help="time sampling a mesh onto a lattice instead (--triangles-level, --nodes)")
+    parser.add_argument("--triangles-level", type=int, default=8,
+                        help="--geometry: the sphere's subdivision level (20 * 4^level triangles)")
+    parser.add_argument("--nodes", type=int, default=10_000_000, help="--geometry: lattice nodes")
     parser.add_argument("--repeats", type=int, default=2,
                         help="--study: rounds over the variants; each keeps its fastest round")
     args = parser.parse_args(argv)
+    if args.geometry:
+        geometry(args.triangles_level, args.nodes)
+        return
     overrides = {"solver.arch": args.arch}
     overrides.update(dict(parse_override(s) for s in args.set))
     print(f"{args.case}, {args.steps} steps, overrides {overrides}")

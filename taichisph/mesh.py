@@ -1,0 +1,209 @@
+"""Triangle meshes from files (STL, OBJ, PLY, VTK/VTU, ... through meshio) and which points lie
+inside them.
+
+Inside is decided by the winding number of the surface around a point, counted along rays: a ray
+from a point to infinity crosses the surface where it enters and leaves the solid, and the signed
+count of the crossings (by the side the triangle's normal faces) is the winding number, 1 inside a
+closed outward-oriented surface and 0 outside. Each point is counted along six rays (both ways
+along x, y and z) and the six counts are averaged, so that a ray through a small hole in the mesh
+gives one wrong count out of six and not a wrong answer: the robustness that the generalised winding
+number (Jacobson, Kavan & Sorkine-Hornung 2013, "Robust inside-outside segmentation using
+generalized winding numbers") gives, at the cost of a sort rather than a sum over all triangles
+per point. Points that share a ray (the rows of a lattice) share its crossings, so sampling a
+million triangles onto ten million lattice points is a few sorts of ten million numbers.
+
+A ray that meets an edge or a vertex exactly is resolved by simulation of simplicity (Edelsbrunner
+& Muecke 1990): the point is taken as moved by (eps, eps^2) in the ray's cross-section, and each
+edge is evaluated from its lower-numbered vertex, so the two triangles beside an edge claim the
+ray exactly once between them.
+"""
+from __future__ import annotations
+
+import math
+import os
+import warnings
+
+import numpy as np
+
+from .schema import CaseError
+
+
+class MeshFileError(Exception):
+    """A mesh file that cannot be used; `expected` says what was wanted (the caller names the key)."""
+
+    def __init__(self, value, expected):
+        super().__init__(expected)
+        self.value, self.expected = value, expected
+
+
+def read_triangles(path):
+    """(vertices (V, 3) float64, triangles (T, 3) int64) of the surface cells in a mesh file:
+    triangles as they are, quads and polygons split into fans. Vertices at the same coordinates are
+    merged so that neighbouring triangles share their edges; triangles of zero area are dropped with
+    a warning."""
+    import meshio
+
+    if not os.path.isfile(path):
+        raise MeshFileError(path, "an existing mesh file (STL, OBJ, PLY, VTK, VTU, ...)")
+    try:
+        mesh = meshio.read(path)
+    except Exception as err:  # meshio raises its own, numpy's and struct's errors for bad files
+        raise MeshFileError(path, f"a mesh file meshio can read ({type(err).__name__}: {err})") from None
+    points = np.asarray(mesh.points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] not in (2, 3):
+        raise MeshFileError(path, "a mesh with 3D points")
+    if points.shape[1] == 2:
+        points = np.column_stack([points, np.zeros(len(points))])
+    faces = []
+    for block in mesh.cells:
+        cells = np.asarray(block.data)
+        if block.type in ("triangle", "quad", "polygon") and cells.ndim == 2 and cells.shape[1] >= 3:
+            faces += [cells[:, [0, k, k + 1]] for k in range(1, cells.shape[1] - 1)]
+    if not faces:
+        raise MeshFileError(path, "a mesh with triangles (or quads); it has cells of types "
+                                  + (", ".join(sorted({b.type for b in mesh.cells})) or "none"))
+    triangles = np.concatenate(faces).astype(np.int64)
+    vertices, merged = np.unique(points, axis=0, return_inverse=True)
+    triangles = merged.reshape(-1)[triangles]
+    area = np.linalg.norm(np.cross(vertices[triangles[:, 1]] - vertices[triangles[:, 0]],
+                                   vertices[triangles[:, 2]] - vertices[triangles[:, 0]]), axis=1)
+    scale = np.ptp(vertices, axis=0).max() if len(vertices) else 0.0
+    degenerate = (area <= 1e-12 * scale * scale) | (triangles[:, 0] == triangles[:, 1]) \
+        | (triangles[:, 1] == triangles[:, 2]) | (triangles[:, 0] == triangles[:, 2])
+    if degenerate.all():
+        raise MeshFileError(path, "a mesh with triangles of non-zero area")
+    if degenerate.any():
+        warnings.warn(f"{path}: {int(degenerate.sum())} triangles of zero area skipped", stacklevel=2)
+    return vertices, triangles[~degenerate]
+
+
+def rotation_matrix(degrees):
+    """Rotations about x, then y, then z by the given angles in degrees: R = Rz Ry Rx."""
+    ax, ay, az = (math.radians(a) for a in degrees)
+    rx = np.array([[1, 0, 0], [0, math.cos(ax), -math.sin(ax)], [0, math.sin(ax), math.cos(ax)]])
+    ry = np.array([[math.cos(ay), 0, math.sin(ay)], [0, 1, 0], [-math.sin(ay), 0, math.cos(ay)]])
+    rz = np.array([[math.cos(az), -math.sin(az), 0], [math.sin(az), math.cos(az), 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def transform(vertices, scale=1.0, rotate=(0.0, 0.0, 0.0), translate=(0.0, 0.0, 0.0)):
+    """Scaled about the origin, then rotated (x, then y, then z, degrees), then translated."""
+    return (scale * vertices) @ rotation_matrix(rotate).T + np.asarray(translate, dtype=np.float64)
+
+
+def open_edges(triangles):
+    """The number of edges that an odd number of triangles share: 0 for a closed surface."""
+    edges = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    return int(np.count_nonzero(counts % 2))
+
+
+def _crossings(vertices, triangles, axis, columns, cell):
+    """Where rays along `axis` through `columns` ((C, 2) coordinates in the plane across the axis,
+    the axes after it in cyclic order) cross the surface: (column index, coordinate along the axis,
+    sign +1 where the triangle faces along the ray, -1 against it)."""
+    u, v = (axis + 1) % 3, (axis + 2) % 3
+    tri_uv = vertices[triangles][:, :, [u, v]]                  # (T, 3, 2)
+    origin = columns.min(axis=0)
+    lo = np.floor((tri_uv.min(axis=1) - origin) / cell).astype(np.int64)
+    hi = np.floor((tri_uv.max(axis=1) - origin) / cell).astype(np.int64)
+    col_cell = np.floor((columns - origin) / cell).astype(np.int64)
+    inside = np.all((hi >= 0) & (lo <= col_cell.max(axis=0)), axis=1)
+    tri_index = np.flatnonzero(inside)
+    lo, hi = np.maximum(lo[inside], 0), np.minimum(hi[inside], col_cell.max(axis=0))
+    width = col_cell[:, 1].max() + 1
+    # every (triangle, cell) pair its bounding box covers
+    nu, nv = hi[:, 0] - lo[:, 0] + 1, hi[:, 1] - lo[:, 1] + 1
+    count = nu * nv
+    pair_tri = np.repeat(tri_index, count)
+    within = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+    pair_cell = ((np.repeat(lo[:, 0], count) + within // np.repeat(nv, count)) * width
+                 + np.repeat(lo[:, 1], count) + within % np.repeat(nv, count))
+    # every column in each of those cells
+    col_key = col_cell[:, 0] * width + col_cell[:, 1]
+    order = np.argsort(col_key, kind="stable")
+    sorted_keys = col_key[order]
+    first, last = np.searchsorted(sorted_keys, pair_cell), np.searchsorted(sorted_keys, pair_cell, side="right")
+    many = last - first
+    cand_tri = np.repeat(pair_tri, many)
+    cand_col = order[np.repeat(first, many) + np.arange(many.sum()) - np.repeat(np.cumsum(many) - many, many)]
+    return _hits(vertices, triangles[cand_tri], cand_col, columns[cand_col], axis)
+
+
+def _hits(vertices, tris, cols, points, axis):
+    """The candidate (triangle, column) pairs whose ray passes through the triangle (simulation of
+    simplicity at edges), as (column, coordinate along the axis, sign)."""
+    u, v = (axis + 1) % 3, (axis + 2) % 3
+    p = vertices[tris]                                          # (K, 3, 3)
+    inside = np.ones(len(tris), bool)
+    d1, d2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
+    area = d1[:, u] * d2[:, v] - d1[:, v] * d2[:, u]            # the normal's component along the axis
+    for k in range(3):
+        a, b = tris[:, k], tris[:, (k + 1) % 3]
+        flip = a > b                                            # evaluate from the lower-numbered vertex
+        start = np.where(flip, b, a)
+        end = np.where(flip, a, b)
+        s, e = vertices[start], vertices[end]
+        du, dv = e[:, u] - s[:, u], e[:, v] - s[:, v]
+        f = du * (points[:, 1] - s[:, v]) - dv * (points[:, 0] - s[:, u])
+        tie = np.where(dv != 0, -dv, du)                        # the sign of f at p + (eps, eps^2)
+        f = np.where(f != 0, np.sign(f), np.sign(tie)) * np.where(flip, -1.0, 1.0)
+        inside &= f * np.sign(area) > 0
+    inside &= area != 0
+    p, points, area, cols = p[inside], points[inside], area[inside], cols[inside]
+    normal = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    along = p[:, 0, axis] - (normal[:, u] * (points[:, 0] - p[:, 0, u])
+                             + normal[:, v] * (points[:, 1] - p[:, 0, v])) / area
+    return cols, along, np.sign(area)
+
+
+def _columns(u, v):
+    """The distinct (u, v) pairs and each point's index into them (np.unique(axis=0) without its
+    slow sort of records)."""
+    order = np.lexsort((v, u))
+    su, sv = u[order], v[order]
+    new = np.ones(len(u), bool)
+    new[1:] = (su[1:] != su[:-1]) | (sv[1:] != sv[:-1])
+    index = np.empty(len(u), np.int64)
+    index[order] = np.cumsum(new) - 1
+    return np.column_stack([su[new], sv[new]]), index
+
+
+def winding_numbers(vertices, triangles, points, cell):
+    """The winding number of the surface around each point, the mean of the counts along six rays
+    (module docstring). `cell` is the size of the bins rays are matched to triangles in: about the
+    spacing of the points' rows (dp for a lattice)."""
+    points = np.asarray(points, dtype=np.float64)
+    total = np.zeros(len(points))
+    if not len(points):
+        return total
+    for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        columns, point_col = _columns(points[:, u], points[:, v])
+        col, along, sign = _crossings(vertices, triangles, axis, columns, cell)
+        # crossings and points in one order by (column, coordinate); a crossing sorts before a point
+        # at the same coordinate, so it counts as below it
+        keys_col = np.concatenate([col, point_col])
+        keys_along = np.concatenate([along, points[:, axis]])
+        is_point = np.concatenate([np.zeros(len(col), bool), np.ones(len(points), bool)])
+        order = np.lexsort((is_point, keys_along, keys_col))
+        signs = np.concatenate([sign, np.zeros(len(points))])[order]
+        running = np.cumsum(signs)
+        col_sorted = keys_col[order]
+        starts = np.searchsorted(col_sorted, np.arange(len(columns)))
+        before = np.concatenate([[0.0], running])[starts]       # the running sum before each column
+        column_total = np.bincount(col, weights=sign, minlength=len(columns))
+        slot = np.flatnonzero(is_point[order])
+        which = order[slot] - len(col)
+        below = running[slot] - before[col_sorted[slot]]
+        # up the axis: -(crossings below); down it: (crossings above) = total - below
+        total[which] += -below + (column_total[col_sorted[slot]] - below)
+    return total / 6.0
+
+
+def check_mesh_file(path, key):
+    """read_triangles, with a failure as a CaseError that names the case key."""
+    try:
+        return read_triangles(path)
+    except MeshFileError as err:
+        raise CaseError(key, err.value, err.expected) from None

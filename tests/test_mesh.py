@@ -1,0 +1,191 @@
+"""Geometry from mesh files: the inside of a closed surface against the analytic solid (sphere,
+box, a transformed box), the shell's depth, robustness to small holes and to rays through edges,
+water poured around a mesh pier, and the key-named errors."""
+import math
+import warnings
+
+import meshio
+import numpy as np
+import pytest
+
+from taichisph.case import CaseError, case_from_dict
+from taichisph.geometry import FLUID, build_particles
+from taichisph.mesh import rotation_matrix
+from taichisph.primitives import box_surface, cylinder_surface, icosphere
+
+
+def write(path, surface, binary=True):
+    vertices, triangles = surface
+    meshio.write(str(path), meshio.Mesh(vertices, [("triangle", triangles)]), binary=binary)
+    return str(path)
+
+
+def case3d(geometry, dp=0.05, size=(1.0, 1.0, 1.0), **extra):
+    raw = {"dim": 3, "dp": dp, "domain": {"min": [0, 0, 0], "max": list(size)}, "time": {"end": 0.5},
+           "physics": {"hswl": 0.5}, "geometry": geometry, **extra}
+    return case_from_dict(raw)
+
+
+def body_points(case, index):
+    p = build_particles(case)
+    return p.pos[p.body == index]
+
+
+def sorted_rows(points):
+    return points[np.lexsort(points.T[::-1])]
+
+
+def test_a_closed_sphere_fills_its_volume_and_its_shell_lies_within_layers_of_the_surface(tmp_path):
+    r, dp, layers, centre = 0.2, 0.01, 3, np.array([0.5, 0.5, 0.5])   # r / dp = 20
+    sphere = write(tmp_path / "sphere.stl", icosphere(5, r, centre))
+    fluid = body_points(case3d([{"fluid": {"mesh": {"file": sphere}}}], dp=dp), 0)
+    assert len(fluid) * dp ** 3 == pytest.approx(4 / 3 * math.pi * r ** 3, rel=0.01)
+    shell = body_points(case3d([{"fluid": {"box": {"min": [0, 0, 0], "max": [0.1, 0.1, 0.1]}}},
+                                {"boundary": {"mesh": {"file": sphere}, "layers": layers}}], dp=dp), 1)
+    depth = r - np.linalg.norm(shell - centre, axis=1)
+    assert depth.min() > 0 and depth.max() <= layers * dp + dp / 2
+    # and whole: every lattice point inside the sphere deeper than (layers - 1) dp is left out, none nearer
+    assert len(shell) == pytest.approx(np.count_nonzero(np.linalg.norm(fluid - centre, axis=1) > r - layers * dp),
+                                       rel=0.03)
+
+
+@pytest.mark.parametrize("entry", [{"fluid": {}}, {"boundary": {}}, {"boundary": {"layers": 2}}])
+def test_a_box_written_as_stl_gives_the_particles_of_the_same_box_entry(tmp_path, entry):
+    lo, hi = [0.2, 0.1, 0.0], [0.6, 0.45, 0.3]   # faces on the lattice: rays meet its faces' diagonals
+    stl = write(tmp_path / "box.stl", box_surface(lo, hi))
+    role = next(iter(entry))
+    water = [] if role == "fluid" else [{"fluid": {"box": {"min": [0.7, 0.7, 0], "max": [1, 1, 0.2]}}}]
+
+    def shape(kind):
+        return [*water, {role: {kind: {"file": stl} if kind == "mesh" else {"min": lo, "max": hi},
+                                **entry[role]}}]
+    from_box = body_points(case3d(shape("box")), len(water))
+    from_mesh = body_points(case3d(shape("mesh")), len(water))
+    assert len(from_mesh) == len(from_box) > 0
+    np.testing.assert_allclose(sorted_rows(from_mesh), sorted_rows(from_box), rtol=0, atol=1e-12)
+
+
+def test_a_scaled_rotated_translated_mesh_gives_the_transformed_shape(tmp_path):
+    # a 1 x 2 x 0.5 box at the origin, scaled to 0.3, turned 20 degrees about x and 30 about z, moved
+    stl = write(tmp_path / "unit.stl", box_surface([0, 0, 0], [1.0, 2.0, 0.5]), binary=False)
+    scale, angles, shift = 0.3, [20.0, 0.0, 30.0], np.array([0.5, 0.2, 0.3])
+    got = body_points(case3d([{"fluid": {"mesh": {"file": stl, "transform": {
+        "scale": scale, "rotate": angles, "translate": shift.tolist()}}}}], dp=0.02), 0)
+    # the analytic shape: lattice points whose pre-image lies in the box
+    axes = [0.01 + 0.02 * np.arange(50)] * 3
+    lattice = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
+    back = (lattice - shift) @ rotation_matrix(angles) / scale     # R^-1 = R^T, applied to rows
+    margin = 1e-9
+    expected = lattice[np.all((back > margin) & (back < [1.0 - margin, 2.0 - margin, 0.5 - margin]), axis=1)]
+    assert len(got) == len(expected) > 1000
+    np.testing.assert_allclose(sorted_rows(got), sorted_rows(expected), atol=1e-12)
+
+
+def test_small_holes_do_not_change_the_inside_and_are_named_in_a_warning(tmp_path):
+    vertices, triangles = icosphere(4, 0.2, (0.5, 0.5, 0.5))
+    whole = write(tmp_path / "whole.stl", (vertices, triangles))
+    holed = write(tmp_path / "holed.stl", (vertices, np.delete(triangles, [10, 400, 2000, 3000], axis=0)))
+    water = {"fluid": {"box": {"min": [0, 0, 0], "max": [0.1, 0.1, 0.1]}}}
+    expected = body_points(case3d([water, {"boundary": {"mesh": {"file": whole}, "solid": True}}], dp=0.02), 1)
+    with pytest.warns(UserWarning, match="12 edges belong to one triangle"):
+        case = case3d([water, {"boundary": {"mesh": {"file": holed}, "solid": True}}], dp=0.02)
+    np.testing.assert_array_equal(sorted_rows(body_points(case, 1)), sorted_rows(expected))
+
+
+def test_degenerate_triangles_are_skipped_with_a_warning(tmp_path):
+    vertices, triangles = box_surface([0.2, 0.2, 0.2], [0.6, 0.6, 0.6])
+    middle = 0.5 * (vertices[4] + vertices[5])            # halfway along an edge of the top face
+    sliver = np.array([[4, 8, 5]])                         # three points on one line: no area
+    stl = write(tmp_path / "sliver.stl", (np.concatenate([vertices, [middle]]), np.concatenate([triangles, sliver])))
+    with pytest.warns(UserWarning, match="1 triangles of zero area skipped"):
+        case = case3d([{"fluid": {"mesh": {"file": stl}}}])
+    assert len(body_points(case, 0)) == 8 ** 3
+
+
+def test_water_poured_around_a_mesh_pier_stays_out_of_it(tmp_path):
+    import taichisph as ts
+
+    pier = write(tmp_path / "pier.stl", cylinder_surface([0.45, 0.3, 0.0], [0.45, 0.3, 0.5], 0.12, 40))
+    raw = {"dim": 3, "dp": 0.04, "domain": {"min": [0, 0, 0], "max": [0.9, 0.6, 0.6]},
+           "physics": {"hswl": 0.36}, "time": {"end": 0.5},
+           "geometry": [{"fluid": {"box": {"min": [0, 0, 0], "max": [0.9, 0.6, 0.36]}}, "name": "water"},
+                        {"boundary": {"tank": {"min": [0, 0, 0], "max": [0.9, 0.6, 0.6]}, "open": "top"}},
+                        {"boundary": {"mesh": {"file": pier}}, "name": "pier"}]}
+    case = case_from_dict(raw)
+    start = build_particles(case)
+    fluid0 = start.pos[start.kind == FLUID]
+    assert not case.geometry[2].shape.covers(fluid0, case.dp).any()
+    assert len(fluid0) < 22 * 15 * 9 - 0.8 * math.pi * 0.12 ** 2 * 0.36 / 0.04 ** 3  # the pier took its share
+    sim = ts.Simulation(case, outputs=False)
+    sim.run()
+    end = sim.particles()
+    fluid = end["pos"][end["kind"] == FLUID]
+    assert len(fluid) == len(fluid0)
+    # The lattice points next to the surface start up to dp/10 outside it, and the water settles
+    # against the pier's particles by about dp/40: none may be inside by dp/4 or more, nor closer
+    # than dp/2 to a particle of the pier.
+    from taichisph.shapes import MeshShape
+    inner = MeshShape(*cylinder_surface([0.45, 0.3, -0.01], [0.45, 0.3, 0.49], 0.12 - 0.01, 40), case.domain.min)
+    assert not inner.covers(fluid, case.dp).any()
+    pier_particles = end["pos"][end["body"] == 2]
+    gaps = np.linalg.norm(fluid[:, None, :] - pier_particles[None, :, :], axis=2).min()
+    assert gaps > 0.5 * case.dp
+
+
+def test_bad_mesh_input_names_the_key_and_the_file(tmp_path):
+    water = {"fluid": {"box": {"min": [0, 0, 0], "max": [0.5, 0.5, 0.5]}}}
+
+    def fails(entry, match, dim=3):
+        with pytest.raises(CaseError, match=match):
+            if dim == 3:
+                case3d([water, entry])
+            else:
+                case_from_dict({"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1]},
+                                "time": {"end": 1}, "geometry": [entry]})
+
+    fails({"boundary": {"mesh": {"file": str(tmp_path / "absent.stl")}}},
+          r"'geometry\[1\]\.boundary\.mesh\.file'.*absent\.stl.*an existing mesh file")
+    garbage = tmp_path / "garbage.stl"
+    garbage.write_bytes(b"\x00\x01 this is not a mesh" * 3)
+    fails({"boundary": {"mesh": {"file": str(garbage)}}}, r"mesh\.file'.*garbage\.stl.*a mesh file meshio can read")
+    lines = tmp_path / "lines.vtu"
+    meshio.write(str(lines), meshio.Mesh(np.eye(3), [("line", np.array([[0, 1], [1, 2]]))]))
+    fails({"boundary": {"mesh": {"file": str(lines)}}}, r"mesh\.file'.*a mesh with triangles.*line")
+    far = write(tmp_path / "far.stl", box_surface([5, 5, 5], [6, 6, 6]))
+    fails({"boundary": {"mesh": {"file": far}}}, r"'geometry\[1\]\.boundary\.mesh\.file'.*far\.stl.*reaches into the domain")
+    fails({"fluid": {"mesh": {"file": far}}}, r"'geometry\[1\]\.fluid\.mesh'.*inside the domain")
+    vertices, triangles = box_surface([0.1, 0.1, 0.1], [0.4, 0.4, 0.4])
+    lid_off = write(tmp_path / "open.stl", (vertices, triangles[2:]))   # without the bottom face
+    fails({"fluid": {"mesh": {"file": lid_off}}}, r"fluid\.mesh\.file'.*open\.stl.*closed surface.*4 of its edges")
+    fails({"floating": {"mesh": {"file": lid_off}}, "density": 500},
+          r"floating\.mesh\.file'.*closed surface for a floating body")
+    fails({"boundary": {"box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "solid": True}}, r"boundary\.solid'.*only on a mesh")
+    box = write(tmp_path / "box.stl", box_surface([0.1, 0.1, 0.1], [0.4, 0.4, 0.4]))
+    fails({"boundary": {"mesh": {"file": box}, "solid": True, "layers": 2}}, r"boundary\.layers'.*no layers on a solid")
+    fails({"boundary": {"mesh": {"file": box, "transform": {"scale": -1}}}}, r"transform\.scale'.*> 0")
+    fails({"boundary": {"mesh": {"file": box, "transform": {"rotate": [1, 2]}}}}, r"transform\.rotate'.*3 numbers")
+    fails({"fluid": {"mesh": {"file": box}}}, r"'geometry\[0\]\.fluid\.mesh'.*a 3D case", dim=2)
+
+
+def test_a_floating_mesh_is_a_filled_body(tmp_path):
+    sphere = write(tmp_path / "ball.stl", icosphere(3, 0.1, (0.5, 0.5, 0.5)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        case = case3d([{"fluid": {"box": {"min": [0, 0, 0], "max": [1, 1, 0.3]}}},
+                       {"floating": {"mesh": {"file": sphere}}, "density": 500, "name": "ball"}], dp=0.02)
+    ball = body_points(case, 1)
+    filled = body_points(case3d([{"fluid": {"mesh": {"file": sphere}}}], dp=0.02), 0)
+    np.testing.assert_array_equal(sorted_rows(ball), sorted_rows(filled))   # all of it, not a shell
+
+
+def test_a_ray_through_an_edge_or_a_vertex_crosses_the_surface_once():
+    from taichisph.mesh import _crossings
+
+    vertices, triangles = box_surface([0, 0, 0], [1, 1, 1])  # each face split along a diagonal
+    s = np.linspace(0.0, 1.0, 11)[1:-1]
+    on_diagonals = np.concatenate([np.column_stack([s, s]), np.column_stack([s, 1 - s])])
+    on_the_centre = np.array([[0.5, 0.5]])                   # where both diagonals meet
+    columns = np.unique(np.concatenate([on_diagonals, on_the_centre]), axis=0)
+    col, along, sign = _crossings(vertices, triangles, 2, columns, 0.1)
+    assert np.array_equal(np.bincount(col, minlength=len(columns)), np.full(len(columns), 2))
+    assert np.array_equal(np.bincount(col, weights=sign), np.zeros(len(columns)))
