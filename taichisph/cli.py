@@ -1,4 +1,4 @@
-"""Command line: `taichisph run case.yaml`, `taichisph check case.yaml`, `taichisph movie out/<case>`,
+"""Command line: `taichisph run case.yaml`, `taichisph check case.yaml [--preview out.vtu]`, `taichisph movie out/<case>`,
 `taichisph info`.
 
 `mpiexec -n R taichisph run case.yaml` runs a case on R ranks, and `taichisph run case.yaml
@@ -63,12 +63,24 @@ def _is_ranks_option(argv, i):
 
 
 def cmd_check(args):
-    from .geometry import build_particles, smoothing_length, sound_speed
+    from .geometry import build_particles, default_layers, outward_normals, smoothing_length, sound_speed
 
     case = _load(args)
     p = build_particles(case)
     print(f"{case.name}: valid; {p.n} particles ({p.n_fluid} fluid, {p.n - p.n_fluid} boundary), "
           f"h = {smoothing_length(case):.4g} m, c0 = {sound_speed(case):.4g} m/s")
+    if args.preview:
+        import numpy as np
+
+        from .output.vtk import as_3d, write_points
+
+        normals = outward_normals(p, case.dp, default_layers(case))
+        write_points(args.preview, p.pos, {"body": p.body.astype(np.int32), "kind": p.kind.astype(np.int32),
+                                           "normal": as_3d(normals.astype(np.float32)),
+                                           "density": p.rho.astype(np.float32)})
+        names = ", ".join(f"{i} {b.name or b.role}" for i, b in enumerate(case.geometry))
+        print(f"wrote {args.preview}: the initial particles with body ({names}), kind (0 fluid, 1 boundary), "
+              f"the boundary particles' outward normal and density")
 
 
 def cmd_movie(args):
@@ -100,6 +112,9 @@ def main(argv=None):
         p.add_argument("--threads", type=int)
         p.add_argument("--precision", choices=["f32", "f64"])
         p.add_argument("--end", type=float, help="simulated time to stop at [s]")
+        if name == "check":
+            p.add_argument("--preview", metavar="FILE.vtu",
+                           help="write the initial particles (body, kind, normal) for ParaView, without running")
         if name == "run":
             p.add_argument("--resume", action="store_true",
                            help="continue from the newest valid checkpoint in the output folder")

@@ -118,3 +118,29 @@ def sound_speed(case):
 def eos_stiffness(case):
     """Tait B = c0^2 rho0 / gamma."""
     return sound_speed(case) ** 2 * case.physics.rho0 / case.physics.gamma
+
+
+def outward_normals(particles, dp, reach):
+    """Unit normals of the boundary particles pointing out of their body's material (fluid
+    particles: 0). Each is the negated first moment of the body's own particles within `reach` dp
+    (sum of the offsets to them), which points into the material near its surface; it is left 0
+    where that sum is below a tenth of a dp (deep inside a solid, where the offsets cancel).
+    Works on every shape alike, since it looks only at the particles a shape made."""
+    dim = particles.pos.shape[1]
+    normals = np.zeros_like(particles.pos)
+    span = int(math.ceil(reach))
+    offsets = np.array([o for o in np.ndindex(*(2 * span + 1,) * dim)]) - span
+    offsets = offsets[(offsets ** 2).sum(axis=1) <= reach * reach]
+    for body in np.unique(particles.body[particles.kind != FLUID]):
+        mine = np.flatnonzero(particles.body == body)
+        cell = np.rint((particles.pos[mine] - particles.pos[mine].min(axis=0)) / dp).astype(np.int64) + span
+        size = cell.max(axis=0) + span + 1
+        occupied = np.zeros(size, bool)
+        occupied[tuple(cell.T)] = True
+        moment = np.zeros((len(mine), dim))
+        for offset in offsets:
+            moment += occupied[tuple((cell + offset).T)][:, None] * offset
+        length = np.linalg.norm(moment, axis=1)
+        keep = length > 0.1
+        normals[mine[keep]] = -moment[keep] / length[keep, None]
+    return normals

@@ -189,3 +189,33 @@ def test_a_ray_through_an_edge_or_a_vertex_crosses_the_surface_once():
     col, along, sign = _crossings(vertices, triangles, 2, columns, 0.1)
     assert np.array_equal(np.bincount(col, minlength=len(columns)), np.full(len(columns), 2))
     assert np.array_equal(np.bincount(col, weights=sign), np.zeros(len(columns)))
+
+
+def test_check_preview_writes_the_initial_particles_with_body_kind_and_outward_normals(tmp_path, capsys):
+    import yaml
+
+    from taichisph.cli import main
+
+    write(tmp_path / "pier.stl", cylinder_surface([0.5, 0.3, 0.0], [0.5, 0.3, 0.45], 0.12, 40))
+    case = {"dim": 3, "dp": 0.04, "domain": {"min": [0, 0, 0], "max": [1.0, 0.6, 0.6]}, "time": {"end": 1},
+            "geometry": [{"fluid": {"box": {"min": [0, 0, 0], "max": [0.3, 0.6, 0.3]}}, "name": "water"},
+                         {"boundary": {"tank": {"min": [0, 0, 0], "max": [1.0, 0.6, 0.6]}, "open": "top"}},
+                         {"boundary": {"mesh": {"file": "pier.stl"}}, "name": "pier"}]}
+    (tmp_path / "case.yaml").write_text(yaml.safe_dump(case))
+    assert main(["check", str(tmp_path / "case.yaml"), "--preview", str(tmp_path / "preview.vtu")]) in (0, None)
+    assert "preview.vtu" in capsys.readouterr().out
+    data = meshio.read(tmp_path / "preview.vtu")
+    body, kind, normal, pos = data.point_data["body"], data.point_data["kind"], data.point_data["normal"], data.points
+    expected = build_particles(case_from_dict(case, source=str(tmp_path / "case.yaml")))
+    assert len(pos) == expected.n and np.array_equal(np.bincount(body), np.bincount(expected.body))
+    assert np.array_equal(kind[body == 0], np.zeros(expected.n_fluid))
+    assert np.all(normal[kind == 0] == 0)
+    # the pier's side: normals radial and outward (within 25 degrees: a radius of 3 dp is blocky on
+    # the lattice); the tank floor's top row: up, into the tank
+    # (its outer ring, further than the normals' reach of 4 dp from its ends)
+    radial = pos[:, :2] - [0.5, 0.3]
+    side = (body == 2) & (pos[:, 2] > 0.17) & (pos[:, 2] < 0.28) & (np.linalg.norm(radial, axis=1) > 0.07)
+    radial = radial[side] / np.linalg.norm(radial[side], axis=1)[:, None]
+    assert side.sum() > 40 and np.all((normal[side][:, :2] * radial).sum(axis=1) > 0.9)
+    top_of_floor = (body == 1) & np.isclose(pos[:, 2], -0.02) & np.all((pos[:, :2] > 0.1) & (pos[:, :2] < 0.5), axis=1)
+    assert top_of_floor.sum() > 20 and np.allclose(normal[top_of_floor], [0, 0, 1], atol=1e-6)

@@ -18,6 +18,15 @@ def as_3d(points):
     return np.column_stack([points, np.zeros(len(points))])
 
 
+def write_points(path, points, point_data):
+    """One .vtu of points with their data (written whole or not at all)."""
+    n = len(points)
+    mesh = meshio.Mesh(as_3d(np.asarray(points, np.float32)), [("vertex", np.arange(n, dtype=np.int64).reshape(-1, 1))],
+                       point_data=point_data)
+    with atomic_path(path) as tmp:
+        meshio.write(tmp, mesh, file_format="vtu", binary=True)
+
+
 class VTKWriter:
     def __init__(self, out_dir, name):
         self.dir = os.path.join(out_dir, "vtk")
@@ -47,23 +56,16 @@ class VTKWriter:
 
     def write(self, snap, time, index):
         file = self._file(index)
-        n = len(snap["id"])
-        mesh = meshio.Mesh(
-            as_3d(snap["pos"].astype(np.float32)),
-            [("vertex", np.arange(n, dtype=np.int64).reshape(-1, 1))],
-            point_data={
-                "velocity": as_3d(snap["vel"].astype(np.float32)),
-                "speed": np.linalg.norm(snap["vel"], axis=1).astype(np.float32),
-                "density": snap["rho"].astype(np.float32),
-                "pressure": snap["press"].astype(np.float32),
-                "mass": snap["mass"].astype(np.float32),
-                "kind": snap["kind"].astype(np.int32),
-                "id": snap["id"].astype(np.int32),
-                "body": snap["body"].astype(np.int32),
-            },
-        )
-        with atomic_path(file) as tmp:
-            meshio.write(tmp, mesh, file_format="vtu", binary=True)
+        write_points(file, snap["pos"], {
+            "velocity": as_3d(snap["vel"].astype(np.float32)),
+            "speed": np.linalg.norm(snap["vel"], axis=1).astype(np.float32),
+            "density": snap["rho"].astype(np.float32),
+            "pressure": snap["press"].astype(np.float32),
+            "mass": snap["mass"].astype(np.float32),
+            "kind": snap["kind"].astype(np.int32),
+            "id": snap["id"].astype(np.int32),
+            "body": snap["body"].astype(np.int32),
+        })
         self.entries.append((time, self._relative(file)))
         self._write_index()
 
