@@ -15,7 +15,7 @@ import yaml
 from .bodies import moves
 from .output.frames import FIELDS as FRAME_FIELDS
 from .case_floating import BODY_KEYS, FLOATING, check_floating
-from .case_mesh import MeshEntry, check_closed
+from .case_mesh import MeshEntry, TerrainEntry, check_closed
 from .case_motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from .shapes import make_shape
 from .schema import Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join
@@ -35,12 +35,15 @@ BOUNDARY = OneOf(
     {"box": Box(doc="a solid block (an obstacle), filled on the dp lattice"),
      "tank": Box(doc="walls around this box, outside it: the box is the inside of the tank"),
      "mesh": MeshEntry(doc="a solid from a closed surface: its shell of `layers` particles inside the "
-                           "surface (or all of it with `solid`), on the case's lattice domain.min + (i + 1/2) dp")},
+                           "surface (or all of it with `solid`), on the case's lattice domain.min + (i + 1/2) dp"),
+     "terrain": TerrainEntry(doc="the ground under a surface of heights on a grid: `layers` particles below "
+                                 "it (normal to it), or down to the domain's floor with `solid`; water below it "
+                                 "is taken away")},
     extra={"open": Faces(default=[], doc="tank faces left without a wall"),
            "layers": Number(None, low=1, integer=True,
                             doc="wall thickness in particles; default enough to cover 2h; a box with "
                                 "layers is hollow (its outer layers only)"),
-           "solid": Flag(False, doc="mesh: the whole solid, not its shell")},
+           "solid": Flag(False, doc="mesh, terrain: the whole solid, not its shell")},
     doc="dynamic boundary particles: they hold the water; fixed, or moved by a prescribed `motion`")
 GEOMETRY_ENTRY = Section({
     "fluid": Raw(default=None, values="a fluid shape (below)", then=FLUID, doc="this entry makes water"),
@@ -262,10 +265,11 @@ def _check_geometry(entry, path, ctx):
     kind = kinds[0]
     body = GEOMETRY_ENTRY.fields[kind].then.check(getattr(entry, kind), _join(path, kind), ctx)
     body.role, body.path = kind, path
-    if getattr(body, "solid", False) and body.kind != "mesh":
-        raise CaseError(_join(path, f"{kind}.solid"), True, "solid only on a mesh (a box is filled unless it has layers)")
+    if getattr(body, "solid", False) and body.kind not in ("mesh", "terrain"):
+        raise CaseError(_join(path, f"{kind}.solid"), True,
+                        "solid only on a mesh or a terrain (a box is filled unless it has layers)")
     if getattr(body, "solid", False) and body.layers:
-        raise CaseError(_join(path, f"{kind}.layers"), body.layers, "no layers on a solid mesh (it is filled)")
+        raise CaseError(_join(path, f"{kind}.layers"), body.layers, f"no layers on a solid {body.kind} (it is filled)")
     if body.kind == "mesh":
         check_closed(body, path)
     body.shape = make_shape(body, ctx["origin"])
@@ -338,9 +342,10 @@ def _check_consistency(case):
                             f"< {3 * support:g} m)")
     for body in case.geometry:
         if body.role != "fluid":
-            if body.kind == "mesh" and any(body.shape.max[a] < lo[a] or body.shape.min[a] > hi[a] for a in range(3)):
-                raise CaseError(_join(body.path, f"{body.role}.mesh.file"), body.shape.file,
-                                f"a mesh that reaches into the domain {lo} - {hi} (its bounding box is "
+            if body.kind in ("mesh", "terrain") and any(body.shape.max[a] < lo[a] or body.shape.min[a] > hi[a]
+                                                        for a in range(case.dim)):
+                raise CaseError(_join(body.path, f"{body.role}.{body.kind}.file"), body.shape.file,
+                                f"a {body.kind} that reaches into the domain {lo} - {hi} (its bounding box is "
                                 f"{body.shape.min} - {body.shape.max})")
             continue
         for axis in range(case.dim):

@@ -151,11 +151,87 @@ class MeshShape:
         covered[near] = self._inside(points[near], dp)
         return covered
 
+
+class TerrainShape:
+    """The ground under a surface z = h(x) (2D) or h(x, y) (3D) given at the nodes of a grid
+    (`axes`: the grid's coordinates along each horizontal axis, increasing; `heights`: h at the
+    nodes, indexed [x] or [x, y]), linear (bilinear) between them; it exists over the grid's
+    horizontal extent only. On the case's lattice like a mesh. As a boundary: the lattice points
+    below the surface whose distance to it, normal to the surface, is within `layers` dp (a vertical
+    depth of layers dp sqrt(1 + |grad h|^2)); with `solid`, all of the ground down to the domain's
+    floor. Fluid below the surface is taken away (water poured onto a beach)."""
+
+    kind = "terrain"
+
+    def __init__(self, axes, heights, origin, solid=False, file=None):
+        self.axes = [np.asarray(a, np.float64) for a in axes]
+        self.heights = np.asarray(heights, np.float64)
+        self.origin = np.asarray(origin, np.float64)
+        self.solid, self.file = solid, file
+        self.min = [a[0] for a in self.axes] + [float(self.heights.min())]
+        self.max = [a[-1] for a in self.axes] + [float(self.heights.max())]
+        slopes = np.gradient(self.heights, *self.axes)
+        slopes = slopes if isinstance(slopes, (list, tuple)) else [slopes]
+        self.stretch = np.sqrt(1.0 + sum(g * g for g in slopes))   # 1 / cos(slope) at the nodes
+
+    def _at(self, values, horizontal):
+        """`values` (given at the grid's nodes) at the points' horizontal coordinates, (bi)linear;
+        and whether each point is over the grid."""
+        over = np.all([(horizontal[:, a] >= ax[0]) & (horizontal[:, a] <= ax[-1])
+                       for a, ax in enumerate(self.axes)], axis=0)
+        weights, corners = [], []
+        for a, ax in enumerate(self.axes):
+            x = np.clip(horizontal[:, a], ax[0], ax[-1])
+            k = np.clip(np.searchsorted(ax, x, side="right") - 1, 0, len(ax) - 2)
+            weights.append((x - ax[k]) / (ax[k + 1] - ax[k]))
+            corners.append((k, k + 1))
+        result = np.zeros(len(horizontal))
+        for pick in np.ndindex(*(2,) * len(self.axes)):
+            w = np.prod([weights[a] if p else 1.0 - weights[a] for a, p in enumerate(pick)], axis=0)
+            result += w * values[tuple(corners[a][p] for a, p in enumerate(pick))]
+        return result, over
+
+    def _columns(self, dp):
+        """The lattice's vertical lines over the grid: their horizontal coordinates."""
+        axes = []
+        for a, ax in enumerate(self.axes):
+            lo = math.ceil((ax[0] - self.origin[a]) / dp - 0.5)
+            hi = math.floor((ax[-1] - self.origin[a]) / dp - 0.5)
+            axes.append(self.origin[a] + (np.arange(lo, hi + 1) + 0.5) * dp)
+        grids = np.meshgrid(*axes, indexing="ij")
+        return np.stack([g.transpose().ravel() for g in grids], axis=1)
+
+    def fill(self, dp):
+        return self.boundary_points(dp, None, None, solid=True)
+
+    def boundary_points(self, dp, layers, default_layers, solid=None):
+        solid = self.solid if solid is None else solid
+        columns = self._columns(dp)
+        surface, _ = self._at(self.heights, columns)
+        z0 = self.origin[-1]
+        top = np.ceil((surface - z0) / dp - 0.5).astype(np.int64) - 1     # the highest node below h
+        if solid:
+            bottom = np.zeros(len(columns), np.int64)
+        else:
+            depth = (layers or default_layers) * dp * self._at(self.stretch, columns)[0]
+            bottom = np.maximum(np.ceil((surface - depth - z0) / dp - 0.5).astype(np.int64), 0)
+        count = np.maximum(top - bottom + 1, 0)
+        k = np.repeat(bottom, count) + np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+        points = np.column_stack([np.repeat(columns, count, axis=0), z0 + (k + 0.5) * dp])
+        return points[np.lexsort(points.T)]    # x fastest, then y, then z: the lattice order
+
+    def covers(self, points, dp):
+        surface, over = self._at(self.heights, points[:, :-1])
+        return over & (points[:, -1] < surface)
+
 def make_shape(body, origin):
     """The shape object of a checked geometry entry (its `kind` and the namespace the schema made);
     `origin`: the lattice origin of shapes that have no corner of their own (the domain's min)."""
     if body.kind == "tank":
         return TankShape(body.shape.min, body.shape.max, body.open)
+    if body.kind == "terrain":
+        return TerrainShape(body.shape.axes, body.shape.heights, origin, solid=getattr(body, "solid", False),
+                            file=body.shape.file)
     if body.kind == "mesh":
         return MeshShape(body.shape.vertices, body.shape.triangles, origin, solid=getattr(body, "solid", False),
                          file=body.shape.file)
