@@ -219,3 +219,17 @@ def test_check_preview_writes_the_initial_particles_with_body_kind_and_outward_n
     assert side.sum() > 40 and np.all((normal[side][:, :2] * radial).sum(axis=1) > 0.9)
     top_of_floor = (body == 1) & np.isclose(pos[:, 2], -0.02) & np.all((pos[:, :2] > 0.1) & (pos[:, :2] < 0.5), axis=1)
     assert top_of_floor.sum() > 20 and np.allclose(normal[top_of_floor], [0, 0, 1], atol=1e-6)
+
+
+def test_the_bundled_jacket_is_what_its_script_writes(tmp_path):
+    import importlib.util
+    import os
+
+    from conftest import ROOT
+
+    spec = importlib.util.spec_from_file_location("make_jacket", os.path.join(ROOT, "tools", "make_jacket.py"))
+    make_jacket = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(make_jacket)
+    make_jacket.main(["--out", str(tmp_path / "jacket.stl")])
+    bundled = os.path.join(ROOT, "cases", "structures", "jacket.stl")
+    assert (tmp_path / "jacket.stl").read_bytes() == open(bundled, "rb").read()
