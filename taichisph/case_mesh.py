@@ -33,18 +33,19 @@ TRANSFORM = Section({
 }, default={}, doc="placing the mesh: scale, then rotate, then translate; metres after it")
 
 
-class MeshEntry(Spec):
+class MeshEntry(Section):
     """`{file: ..., transform: {...}}`: a surface of triangles (or quads), read and placed."""
 
-    FIELDS = {"file": Text(doc="STL, OBJ, PLY, VTK, VTU or another format meshio reads; relative to "
-                               "the case file"),
-              "transform": TRANSFORM}
+    def __init__(self, doc=""):
+        super().__init__({"file": Text(doc="STL, OBJ, PLY, VTK, VTU or another format meshio reads; "
+                                           "relative to the case file"),
+                          "transform": TRANSFORM}, doc=doc)
 
     def describe(self):
         return "`{file: ..., transform: {scale, rotate, translate}}`, a closed surface (3D)"
 
     def check(self, value, path, ctx):
-        section = Section(self.FIELDS).check(value, path, ctx)
+        section = super().check(value, path, ctx)
         if ctx["dim"] != 3:
             raise CaseError(path, value, "a 3D case (a mesh is a surface in 3D)")
         file = section.file if os.path.isabs(section.file) else os.path.join(ctx["case_dir"], section.file)
@@ -70,20 +71,23 @@ def check_closed(body, path):
                                           "belong to one triangle only)")
 
 
-class TerrainEntry(Spec):
+class TerrainEntry(Section):
     """`{file: ..., origin: [...], spacing: [...]}`: ground heights on a grid."""
 
-    FIELDS = {"file": Text(doc="a CSV of x, z (2D) or x, y, z (3D) rows covering a grid (any order, a "
-                               "header line allowed), or an .npy array of heights (2D: [x]; 3D: [y, x], "
-                               "rows along y) with `origin` and `spacing`; relative to the case file"),
-              "origin": Raw(None, values="a list of dim - 1 numbers", doc=".npy: the first node's x (and y) [m]"),
-              "spacing": Raw(None, values="a list of dim - 1 numbers > 0", doc=".npy: the nodes' spacing [m]")}
+    def __init__(self, doc=""):
+        super().__init__({
+            "file": Text(doc="a CSV of x, z (2D) or x, y, z (3D) rows covering a grid (any order, a header "
+                             "line allowed), or an .npy array of heights (2D: [x]; 3D: [y, x], rows along y) "
+                             "with `origin` and `spacing`; relative to the case file"),
+            "origin": Raw(None, values="a list of dim - 1 numbers", doc=".npy: the first node's x (and y) [m]"),
+            "spacing": Raw(None, values="a list of dim - 1 numbers > 0", doc=".npy: the nodes' spacing [m]")},
+            doc=doc)
 
     def describe(self):
         return "`{file: ..., origin: [...], spacing: [...]}`, heights on a grid"
 
     def check(self, value, path, ctx):
-        section = Section(self.FIELDS).check(value, path, ctx)
+        section = super().check(value, path, ctx)
         key, horizontal = _join(path, "file"), ctx["dim"] - 1
         file = section.file if os.path.isabs(section.file) else os.path.join(ctx["case_dir"], section.file)
         if not os.path.isfile(file):

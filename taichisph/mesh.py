@@ -104,9 +104,10 @@ def _crossings(vertices, triangles, axis, columns, cell):
     sign +1 where the triangle faces along the ray, -1 against it)."""
     u, v = (axis + 1) % 3, (axis + 2) % 3
     tri_uv = vertices[triangles][:, :, [u, v]]                  # (T, 3, 2)
+    tri_min, tri_max = tri_uv.min(axis=1), tri_uv.max(axis=1)
     origin = columns.min(axis=0)
-    lo = np.floor((tri_uv.min(axis=1) - origin) / cell).astype(np.int64)
-    hi = np.floor((tri_uv.max(axis=1) - origin) / cell).astype(np.int64)
+    lo = np.floor((tri_min - origin) / cell).astype(np.int64)
+    hi = np.floor((tri_max - origin) / cell).astype(np.int64)
     col_cell = np.floor((columns - origin) / cell).astype(np.int64)
     inside = np.all((hi >= 0) & (lo <= col_cell.max(axis=0)), axis=1)
     tri_index = np.flatnonzero(inside)
@@ -127,7 +128,11 @@ def _crossings(vertices, triangles, axis, columns, cell):
     many = last - first
     cand_tri = np.repeat(pair_tri, many)
     cand_col = order[np.repeat(first, many) + np.arange(many.sum()) - np.repeat(np.cumsum(many) - many, many)]
-    return _hits(vertices, triangles[cand_tri], cand_col, columns[cand_col], axis)
+    # most small triangles' boxes miss the ray of the cell they touch: drop those pairs cheaply
+    ray = columns[cand_col]
+    near = np.all((ray >= tri_min[cand_tri]) & (ray <= tri_max[cand_tri]), axis=1)
+    cand_tri, cand_col = cand_tri[near], cand_col[near]
+    return _hits(vertices, triangles[cand_tri], cand_col, ray[near], axis)
 
 
 def _hits(vertices, tris, cols, points, axis):
@@ -199,6 +204,29 @@ def winding_numbers(vertices, triangles, points, cell):
         # up the axis: -(crossings below); down it: (crossings above) = total - below
         total[which] += -below + (column_total[col_sorted[slot]] - below)
     return total / 6.0
+
+
+def winding_on_lattice(vertices, triangles, axes):
+    """winding_numbers at the nodes of a lattice, given by its coordinates along x, y and z
+    (increasing): the points' rows are the lattice's lines, so each line's crossings are binned by
+    the node above them and summed along it, with no sort. Returns an array indexed [z, y, x] (x
+    fastest when flattened, the lattice order of the shapes)."""
+    axes = [np.asarray(a, np.float64) for a in axes]
+    total = np.zeros([len(a) for a in axes])                          # [x, y, z] here
+    cell = min(float(np.min(np.diff(a))) if len(a) > 1 else 1.0 for a in axes)
+    for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        gu, gv = np.meshgrid(axes[u], axes[v], indexing="ij")
+        columns = np.column_stack([gu.ravel(), gv.ravel()])           # column index = i_u * n_v + i_v
+        col, along, sign = _crossings(vertices, triangles, axis, columns, cell)
+        n = len(axes[axis])
+        node = np.searchsorted(axes[axis], along, side="left")      # the first node at or above it
+        delta = np.bincount(col * (n + 1) + node, weights=sign, minlength=len(columns) * (n + 1))
+        delta = delta.reshape(len(axes[u]), len(axes[v]), n + 1)
+        below = np.cumsum(delta, axis=2)[:, :, :n]
+        estimate = delta.sum(axis=2)[:, :, None] - 2 * below        # up the line plus down it
+        total += estimate.transpose(np.argsort([u, v, axis]))
+    return (total / 6.0).transpose(2, 1, 0)
 
 
 def check_mesh_file(path, key):

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from .mesh import winding_numbers
+from .mesh import winding_numbers, winding_on_lattice
 
 
 def lattice(lo, hi, dp):
@@ -112,28 +112,27 @@ class MeshShape:
         self.min, self.max = vertices.min(axis=0).tolist(), vertices.max(axis=0).tolist()
 
     def _grid(self, dp, pad):
-        """The lattice nodes over the bounding box and `pad` nodes beyond it, as (points with x
-        fastest, the grid's shape (nz, ny, nx))."""
+        """The lattice over the bounding box and `pad` nodes beyond it: its coordinates along x, y
+        and z, and which of its nodes are inside, indexed [z, y, x]."""
         lo = np.floor((np.asarray(self.min) - self.origin) / dp - 0.5).astype(np.int64) - pad
         hi = np.ceil((np.asarray(self.max) - self.origin) / dp - 0.5).astype(np.int64) + pad
         axes = [self.origin[a] + (np.arange(lo[a], hi[a] + 1) + 0.5) * dp for a in range(3)]
-        grids = np.meshgrid(*axes, indexing="ij")
-        points = np.stack([g.transpose().ravel() for g in grids], axis=1)
-        return points, tuple(len(a) for a in axes[::-1])
+        return axes, winding_on_lattice(self.vertices, self.triangles, axes) > 0.5
 
-    def _inside(self, points, dp):
-        return winding_numbers(self.vertices, self.triangles, points, dp) > 0.5
+    @staticmethod
+    def _points(axes, mask):
+        """The coordinates of the nodes where mask [z, y, x] holds, x fastest."""
+        z, y, x = np.nonzero(mask)
+        return np.column_stack([axes[0][x], axes[1][y], axes[2][z]])
 
     def fill(self, dp):
-        points, _ = self._grid(dp, 0)
-        return points[self._inside(points, dp)]
+        return self._points(*self._grid(dp, 0))
 
     def boundary_points(self, dp, layers, default_layers):
         layers = layers or default_layers
         if self.solid:
             return self.fill(dp)
-        points, shape = self._grid(dp, layers + 1)
-        inside = self._inside(points, dp).reshape(shape)
+        axes, inside = self._grid(dp, layers + 1)
         near_outside = np.zeros_like(inside)
         outside = ~inside
         reach = range(-layers, layers + 1)
@@ -142,13 +141,13 @@ class MeshShape:
                 for dx in reach:
                     if 0 < dx * dx + dy * dy + dz * dz <= layers * layers:
                         near_outside |= np.roll(outside, (dz, dy, dx), axis=(0, 1, 2))
-        return points[(inside & near_outside).ravel()]
+        return self._points(axes, inside & near_outside)
 
     def covers(self, points, dp):
         """Points inside the solid. Fluid on the same lattice keeps dp from the solid's particles."""
         covered = np.zeros(len(points), bool)
         near = np.all((points >= np.asarray(self.min) - dp) & (points <= np.asarray(self.max) + dp), axis=1)
-        covered[near] = self._inside(points[near], dp)
+        covered[near] = winding_numbers(self.vertices, self.triangles, points[near], dp) > 0.5
         return covered
 
 
@@ -229,10 +228,9 @@ def make_shape(body, origin):
     `origin`: the lattice origin of shapes that have no corner of their own (the domain's min)."""
     if body.kind == "tank":
         return TankShape(body.shape.min, body.shape.max, body.open)
+    solid = body.role == "floating" or getattr(body, "solid", False)   # a floating body is filled
     if body.kind == "terrain":
-        return TerrainShape(body.shape.axes, body.shape.heights, origin, solid=getattr(body, "solid", False),
-                            file=body.shape.file)
+        return TerrainShape(body.shape.axes, body.shape.heights, origin, solid=solid, file=body.shape.file)
     if body.kind == "mesh":
-        return MeshShape(body.shape.vertices, body.shape.triangles, origin, solid=getattr(body, "solid", False),
-                         file=body.shape.file)
+        return MeshShape(body.shape.vertices, body.shape.triangles, origin, solid=solid, file=body.shape.file)
     return BoxShape(body.shape.min, body.shape.max)

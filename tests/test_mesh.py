@@ -233,3 +233,17 @@ def test_the_bundled_jacket_is_what_its_script_writes(tmp_path):
     make_jacket.main(["--out", str(tmp_path / "jacket.stl")])
     bundled = os.path.join(ROOT, "cases", "structures", "jacket.stl")
     assert (tmp_path / "jacket.stl").read_bytes() == open(bundled, "rb").read()
+
+
+def test_the_lattice_path_and_the_point_path_count_the_same_winding_numbers():
+    from taichisph.mesh import winding_numbers, winding_on_lattice
+
+    vertices, triangles = icosphere(3, 0.2, (0.5, 0.5, 0.5))
+    triangles = np.delete(triangles, [3, 100, 700], axis=0)          # holes: the counts disagree near them
+    axes = [0.27 + 0.02 * np.arange(24), 0.26 + 0.021 * np.arange(23), 0.25 + 0.019 * np.arange(27)]
+    grid = winding_on_lattice(vertices, triangles, axes)
+    z, y, x = np.meshgrid(*[np.arange(len(a)) for a in axes[::-1]], indexing="ij")
+    points = np.column_stack([axes[0][x.ravel()], axes[1][y.ravel()], axes[2][z.ravel()]])
+    pointwise = winding_numbers(vertices, triangles, points, 0.019)
+    assert np.any((pointwise % 1) != 0)                               # some rays did pass through holes
+    np.testing.assert_array_equal(grid.ravel(), pointwise)
