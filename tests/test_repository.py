@@ -64,7 +64,7 @@ def test_the_case_reference_is_current():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-@pytest.mark.parametrize("name", ["formulation.md", "cases.md", "validation.md", "performance.md"])
+@pytest.mark.parametrize("name", ["formulation.md", "cases.md", "validation.md", "performance.md", "geometry.md"])
 def test_every_document_the_readme_links_exists(name):
     readme = open(os.path.join(ROOT, "README.md")).read()
     assert f"docs/{name}" in readme
