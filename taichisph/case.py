@@ -17,6 +17,7 @@ from .output.frames import FIELDS as FRAME_FIELDS
 from .case_floating import BODY_KEYS, FLOATING, check_floating
 from .case_mesh import MeshEntry, TerrainEntry, check_closed
 from .case_motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
+from .geometry import default_layers
 from .shapes import make_shape
 from .schema import Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join
 
@@ -43,7 +44,9 @@ BOUNDARY = OneOf(
            "layers": Number(None, low=1, integer=True,
                             doc="wall thickness in particles; default enough to cover 2h; a box with "
                                 "layers is hollow (its outer layers only)"),
-           "solid": Flag(False, doc="mesh, terrain: the whole solid, not its shell")},
+           "solid": Flag(False, doc="mesh, terrain: the whole solid, not its shell"),
+           "flip": Flag(False, doc="an open mesh (a sheet): its layers on the side its normals face, "
+                                   "not behind it")},
     doc="dynamic boundary particles: they hold the water; fixed, or moved by a prescribed `motion`")
 GEOMETRY_ENTRY = Section({
     "fluid": Raw(default=None, values="a fluid shape (below)", then=FLUID, doc="this entry makes water"),
@@ -245,8 +248,8 @@ def case_from_dict(raw, overrides=None, source="<dict>"):
         raise CaseError("dim", dim, "2 or 3")
     ctx = {"dim": dim, "case_dir": os.path.dirname(os.path.abspath(source)) if os.path.isfile(source) else "."}
     case = SCHEMA.check(raw, "", ctx)
-    ctx["origin"] = case.domain.min
     case.dim = dim
+    ctx["origin"], ctx["default_layers"] = case.domain.min, default_layers(case)
     case.name = case.name or "case"
     case.source = source
     case.raw = raw
@@ -272,7 +275,9 @@ def _check_geometry(entry, path, ctx):
         raise CaseError(_join(path, f"{kind}.layers"), body.layers, f"no layers on a solid {body.kind} (it is filled)")
     if body.kind == "mesh":
         check_closed(body, path)
-    body.shape = make_shape(body, ctx["origin"])
+    if getattr(body, "flip", False) and (body.kind != "mesh" or not body.shape.open_edges or body.solid):
+        raise CaseError(_join(path, f"{kind}.flip"), True, "flip only on an open mesh (a sheet) that is not solid")
+    body.shape = make_shape(body, ctx["origin"], ctx["default_layers"])
     body.name = entry.name
     body.motion = []
     check_floating(entry, body, path, ctx)

@@ -57,7 +57,6 @@ def check_floating(entry, body, path, ctx):
     if (entry.density is None) == (entry.mass is None):
         raise CaseError(_join(path, "density"), entry.density,
                         "exactly one of 'density' or 'mass' for a floating body")
-    body.layers = None  # a filled block (geometry.py)
     body.density, body.mass = entry.density, entry.mass
     body.centre = entry.centre
     body.inertia = _inertia(entry.inertia, _join(path, "inertia"), dim)

@@ -9,7 +9,7 @@ import warnings
 import numpy as np
 from types import SimpleNamespace
 
-from .mesh import check_mesh_file, open_edges, transform
+from .mesh import check_mesh_file, open_edges, signed_volume, transform
 from .schema import CaseError, Number, Raw, Section, Spec, Text, Vector, _join
 
 
@@ -52,20 +52,24 @@ class MeshEntry(Section):
         vertices, triangles = check_mesh_file(file, _join(path, "file"))
         t = section.transform
         vertices = transform(vertices, t.scale, t.rotate, t.translate)
-        return SimpleNamespace(file=section.file, vertices=vertices, triangles=triangles,
-                               open_edges=open_edges(triangles))
+        holes = open_edges(triangles)
+        if not holes and signed_volume(vertices, triangles) < 0:
+            triangles = triangles[:, ::-1]       # faces turned inwards (some CAD exports): outwards
+        return SimpleNamespace(file=section.file, vertices=vertices, triangles=triangles, open_edges=holes)
 
 
 def check_closed(body, path):
-    """A fluid or floating mesh must be closed (its inside is what it fills); a boundary mesh with
-    holes is sampled all the same (the winding number tolerates small ones), with a warning."""
+    """A fluid or floating mesh must be closed (its inside is what it fills). A boundary mesh may be
+    open: a sheet, whose layers lie behind it; a `solid` one with holes is filled all the same (the
+    winding number tolerates small ones), with a warning."""
     holes = body.shape.open_edges
     if not holes:
         return
     key = _join(path, f"{body.role}.mesh.file")
     if body.role == "boundary":
-        warnings.warn(f"{key}: {body.shape.file} is not closed ({holes} edges belong to one triangle only); "
-                      "its inside is taken by winding numbers, which small holes do not change", stacklevel=2)
+        if body.solid:
+            warnings.warn(f"{key}: {body.shape.file} is not closed ({holes} edges belong to one triangle only); "
+                          "its inside is taken by winding numbers, which small holes do not change", stacklevel=2)
         return
     raise CaseError(key, body.shape.file, f"a closed surface for a {body.role} body ({holes} of its edges "
                                           "belong to one triangle only)")

@@ -77,7 +77,7 @@ def build_particles(case):
             parts.append((pts, vel, rho, FLUID, index))
     reach = 2 * smoothing_length(case)
     for index, body in boundaries:
-        pts = body.shape.boundary_points(dp, body.layers, default_layers(case))
+        pts = body.shape.boundary_points(dp)
         depth = np.zeros(len(pts))
         for fluid in fluids:
             lo, hi = np.asarray(fluid.shape.min[:-1]), np.asarray(fluid.shape.max[:-1])

@@ -91,11 +91,42 @@ def transform(vertices, scale=1.0, rotate=(0.0, 0.0, 0.0), translate=(0.0, 0.0, 
     return (scale * vertices) @ rotation_matrix(rotate).T + np.asarray(translate, dtype=np.float64)
 
 
+def _directed_edges(triangles):
+    return np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
+
+
 def open_edges(triangles):
     """The number of edges that an odd number of triangles share: 0 for a closed surface."""
-    edges = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
-    _, counts = np.unique(edges, axis=0, return_counts=True)
+    _, counts = np.unique(np.sort(_directed_edges(triangles), axis=1), axis=0, return_counts=True)
     return int(np.count_nonzero(counts % 2))
+
+
+def signed_volume(vertices, triangles):
+    """The volume a closed surface encloses, negative when its triangles face inwards."""
+    a, b, c = (vertices[triangles[:, k]] for k in range(3))
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+
+def extrude(vertices, triangles, thickness):
+    """A closed slab behind an open surface: the surface, a copy moved `thickness` against its
+    vertex normals (area-weighted face normals, unit length), facing the other way, and walls joining
+    the two along the surface's boundary edges. Its inside is what lies within about `thickness`
+    behind the surface (on the side away from the normals)."""
+    a, b, c = (vertices[triangles[:, k]] for k in range(3))
+    face = np.cross(b - a, c - a)                                     # area-weighted normals
+    normal = np.zeros_like(vertices)
+    for k in range(3):
+        np.add.at(normal, triangles[:, k], face)
+    normal /= np.maximum(np.linalg.norm(normal, axis=1), 1e-300)[:, None]
+    n = len(vertices)
+    back = vertices - thickness * normal
+    edges = _directed_edges(triangles)
+    _, index, counts = np.unique(np.sort(edges, axis=1), axis=0, return_inverse=True, return_counts=True)
+    rim = edges[counts[index.reshape(-1)] == 1]                        # a -> b as its triangle runs
+    i, j = rim[:, 0], rim[:, 1]
+    walls = np.concatenate([np.stack([i, i + n, j + n], 1), np.stack([i, j + n, j], 1)])
+    return (np.concatenate([vertices, back]),
+            np.concatenate([triangles, triangles[:, ::-1] + n, walls]))
 
 
 def _crossings(vertices, triangles, axis, columns, cell):

@@ -4,7 +4,8 @@ Every shape offers the same four things, so geometry.py builds particles without
 shape it has, and a new shape touches nothing but this module and the schema:
 - `min`, `max`: its bounding box (a tank's is its interior, where the water goes);
 - `fill(dp)`: the lattice points inside it (a fluid, or a solid block);
-- `boundary_points(dp, layers, default_layers)`: the particles of a wall or structure made from it;
+- `boundary_points(dp)`: the particles of a wall or structure made from it (`layers` thick, a
+  number each shape is made with);
 - `covers(points, dp)`: which fluid points it takes away (a solid; a tank takes none).
 
 Lattices are square/cubic with spacing dp. A box holds the points min + (i + 1/2) dp inside it, so its
@@ -16,7 +17,7 @@ import math
 
 import numpy as np
 
-from .mesh import winding_numbers, winding_on_lattice
+from .mesh import extrude, winding_numbers, winding_on_lattice
 
 
 def lattice(lo, hi, dp):
@@ -32,21 +33,21 @@ def lattice(lo, hi, dp):
 
 class BoxShape:
     """An axis-aligned block `{min, max}`: filled on its own lattice; with `layers`, hollow (its
-    outer rows only)."""
+    outer rows only; None: filled)."""
 
     kind = "box"
 
-    def __init__(self, lo, hi):
-        self.min, self.max = list(lo), list(hi)
+    def __init__(self, lo, hi, layers=None):
+        self.min, self.max, self.layers = list(lo), list(hi), layers
 
     def fill(self, dp):
         return lattice(self.min, self.max, dp)
 
-    def boundary_points(self, dp, layers, default_layers):
+    def boundary_points(self, dp):
         pts = self.fill(dp)
-        if layers:  # a hollow obstacle
+        if self.layers:  # a hollow obstacle
             depth = np.minimum(pts - np.asarray(self.min), np.asarray(self.max) - pts).min(axis=1)
-            pts = pts[depth < layers * dp]
+            pts = pts[depth < self.layers * dp]
         return pts
 
     def covers(self, points, dp):
@@ -63,17 +64,17 @@ class TankShape:
 
     kind = "tank"
 
-    def __init__(self, lo, hi, open_faces):
-        self.min, self.max, self.open = list(lo), list(hi), list(open_faces)
+    def __init__(self, lo, hi, open_faces, layers):
+        self.min, self.max, self.open, self.layers = list(lo), list(hi), list(open_faces), layers
 
     def fill(self, dp):
         raise ValueError("a tank is walls around a box, not a region to fill")
 
-    def boundary_points(self, dp, layers, default_layers):
+    def boundary_points(self, dp):
         """`layers` rows outside the interior box. Lower walls are aligned to min and upper walls to
         max (min - (k + 1/2) dp and max + (k + 1/2) dp), so a tank whose size is not a whole number
         of dp still gets every wall whole."""
-        layers = layers or default_layers
+        layers = self.layers
         lo, hi = self.min, self.max
         axes, outside = [], []
         for a in range(len(lo)):
@@ -97,27 +98,32 @@ class TankShape:
 
 
 class MeshShape:
-    """A closed triangle surface read from a file (mesh.py), on the lattice origin + (i + 1/2) dp
-    of the whole case (origin: the domain's lower corner), so meshes, and boxes whose corners lie on
-    that lattice, share one lattice and keep dp from each other. Inside is a winding number above
-    1/2. As a boundary it is the solid's shell: the lattice points inside within `layers` dp of the
-    surface (of a point outside it), or the whole solid with `solid`."""
+    """A triangle surface read from a file (mesh.py), on the lattice origin + (i + 1/2) dp of the
+    whole case (origin: the domain's lower corner), so meshes, and boxes whose corners lie on that
+    lattice, share one lattice and keep dp from each other. Inside is a winding number above 1/2.
+    As a boundary, a closed surface makes the solid's shell (the lattice points inside within
+    `layers` dp of a point outside it), or the whole solid with `solid`; an open one (a sheet) makes
+    the `layers` dp behind it, on the side away from its normals (towards them with `flip`): the
+    inside of the slab mesh.extrude closes it into."""
 
     kind = "mesh"
 
-    def __init__(self, vertices, triangles, origin, solid=False, file=None):
-        self.vertices, self.triangles, self.file = vertices, triangles, file
+    def __init__(self, vertices, triangles, origin, layers, solid=False, file=None, closed=True, flip=False):
+        self.vertices, self.triangles, self.file = vertices, triangles[:, ::-1] if flip else triangles, file
         self.origin = np.asarray(origin, dtype=np.float64)
-        self.solid = solid
+        self.layers, self.solid, self.closed = layers, solid, closed
+        self._slabs = {}
         self.min, self.max = vertices.min(axis=0).tolist(), vertices.max(axis=0).tolist()
 
-    def _grid(self, dp, pad):
-        """The lattice over the bounding box and `pad` nodes beyond it: its coordinates along x, y
-        and z, and which of its nodes are inside, indexed [z, y, x]."""
-        lo = np.floor((np.asarray(self.min) - self.origin) / dp - 0.5).astype(np.int64) - pad
-        hi = np.ceil((np.asarray(self.max) - self.origin) / dp - 0.5).astype(np.int64) + pad
+    def _grid(self, dp, pad, surface=None):
+        """The lattice over the bounding box of `surface` (default this mesh's) and `pad` nodes
+        beyond it: its coordinates along x, y and z, and which of its nodes are inside, indexed
+        [z, y, x]."""
+        vertices, triangles = surface or (self.vertices, self.triangles)
+        lo = np.floor((vertices.min(axis=0) - self.origin) / dp - 0.5).astype(np.int64) - pad
+        hi = np.ceil((vertices.max(axis=0) - self.origin) / dp - 0.5).astype(np.int64) + pad
         axes = [self.origin[a] + (np.arange(lo[a], hi[a] + 1) + 0.5) * dp for a in range(3)]
-        return axes, winding_on_lattice(self.vertices, self.triangles, axes) > 0.5
+        return axes, winding_on_lattice(vertices, triangles, axes) > 0.5
 
     @staticmethod
     def _points(axes, mask):
@@ -128,10 +134,18 @@ class MeshShape:
     def fill(self, dp):
         return self._points(*self._grid(dp, 0))
 
-    def boundary_points(self, dp, layers, default_layers):
-        layers = layers or default_layers
+    def _slab(self, dp):
+        """A sheet closed into the slab `layers` dp thick behind it (made once per dp)."""
+        if dp not in self._slabs:
+            self._slabs[dp] = extrude(self.vertices, self.triangles, self.layers * dp)
+        return self._slabs[dp]
+
+    def boundary_points(self, dp):
+        layers = self.layers
         if self.solid:
             return self.fill(dp)
+        if not self.closed:
+            return self._points(*self._grid(dp, 0, self._slab(dp)))
         axes, inside = self._grid(dp, layers + 1)
         near_outside = np.zeros_like(inside)
         outside = ~inside
@@ -144,10 +158,12 @@ class MeshShape:
         return self._points(axes, inside & near_outside)
 
     def covers(self, points, dp):
-        """Points inside the solid. Fluid on the same lattice keeps dp from the solid's particles."""
+        """Points inside the solid (a sheet: inside its slab; boundary_points made it). Fluid on the
+        same lattice keeps dp from the solid's particles."""
+        vertices, triangles = (self.vertices, self.triangles) if self.closed or self.solid else self._slab(dp)
         covered = np.zeros(len(points), bool)
-        near = np.all((points >= np.asarray(self.min) - dp) & (points <= np.asarray(self.max) + dp), axis=1)
-        covered[near] = winding_numbers(self.vertices, self.triangles, points[near], dp) > 0.5
+        near = np.all((points >= vertices.min(axis=0) - dp) & (points <= vertices.max(axis=0) + dp), axis=1)
+        covered[near] = winding_numbers(vertices, triangles, points[near], dp) > 0.5
         return covered
 
 
@@ -162,11 +178,11 @@ class TerrainShape:
 
     kind = "terrain"
 
-    def __init__(self, axes, heights, origin, solid=False, file=None):
+    def __init__(self, axes, heights, origin, layers, solid=False, file=None):
         self.axes = [np.asarray(a, np.float64) for a in axes]
         self.heights = np.asarray(heights, np.float64)
         self.origin = np.asarray(origin, np.float64)
-        self.solid, self.file = solid, file
+        self.layers, self.solid, self.file = layers, solid, file
         self.min = [a[0] for a in self.axes] + [float(self.heights.min())]
         self.max = [a[-1] for a in self.axes] + [float(self.heights.max())]
         slopes = np.gradient(self.heights, *self.axes)
@@ -201,9 +217,9 @@ class TerrainShape:
         return np.stack([g.transpose().ravel() for g in grids], axis=1)
 
     def fill(self, dp):
-        return self.boundary_points(dp, None, None, solid=True)
+        return self.boundary_points(dp, solid=True)
 
-    def boundary_points(self, dp, layers, default_layers, solid=None):
+    def boundary_points(self, dp, solid=None):
         solid = self.solid if solid is None else solid
         columns = self._columns(dp)
         surface, _ = self._at(self.heights, columns)
@@ -212,7 +228,7 @@ class TerrainShape:
         if solid:
             bottom = np.zeros(len(columns), np.int64)
         else:
-            depth = (layers or default_layers) * dp * self._at(self.stretch, columns)[0]
+            depth = self.layers * dp * self._at(self.stretch, columns)[0]
             bottom = np.maximum(np.ceil((surface - depth - z0) / dp - 0.5).astype(np.int64), 0)
         count = np.maximum(top - bottom + 1, 0)
         k = np.repeat(bottom, count) + np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
@@ -223,14 +239,18 @@ class TerrainShape:
         surface, over = self._at(self.heights, points[:, :-1])
         return over & (points[:, -1] < surface)
 
-def make_shape(body, origin):
+def make_shape(body, origin, default_layers):
     """The shape object of a checked geometry entry (its `kind` and the namespace the schema made);
-    `origin`: the lattice origin of shapes that have no corner of their own (the domain's min)."""
-    if body.kind == "tank":
-        return TankShape(body.shape.min, body.shape.max, body.open)
+    `origin`: the lattice origin of shapes that have no corner of their own (the domain's min);
+    `default_layers`: the wall thickness where the entry gives none (a box is filled then)."""
+    layers = getattr(body, "layers", None)
     solid = body.role == "floating" or getattr(body, "solid", False)   # a floating body is filled
+    if body.kind == "tank":
+        return TankShape(body.shape.min, body.shape.max, body.open, layers or default_layers)
     if body.kind == "terrain":
-        return TerrainShape(body.shape.axes, body.shape.heights, origin, solid=solid, file=body.shape.file)
+        return TerrainShape(body.shape.axes, body.shape.heights, origin, layers or default_layers, solid=solid,
+                            file=body.shape.file)
     if body.kind == "mesh":
-        return MeshShape(body.shape.vertices, body.shape.triangles, origin, solid=solid, file=body.shape.file)
-    return BoxShape(body.shape.min, body.shape.max)
+        return MeshShape(body.shape.vertices, body.shape.triangles, origin, layers or default_layers, solid=solid,
+                         file=body.shape.file, closed=body.shape.open_edges == 0, flip=getattr(body, "flip", False))
+    return BoxShape(body.shape.min, body.shape.max, None if body.role == "floating" else layers)

@@ -8,7 +8,7 @@ from taichisph.shapes import TankShape
 
 def test_tank_walls_are_whole_when_the_tank_is_not_a_multiple_of_dp():
     dp, layers = 0.1, 2
-    walls = TankShape([0.0, 0.0], [1.0, 0.67], open_faces=[]).boundary_points(dp, layers, layers)
+    walls = TankShape([0.0, 0.0], [1.0, 0.67], open_faces=[], layers=layers).boundary_points(dp)
     for axis, (lo, hi) in enumerate(((0.0, 1.0), (0.0, 0.67))):
         below = np.unique(np.round(walls[walls[:, axis] < lo, axis], 9))
         above = np.unique(np.round(walls[walls[:, axis] > hi, axis], 9))

@@ -247,3 +247,50 @@ def test_the_lattice_path_and_the_point_path_count_the_same_winding_numbers():
     pointwise = winding_numbers(vertices, triangles, points, 0.019)
     assert np.any((pointwise % 1) != 0)                               # some rays did pass through holes
     np.testing.assert_array_equal(grid.ravel(), pointwise)
+
+
+def sheet(corners):
+    """A quad of two triangles, normal by the right-hand rule over the corners' order."""
+    return np.asarray(corners, float), np.array([[0, 1, 2], [0, 2, 3]])
+
+
+def test_an_open_sheet_has_its_layers_behind_it_or_in_front_with_flip(tmp_path):
+    floor = write(tmp_path / "floor.stl", sheet([[0, 0, 0.2], [1, 0, 0.2], [1, 1, 0.2], [0, 1, 0.2]]))  # normal up
+    water = {"fluid": {"box": {"min": [0, 0, 0.4], "max": [1, 1, 0.6]}}}
+
+    def layer_box(lo, hi):
+        return body_points(case3d([water, {"boundary": {"box": {"min": [0, 0, lo], "max": [1, 1, hi]}}}]), 1)
+    below = body_points(case3d([water, {"boundary": {"mesh": {"file": floor}, "layers": 3}}]), 1)
+    np.testing.assert_allclose(sorted_rows(below), sorted_rows(layer_box(0.05, 0.2)), atol=1e-12)
+    above = body_points(case3d([water, {"boundary": {"mesh": {"file": floor}, "layers": 2, "flip": True}}]), 1)
+    np.testing.assert_allclose(sorted_rows(above), sorted_rows(layer_box(0.2, 0.3)), atol=1e-12)
+
+
+def test_a_sloping_sheet_makes_the_ground_a_terrain_of_the_same_slope_makes(tmp_path):
+    # a plane rising 1 in 2 along x over the whole width, normal up-and-back
+    slope = write(tmp_path / "slope.stl", sheet([[0, 0, 0.1], [1, 0, 0.6], [1, 1, 0.6], [0, 1, 0.1]]))
+    grid = tmp_path / "slope.csv"
+    np.savetxt(grid, [[x, y, 0.1 + 0.5 * x] for x in (0.0, 1.0) for y in (0.0, 1.0)], delimiter=",")
+    water = {"fluid": {"box": {"min": [0, 0, 0.5], "max": [0.2, 1, 0.7]}}}
+    from_sheet = body_points(case3d([water, {"boundary": {"mesh": {"file": slope}, "layers": 3}}], dp=0.02), 1)
+    from_grid = body_points(case3d([water, {"boundary": {"terrain": {"file": str(grid)}, "layers": 3}}], dp=0.02), 1)
+    # the slab's ends are square to the slope, the terrain's vertical: compare away from them
+    middle = lambda p: p[(p[:, 0] > 0.1) & (p[:, 0] < 0.9)]   # noqa: E731
+    np.testing.assert_allclose(sorted_rows(middle(from_sheet)), sorted_rows(middle(from_grid)), atol=1e-12)
+
+
+def test_an_inside_out_closed_mesh_is_turned_the_right_way(tmp_path):
+    vertices, triangles = box_surface([0.2, 0.1, 0.0], [0.6, 0.45, 0.3])
+    inverted = write(tmp_path / "inverted.stl", (vertices, triangles[:, ::-1]))
+    right = write(tmp_path / "right.stl", (vertices, triangles))
+    np.testing.assert_array_equal(body_points(case3d([{"fluid": {"mesh": {"file": inverted}}}]), 0),
+                                  body_points(case3d([{"fluid": {"mesh": {"file": right}}}]), 0))
+
+
+def test_flip_only_on_an_open_sheet(tmp_path):
+    box = write(tmp_path / "box.stl", box_surface([0.1, 0.1, 0.1], [0.4, 0.4, 0.4]))
+    water = {"fluid": {"box": {"min": [0, 0, 0], "max": [0.5, 0.5, 0.5]}}}
+    with pytest.raises(CaseError, match=r"'geometry\[1\]\.boundary\.flip'.*only on an open mesh"):
+        case3d([water, {"boundary": {"mesh": {"file": box}, "flip": True}}])
+    with pytest.raises(CaseError, match=r"boundary\.flip'.*only on an open mesh"):
+        case3d([water, {"boundary": {"box": {"min": [0.1, 0.1, 0.1], "max": [0.4, 0.4, 0.4]}, "flip": True}}])
