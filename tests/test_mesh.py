@@ -294,3 +294,35 @@ def test_flip_only_on_an_open_sheet(tmp_path):
         case3d([water, {"boundary": {"mesh": {"file": box}, "flip": True}}])
     with pytest.raises(CaseError, match=r"boundary\.flip'.*only on an open mesh"):
         case3d([water, {"boundary": {"box": {"min": [0.1, 0.1, 0.1], "max": [0.4, 0.4, 0.4]}, "flip": True}}])
+
+
+def test_a_moving_mesh_and_a_floating_mesh_run_like_the_same_boxes(tmp_path):
+    """The shape changes only which particles there are: a paddle and a floating block written as
+    STL move, step for step, exactly as the same `box` entries do."""
+    import taichisph as ts
+
+    paddle = {"min": [0.1, 0.0, 0.0], "max": [0.2, 0.4, 0.4]}
+    block = {"min": [0.5, 0.1, 0.2], "max": [0.7, 0.3, 0.35]}
+    files = {k: write(tmp_path / f"{k}.stl", box_surface(b["min"], b["max"])) for k, b in
+             (("paddle", paddle), ("block", block))}
+
+    def run(kind):
+        def shape(name, box):
+            return {"mesh": {"file": files[name]}} if kind == "mesh" else {"box": box}
+        case = case_from_dict({
+            "dim": 3, "dp": 0.05, "domain": {"min": [0, 0, 0], "max": [1.0, 0.4, 0.6]}, "time": {"end": 1},
+            "physics": {"hswl": 0.3},
+            "geometry": [{"fluid": {"box": {"min": [0, 0, 0], "max": [1.0, 0.4, 0.3]}}},
+                         {"boundary": {"tank": {"min": [0, 0, 0], "max": [1.0, 0.4, 0.6]}, "open": "top"}},
+                         {"boundary": shape("paddle", paddle), "name": "paddle",
+                          "motion": {"type": "sinusoidal", "amplitude": [0.02, 0, 0], "period": 0.5}},
+                         {"floating": shape("block", block), "density": 500, "name": "block"}]})
+        sim = ts.Simulation(case, outputs=False)
+        sim.advance(40)
+        return sim.particles(), sim.bodies()
+    box_particles, box_bodies = run("box")
+    mesh_particles, mesh_bodies = run("mesh")
+    for key in ("pos", "vel", "rho", "body"):
+        np.testing.assert_array_equal(mesh_particles[key], box_particles[key])
+    np.testing.assert_array_equal(mesh_bodies["block"]["centre"], box_bodies["block"]["centre"])
+    assert np.linalg.norm(box_bodies["paddle"]["velocity"]) > 0    # it did move
