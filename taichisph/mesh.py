@@ -205,6 +205,29 @@ def _columns(u, v):
     return np.column_stack([su[new], sv[new]]), index
 
 
+def _counts_along(vertices, triangles, points, axis, cell):
+    """For rays along `axis` through the points: the signed crossings below each point (a crossing
+    at the point's own coordinate counts as below it) and on its whole line."""
+    u, v = (axis + 1) % 3, (axis + 2) % 3
+    columns, point_col = _columns(points[:, u], points[:, v])
+    col, along, sign = _crossings(vertices, triangles, axis, columns, cell)
+    # crossings and points in one order by (column, coordinate), a crossing before a point at the same
+    keys_col = np.concatenate([col, point_col])
+    keys_along = np.concatenate([along, points[:, axis]])
+    is_point = np.concatenate([np.zeros(len(col), bool), np.ones(len(points), bool)])
+    order = np.lexsort((is_point, keys_along, keys_col))
+    running = np.cumsum(np.concatenate([sign, np.zeros(len(points))])[order])
+    col_sorted = keys_col[order]
+    starts = np.searchsorted(col_sorted, np.arange(len(columns)))
+    before = np.concatenate([[0.0], running])[starts]           # the running sum before each column
+    slot = np.flatnonzero(is_point[order])
+    below, line = np.empty(len(points)), np.empty(len(points))
+    which = order[slot] - len(col)
+    below[which] = running[slot] - before[col_sorted[slot]]
+    line[which] = np.bincount(col, weights=sign, minlength=len(columns))[col_sorted[slot]]
+    return below, line
+
+
 def winding_numbers(vertices, triangles, points, cell):
     """The winding number of the surface around each point, the mean of the counts along six rays
     (module docstring). `cell` is the size of the bins rays are matched to triangles in: about the
@@ -214,27 +237,23 @@ def winding_numbers(vertices, triangles, points, cell):
     if not len(points):
         return total
     for axis in range(3):
-        u, v = (axis + 1) % 3, (axis + 2) % 3
-        columns, point_col = _columns(points[:, u], points[:, v])
-        col, along, sign = _crossings(vertices, triangles, axis, columns, cell)
-        # crossings and points in one order by (column, coordinate); a crossing sorts before a point
-        # at the same coordinate, so it counts as below it
-        keys_col = np.concatenate([col, point_col])
-        keys_along = np.concatenate([along, points[:, axis]])
-        is_point = np.concatenate([np.zeros(len(col), bool), np.ones(len(points), bool)])
-        order = np.lexsort((is_point, keys_along, keys_col))
-        signs = np.concatenate([sign, np.zeros(len(points))])[order]
-        running = np.cumsum(signs)
-        col_sorted = keys_col[order]
-        starts = np.searchsorted(col_sorted, np.arange(len(columns)))
-        before = np.concatenate([[0.0], running])[starts]       # the running sum before each column
-        column_total = np.bincount(col, weights=sign, minlength=len(columns))
-        slot = np.flatnonzero(is_point[order])
-        which = order[slot] - len(col)
-        below = running[slot] - before[col_sorted[slot]]
-        # up the axis: -(crossings below); down it: (crossings above) = total - below
-        total[which] += -below + (column_total[col_sorted[slot]] - below)
+        below, line = _counts_along(vertices, triangles, points, axis, cell)
+        total += -below + (line - below)        # up the axis: -(crossings below); down it: those above
     return total / 6.0
+
+
+def behind_sheet(vertices, triangles, points, cell):
+    """Whether each point lies behind an open surface (on the side away from its normals), seen
+    along the axis its mean normal is closest to: the ray from the point along that axis, towards
+    the normals, leaves through the sheet's back. For a sea bed, a beach or a ramp: all below it."""
+    points = np.asarray(points, dtype=np.float64)
+    a, b, c = (vertices[triangles[:, k]] for k in range(3))
+    mean = np.cross(b - a, c - a).sum(axis=0)
+    axis = int(np.argmax(np.abs(mean)))
+    if not len(points):
+        return np.zeros(0, bool)
+    below, line = _counts_along(vertices, triangles, points, axis, cell)
+    return (line - below if mean[axis] > 0 else -below) > 0.5
 
 
 def winding_on_lattice(vertices, triangles, axes):

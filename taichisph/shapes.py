@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from .mesh import extrude, winding_numbers, winding_on_lattice
+from .mesh import behind_sheet, extrude, winding_numbers, winding_on_lattice
 
 
 def lattice(lo, hi, dp):
@@ -158,12 +158,16 @@ class MeshShape:
         return self._points(axes, inside & near_outside)
 
     def covers(self, points, dp):
-        """Points inside the solid (a sheet: inside its slab; boundary_points made it). Fluid on the
-        same lattice keeps dp from the solid's particles."""
-        vertices, triangles = (self.vertices, self.triangles) if self.closed or self.solid else self._slab(dp)
+        """Points inside the solid; for a sheet, inside its slab or behind it (mesh.behind_sheet:
+        water poured onto a beach keeps above it). Fluid on the same lattice keeps dp from the
+        solid's particles."""
+        sheet = not (self.closed or self.solid)
+        vertices, triangles = self._slab(dp) if sheet else (self.vertices, self.triangles)
         covered = np.zeros(len(points), bool)
         near = np.all((points >= vertices.min(axis=0) - dp) & (points <= vertices.max(axis=0) + dp), axis=1)
         covered[near] = winding_numbers(vertices, triangles, points[near], dp) > 0.5
+        if sheet:
+            covered |= behind_sheet(self.vertices, self.triangles, points, dp)
         return covered
 
 

@@ -271,12 +271,17 @@ def test_a_sloping_sheet_makes_the_ground_a_terrain_of_the_same_slope_makes(tmp_
     slope = write(tmp_path / "slope.stl", sheet([[0, 0, 0.1], [1, 0, 0.6], [1, 1, 0.6], [0, 1, 0.1]]))
     grid = tmp_path / "slope.csv"
     np.savetxt(grid, [[x, y, 0.1 + 0.5 * x] for x in (0.0, 1.0) for y in (0.0, 1.0)], delimiter=",")
-    water = {"fluid": {"box": {"min": [0, 0, 0.5], "max": [0.2, 1, 0.7]}}}
-    from_sheet = body_points(case3d([water, {"boundary": {"mesh": {"file": slope}, "layers": 3}}], dp=0.02), 1)
-    from_grid = body_points(case3d([water, {"boundary": {"terrain": {"file": str(grid)}, "layers": 3}}], dp=0.02), 1)
+    water = {"fluid": {"box": {"min": [0, 0, 0], "max": [1, 1, 0.4]}}}     # poured over it, to 0.4 m
+    sheet_case = build_particles(case3d([water, {"boundary": {"mesh": {"file": slope}, "layers": 3}}], dp=0.02))
+    grid_case = build_particles(case3d([water, {"boundary": {"terrain": {"file": str(grid)}, "layers": 3}}], dp=0.02))
     # the slab's ends are square to the slope, the terrain's vertical: compare away from them
     middle = lambda p: p[(p[:, 0] > 0.1) & (p[:, 0] < 0.9)]   # noqa: E731
-    np.testing.assert_allclose(sorted_rows(middle(from_sheet)), sorted_rows(middle(from_grid)), atol=1e-12)
+    np.testing.assert_allclose(sorted_rows(middle(sheet_case.pos[sheet_case.body == 1])),
+                               sorted_rows(middle(grid_case.pos[grid_case.body == 1])), atol=1e-12)
+    # the water under the sheet is taken away, as under the terrain: the same water everywhere
+    fluid = sheet_case.pos[sheet_case.kind == FLUID]
+    assert np.all(fluid[:, 2] > 0.1 + 0.5 * fluid[:, 0])
+    np.testing.assert_array_equal(fluid, grid_case.pos[grid_case.kind == FLUID])
 
 
 def test_an_inside_out_closed_mesh_is_turned_the_right_way(tmp_path):
