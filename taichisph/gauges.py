@@ -69,8 +69,10 @@ class Readings:
     """What the gauges read at one time, each computed at most once (and only if a gauge needs
     it), over all ranks of a multi-process run."""
 
-    def __init__(self, sim):
+    def __init__(self, sim, bodies=None):
         self.sim = sim
+        if bodies is not None:  # the forces are in the bodies' report already
+            self.body_forces = {k: bodies[name]["force"] for k, name in sim.body_names.items()}
 
     @cached_property
     def probe(self):

@@ -259,13 +259,12 @@ class Simulation(Solver):
         t = self.time
         gauge_due = t >= self.next_gauge - 1e-12 or (force_output and t > self.last_gauge_row + 1e-12)
         if self.outputs and (self.gauges or self.track_bodies) and gauge_due:
-            values = self.gauge_values()  # on every rank: the sums are global
+            report = self.bodies() if self.track_bodies else None  # on every rank: the sums are global
+            values = self.gauge_values(report)  # force gauges read the report's forces
             if self.table:
                 self.table.write(t, [values[c] for c in self.table.columns])
-            if self.track_bodies:
-                report = self.bodies()
-                if self.body_table:
-                    self.body_table.write(t, body_report.row(self.case, report))
+            if self.body_table:
+                self.body_table.write(t, body_report.row(self.case, report))
             self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
             self.last_gauge_row = t  # a forced output at this time writes no second row
         if t >= self.next_output - 1e-12 or force_output:

@@ -173,9 +173,10 @@ class Solver:
         front = self.domain.max(float(x.max()) if len(x) else -np.inf)
         return front if np.isfinite(front) else float("nan")
 
-    def gauge_values(self):
-        """{column: value} of every gauge now (the neighbour list must be current)."""
-        readings = Readings(self)
+    def gauge_values(self, bodies=None):
+        """{column: value} of every gauge now (the neighbour list must be current); `bodies`, what
+        self.bodies() returned now, spares the force gauges a second pass over the boundary."""
+        readings = Readings(self, bodies)
         values = {}
         for g in self.gauges:
             values.update(zip(g.columns, g.values(readings)))

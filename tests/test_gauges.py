@@ -7,7 +7,9 @@ import math
 import numpy as np
 import pytest
 
+import taichisph as ts
 from conftest import fluid_block
+from taichisph.case import case_from_dict
 
 
 def block(quiet, gauges):
@@ -49,3 +51,26 @@ def test_wall_sensor_probes_one_and_a_half_h_into_the_fluid(quiet):
     values = sim.gauge_values()
     assert values["P_wall"] == pytest.approx(values["P_probe"], rel=1e-12)
     assert values["P_wall"] == pytest.approx(100 + 2000 * (1.0 - 1.5 * h), rel=0.01)
+
+
+def test_force_gauges_and_bodies_csv_read_one_pass_over_the_boundary(tmp_path, monkeypatch):
+    """At a gauge time with bodies.csv on, the force gauge takes its force from the bodies' report:
+    the boundary-force kernel runs once, and the two files agree to the bit."""
+    raw = {"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [2, 1]}, "time": {"end": 0.05, "gauge_every": 0.01},
+           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2, 0.5]}}},
+                        {"boundary": {"tank": {"min": [0, 0], "max": [2, 1]}, "open": "top"}},
+                        {"boundary": {"box": {"min": [0.9, 0], "max": [1.1, 0.3]}}, "name": "block"}],
+           "gauges": [{"type": "force", "name": "F", "body": "block"}],
+           "output": {"dir": str(tmp_path / "out"), "bodies": True, "vtk": False, "hdf5": False, "frames": False,
+                      "progress_every": 0, "checkpoint_every": 0}}
+    sim = ts.Simulation(case_from_dict(raw))
+    calls = []
+    kernel = sim.forces.boundary_forces
+    monkeypatch.setattr(sim.forces, "boundary_forces", lambda: calls.append(sim.time) or kernel())
+    sim.run()
+    gauges = np.genfromtxt(tmp_path / "out" / "gauges.csv", delimiter=",", names=True)
+    bodies = np.genfromtxt(tmp_path / "out" / "bodies.csv", delimiter=",", names=True)
+    assert len(calls) == len(gauges) == len(bodies) > 3
+    np.testing.assert_array_equal(gauges["F_x"], bodies["block_Fx"])
+    np.testing.assert_array_equal(gauges["F_y"], bodies["block_Fy"])
+    assert np.abs(gauges["F_y"][1:]).min() > 0       # a real load: the water's weight beside the block
