@@ -331,3 +331,15 @@ def test_a_moving_mesh_and_a_floating_mesh_run_like_the_same_boxes(tmp_path):
         np.testing.assert_array_equal(mesh_particles[key], box_particles[key])
     np.testing.assert_array_equal(mesh_bodies["block"]["centre"], box_bodies["block"]["centre"])
     assert np.linalg.norm(box_bodies["paddle"]["velocity"]) > 0    # it did move
+
+
+@pytest.mark.parametrize("suffix", ["obj", "ply", "vtu"])
+def test_quads_in_other_formats_make_the_same_solid(tmp_path, suffix):
+    lo, hi = np.array([0.2, 0.1, 0.0]), np.array([0.6, 0.45, 0.3])
+    corner = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], float)
+    quads = np.array([(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)])
+    path = str(tmp_path / f"box.{suffix}")
+    meshio.write(path, meshio.Mesh(lo + corner * (hi - lo), [("quad", quads)]))
+    from_quads = body_points(case3d([{"fluid": {"mesh": {"file": path}}}]), 0)
+    from_box = body_points(case3d([{"fluid": {"box": {"min": lo.tolist(), "max": hi.tolist()}}}]), 0)
+    np.testing.assert_allclose(sorted_rows(from_quads), sorted_rows(from_box), atol=1e-12)
