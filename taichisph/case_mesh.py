@@ -9,7 +9,7 @@ import warnings
 import numpy as np
 from types import SimpleNamespace
 
-from .mesh import check_mesh_file, open_edges, signed_volume, transform
+from .mesh import MeshFileError, open_edges, read_triangles, signed_volume, transform
 from .schema import CaseError, Number, Raw, Section, Spec, Text, Vector, _join
 
 
@@ -31,6 +31,14 @@ TRANSFORM = Section({
     "rotate": Triple([0.0, 0.0, 0.0], doc="degrees about x, then y, then z (about the origin, after scaling)"),
     "translate": Triple([0.0, 0.0, 0.0], doc="a shift [m], last"),
 }, default={}, doc="placing the mesh: scale, then rotate, then translate; metres after it")
+
+
+def check_mesh_file(path, key):
+    """read_triangles, with a failure as a CaseError that names the case key."""
+    try:
+        return read_triangles(path)
+    except MeshFileError as err:
+        raise CaseError(key, err.value, err.expected) from None
 
 
 class MeshEntry(Section):

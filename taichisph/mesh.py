@@ -25,7 +25,6 @@ import warnings
 
 import numpy as np
 
-from .schema import CaseError
 
 
 class MeshFileError(Exception):
@@ -277,11 +276,3 @@ def winding_on_lattice(vertices, triangles, axes):
         estimate = delta.sum(axis=2)[:, :, None] - 2 * below        # up the line plus down it
         total += estimate.transpose(np.argsort([u, v, axis]))
     return (total / 6.0).transpose(2, 1, 0)
-
-
-def check_mesh_file(path, key):
-    """read_triangles, with a failure as a CaseError that names the case key."""
-    try:
-        return read_triangles(path)
-    except MeshFileError as err:
-        raise CaseError(key, err.value, err.expected) from None
