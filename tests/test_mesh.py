@@ -125,7 +125,7 @@ def test_water_poured_around_a_mesh_pier_stays_out_of_it(tmp_path):
     # against the pier's particles by about dp/40: none may be inside by dp/4 or more, nor closer
     # than dp/2 to a particle of the pier.
     from taichisph.shapes import MeshShape
-    inner = MeshShape(*cylinder_surface([0.45, 0.3, -0.01], [0.45, 0.3, 0.49], 0.12 - 0.01, 40), case.domain.min)
+    inner = MeshShape(*cylinder_surface([0.45, 0.3, -0.01], [0.45, 0.3, 0.49], 0.12 - 0.01, 40), case.domain.min, layers=1)
     assert not inner.covers(fluid, case.dp).any()
     pier_particles = end["pos"][end["body"] == 2]
     gaps = np.linalg.norm(fluid[:, None, :] - pier_particles[None, :, :], axis=2).min()
