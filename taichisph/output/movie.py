@@ -38,9 +38,11 @@ def even_sides(image):
     return np.pad(image, ((0, pad_h), (0, pad_w), (0, 0)), constant_values=255)
 
 
-def make_movie(run_dir, fmt="mp4", fps=20.0, output=None, progress=sys.stderr):
+def make_movie(run_dir, fmt="mp4", fps=20.0, output=None, progress="stderr"):
     """Write the frames of `run_dir` as a movie, by default <run_dir>/<case>.<fmt>; returns its
-    path. `progress`: a terminal stream for the progress bar, or None."""
+    path. `progress`: a terminal stream for the progress bar, None, or "stderr": sys.stderr as it is
+    at the call (not as it was at import: a stream replaced since may be closed)."""
+    progress = sys.stderr if progress == "stderr" else progress
     if fmt not in FORMATS:
         raise MovieError(f"movie format {fmt!r}: expected one of {', '.join(FORMATS)}")
     files = frame_files(run_dir)
