@@ -1,8 +1,8 @@
 # A dam break against a model jacket platform from a CAD file: a column of water 0.4 m long and
 # 0.3 m high collapses along a tank 1.6 m x 0.6 m and strikes a four-legged jacket (legs and braces
 # of cylinders, cases/structures/jacket.stl, written by tools/make_jacket.py) standing on the floor
-# 0.8 m downstream. A force gauge on the jacket, wave gauges before and behind it. About 150k
-# particles at dp = 0.0125 (the legs' radius is 2 dp): about an hour on 2 cores to t = 1.5 s.
+# 0.63 m downstream. A force gauge on the jacket, wave gauges before and behind it. About 160k
+# particles at dp = 0.0125 (the legs' radius is 2 dp): some 12k steps, an hour or more on 2 cores.
 # `taichisph check cases/jacket_dambreak3d.yaml --preview jacket.vtu` shows the particles in ParaView.
 name: jacket_dambreak3d
 dim: 3
