@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .shapes import ball_offsets
+
 FLUID, BOUNDARY = 0, 1
 
 
@@ -129,8 +131,7 @@ def outward_normals(particles, dp, reach):
     dim = particles.pos.shape[1]
     normals = np.zeros_like(particles.pos)
     span = int(math.ceil(reach))
-    offsets = np.array([o for o in np.ndindex(*(2 * span + 1,) * dim)]) - span
-    offsets = offsets[(offsets ** 2).sum(axis=1) <= reach * reach]
+    offsets = ball_offsets(reach, dim)
     for body in np.unique(particles.body[particles.kind != FLUID]):
         mine = np.flatnonzero(particles.body == body)
         cell = np.rint((particles.pos[mine] - particles.pos[mine].min(axis=0)) / dp).astype(np.int64) + span

@@ -31,6 +31,13 @@ def lattice(lo, hi, dp):
     return np.stack([g.transpose().ravel() for g in grids], axis=1)
 
 
+def ball_offsets(radius, dim):
+    """The integer lattice offsets (dim,) within `radius` steps of the origin, the origin included."""
+    span = int(math.ceil(radius))
+    offsets = np.array(list(np.ndindex(*(2 * span + 1,) * dim))) - span
+    return offsets[(offsets ** 2).sum(axis=1) <= radius * radius]
+
+
 class BoxShape:
     """An axis-aligned block `{min, max}`: filled on its own lattice; with `layers`, hollow (its
     outer rows only; None: filled)."""
@@ -149,12 +156,9 @@ class MeshShape:
         axes, inside = self._grid(dp, layers + 1)
         near_outside = np.zeros_like(inside)
         outside = ~inside
-        reach = range(-layers, layers + 1)
-        for dz in reach:
-            for dy in reach:
-                for dx in reach:
-                    if 0 < dx * dx + dy * dy + dz * dz <= layers * layers:
-                        near_outside |= np.roll(outside, (dz, dy, dx), axis=(0, 1, 2))
+        for offset in ball_offsets(layers, 3):
+            if offset.any():
+                near_outside |= np.roll(outside, tuple(offset[::-1]), axis=(0, 1, 2))   # grid is [z, y, x]
         return self._points(axes, inside & near_outside)
 
     def covers(self, points, dp):
