@@ -94,6 +94,11 @@ SCHEMA = Section({
         "hswl": Number(None, low=0, low_open=True,
                        doc="still-water height H [m] for c0; default the fluid's vertical extent"),
         "coefh": Number(1.0, low=0.5, high=3.0, doc="h = coefh sqrt(dim) dp (kernel support 2h)"),
+        "boundary": Choice(["dbc", "mdbc"], "dbc",
+                           doc="wall particles' density: from continuity (dynamic boundaries, Crespo et al. "
+                               "2007), or extrapolated from the fluid at ghost nodes mirrored across the wall "
+                               "(modified DBC, English et al. 2022); walls without a known face (meshes, "
+                               "terrain, floating bodies) keep DBC"),
         "kernel": Choice(["wendland", "cubic"], "wendland",
                          doc="Wendland C2 (1995) or the cubic B-spline with Monaghan's (2000) tensile correction"),
         "viscosity": Section({

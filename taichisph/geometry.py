@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .shapes import ball_offsets
+from .walls import mirror_offsets
 
 FLUID, BOUNDARY = 0, 1
 
@@ -32,6 +33,7 @@ class Particles:
     mass: np.ndarray    # (N,)
     kind: np.ndarray    # (N,) 0 fluid, 1 boundary
     body: np.ndarray    # (N,) index of the geometry entry that made the particle
+    wall: np.ndarray | None = None  # (N, dim) mirror node - position (walls.py), with mDBC only
 
     @property
     def n(self):
@@ -43,7 +45,7 @@ class Particles:
 
     def subset(self, mask):
         return Particles(self.pos[mask], self.vel[mask], self.rho[mask], self.mass[mask],
-                         self.kind[mask], self.body[mask])
+                         self.kind[mask], self.body[mask], None if self.wall is None else self.wall[mask])
 
 
 def smoothing_length(case):
@@ -89,7 +91,7 @@ def build_particles(case):
     parts.sort(key=lambda p: p[3])  # fluid first
     pos = np.concatenate([p[0] for p in parts])
     n = len(pos)
-    return Particles(
+    particles = Particles(
         pos=pos,
         vel=np.concatenate([p[1] for p in parts]),
         rho=np.concatenate([p[2] for p in parts]),
@@ -97,6 +99,9 @@ def build_particles(case):
         kind=np.concatenate([np.full(len(p[0]), p[3], np.int32) for p in parts]),
         body=np.concatenate([np.full(len(p[0]), p[4], np.int32) for p in parts]),
     )
+    if phys.boundary == "mdbc":
+        particles.wall = mirror_offsets(case, particles, reach)
+    return particles
 
 
 def still_water_height(case):

@@ -187,6 +187,7 @@ class BodyMotion:
         self.index, self.dim = index, dim
         self.segments = [SEGMENTS[m.type](m, dim) for m in body.motion]
         rotation = next((m for m in body.motion if m.rotates), None)
+        self.rotates = rotation is not None
         self.centre = list(rotation.centre) if rotation else [0.0] * dim
         self.axis = list(rotation.axis) if rotation else [0.0, 0.0, 1.0]
 
@@ -261,6 +262,9 @@ class Motions:
                     pos, vel = body.place(s.pos_ref[i], t)
                     s.pos[i] = ti.cast(pos, s.real)
                     s.vel[i] = ti.cast(vel, s.real)
+                    if ti.static(s.has_walls and body.rotates):  # its mirror nodes turn with it
+                        _, _, angle, _ = body.state(t)
+                        s.wall[i] = ti.cast(body.rotate(ti.cast(s.wall_ref[i], ti.f64), angle), s.real)
 
     @ti.kernel
     def place_all(self, t: ti.f64):

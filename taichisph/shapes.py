@@ -6,7 +6,10 @@ shape it has, and a new shape touches nothing but this module and the schema:
 - `fill(dp)`: the lattice points inside it (a fluid, or a solid block);
 - `boundary_points(dp)`: the particles of a wall or structure made from it (`layers` thick, a
   number each shape is made with);
-- `covers(points, dp)`: which fluid points it takes away (a solid; a tank takes none).
+- `covers(points, dp)`: which fluid points it takes away (a solid; a tank takes none);
+- `wall_mirrors(points)`: for each of its boundary points, the offsets to the point's mirror images
+  across the faces the fluid meets, nearest face first ((N, K, dim)), where modified dynamic
+  boundaries (sph/mdbc.py) read the fluid; None where the shape does not know its faces.
 
 Lattices are square/cubic with spacing dp. A box holds the points min + (i + 1/2) dp inside it, so its
 particles' faces lie on the box faces; a tank's walls are the layers outside its interior box.
@@ -57,6 +60,18 @@ class BoxShape:
             pts = pts[depth < self.layers * dp]
         return pts
 
+    def wall_mirrors(self, points):
+        """Across each of the 2 dim faces, nearest first: a point inside a block meets the fluid
+        through whichever face is free (walls.py leaves out faces that rest on other solids)."""
+        points = np.asarray(points, dtype=np.float64)
+        n, dim = points.shape
+        offsets = np.zeros((n, 2 * dim, dim))
+        for a in range(dim):
+            offsets[:, 2 * a, a] = 2.0 * (self.min[a] - points[:, a])
+            offsets[:, 2 * a + 1, a] = 2.0 * (self.max[a] - points[:, a])
+        order = np.argsort(np.abs(offsets).sum(axis=2), axis=1, kind="stable")
+        return np.take_along_axis(offsets, order[:, :, None], axis=1)
+
     def covers(self, points, dp):
         """Points inside the box or less than dp/2 outside it: a fluid point there would sit closer
         than dp/2 to the box's outer particles (a box whose faces are not on the fluid's lattice),
@@ -101,6 +116,13 @@ class TankShape:
     def covers(self, points, dp):
         """None: the walls are outside the interior, where the fluid goes."""
         return np.zeros(len(points), bool)
+
+    def wall_mirrors(self, points):
+        """Across the interior box: twice the way to its nearest point (a corner's particles are
+        mirrored through the corner)."""
+        points = np.asarray(points, dtype=np.float64)
+        nearest = np.clip(points, self.min, self.max)
+        return 2.0 * (nearest - points)[:, None, :]
 
 
 
@@ -174,6 +196,10 @@ class MeshShape:
             covered |= behind_sheet(self.vertices, self.triangles, points, dp)
         return covered
 
+    def wall_mirrors(self, points):
+        """Unknown (a mesh's particles keep dynamic boundaries)."""
+        return None
+
 
 class TerrainShape:
     """The ground under a surface z = h(x) (2D) or h(x, y) (3D) given at the nodes of a grid
@@ -246,6 +272,11 @@ class TerrainShape:
     def covers(self, points, dp):
         surface, over = self._at(self.heights, points[:, :-1])
         return over & (points[:, -1] < surface)
+
+    def wall_mirrors(self, points):
+        """Unknown (terrain keeps dynamic boundaries)."""
+        return None
+
 
 def make_shape(body, origin, default_layers):
     """The shape object of a checked geometry entry (its `kind` and the namespace the schema made);

@@ -25,6 +25,7 @@ from .parallel import make_domain, partition
 from .sph.cells import CellGrid
 from .sph.forces import Interaction
 from .sph.integrate import UnstableRun, make_integrator
+from .sph.mdbc import WallDensity
 from .sph.params import grid_bounds, params_from_case
 from .sph.verlet import VerletList
 from .sph.vorticity import Vorticity
@@ -65,6 +66,7 @@ class Solver:
         self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
                        if self.params.verlet_skin > 0 else None)
         self.forces = Interaction(self.state, self.grid, self.params, self.verlet, self.floating)
+        self.walls = WallDensity(self.state, self.grid, self.params, self.integrator) if self.state.has_walls else None
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
                                   self.integrator)
         self.gauges, points = make_gauges(case)
@@ -218,6 +220,9 @@ class Solver:
         self.timers.begin_step()
         with self.timers("NL"):
             self.update_neighbours()
+        if self.walls is not None:
+            with self.timers("PI"):
+                self.walls.update()  # before the step's first PI, with this step's cells and ghosts
         with self.timers("SU"):
             self.integrator.step(self._evaluate, self.forces.stats)
         self.steps += 1

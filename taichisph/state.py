@@ -74,11 +74,19 @@ class ParticleState:
         if reference:
             self.pos_ref = ti.Vector.field(dim, real, cap)
             self.carried["pos_ref"] = self.pos_ref
+        self.has_walls = particles.wall is not None
+        if self.has_walls:  # modified dynamic boundaries: mirror node - position (walls.py, sph/mdbc.py)
+            self.wall = ti.Vector.field(dim, real, cap)
+            self.carried["wall"] = self.wall
+            if reference:  # a moving body's offsets turn with it from these
+                self.wall_ref = ti.Vector.field(dim, real, cap)
+                self.carried["wall_ref"] = self.wall_ref
         order = np.argsort(particles.kind, kind="stable")  # fluid (0) before boundary (1)
         self.np_real = np.float64 if real == ti.f64 else np.float32
         ids = np.arange(n) if ids is None else np.asarray(ids)
         initial = {"pos": particles.pos, "vel": particles.vel, "rho": particles.rho,
-                   "mass": particles.mass, "pid": ids, "body": particles.body, "pos_ref": particles.pos}
+                   "mass": particles.mass, "pid": ids, "body": particles.body, "pos_ref": particles.pos,
+                   "wall": particles.wall, "wall_ref": particles.wall}
         if roles:
             initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
         for name, field in self.carried.items():
@@ -103,6 +111,15 @@ class ParticleState:
         self.carried.update(fields)
 
     # ------------------------------------------------------------------ on the device
+    @ti.func
+    def has_mirror(self, i):
+        """Boundary particle i takes its density from the fluid at its mirror node (modified dynamic
+        boundaries): it has a wall offset."""
+        has = False
+        if ti.static(self.has_walls):
+            has = self.wall[i].norm_sqr() > 0
+        return has
+
     @ti.func
     def is_ghost(self, i):
         """A copy of another rank's particle (never in a single-process run)."""

@@ -9,14 +9,15 @@ from conftest import case_path
 RHO0, G, DEPTH, WIDTH = 1000.0, 9.81, 0.5, 1.0
 
 
-@pytest.fixture(scope="module", params=[("wendland", "symplectic"), ("cubic", "verlet")],
+@pytest.fixture(scope="module", params=[("wendland", "symplectic", "dbc"), ("cubic", "verlet", "dbc"),
+                                        ("wendland", "symplectic", "mdbc")],
                 ids=lambda p: "-".join(p))
 def still_water(request, tmp_path_factory):
-    kernel, integrator = request.param
+    kernel, integrator, boundary = request.param
     quiet = {"solver.arch": "cpu", "solver.threads": 2, "output.progress_every": 0,
              "output.dir": str(tmp_path_factory.mktemp("still")), "time.end": 1.0,
              "output.vtk": False, "output.hdf5": False, "output.frames": False,
-             "physics.kernel": kernel, "solver.integrator": integrator}
+             "physics.kernel": kernel, "solver.integrator": integrator, "physics.boundary": boundary}
     case = ts.load_case(case_path("still_water.yaml"), overrides=quiet)
     sim = ts.Simulation(case)
     sim.run()

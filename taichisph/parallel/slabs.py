@@ -35,10 +35,12 @@ class SlabPlan:
         return owners(np.asarray(positions)[:, self.axis], self.faces) == rank
 
 
-def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes):
+def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes, mirror_reach=0.0):
     """The decomposition of a case over `n_ranks`, faces balanced by the count of fluid particles
     (`fluid` a mask of `positions`); CaseError (naming the parallel key) where the case cannot be
-    cut so."""
+    cut so. `mirror_reach`: the largest wall offset to a mirror node (sph/mdbc.py), 0 without: a
+    ghost wall particle within 2h of the face takes its density from the fluid within 2h of its
+    node, so the halo reaches 2h + mirror_reach further."""
     from ..case import CaseError
 
     if case.solver.neighbour_list != "cells":
@@ -59,7 +61,7 @@ def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes):
     lo = float(grid_lo[axis])
     hi = lo + float(cell_sizes[axis]) * int(ncell[axis])
     step = case.dp / 2  # the faces' lattice: a face fits between any two layers of particles
-    width = HALO_WIDTH * h
+    width = HALO_WIDTH * h + ((2.0 * h + mirror_reach) if mirror_reach > 0 else 0.0)
     if hi - lo < n_ranks * width:
         raise CaseError("parallel.axis", choice, f"an axis along which {n_ranks} slabs at least "
                         f"{width:.4g} m wide (the halo) fit; {'xyz'[axis]} spans {hi - lo:.4g} m")

@@ -3,7 +3,7 @@
 As Domínguez et al. 2015 ("Optimisation and SPH tricks") do on GPU, fluid particles run one
 kernel over fluid and boundary neighbours (momentum, continuity, density diffusion), and boundary
 particles a separate, simpler one (continuity from fluid neighbours only: DBC, Crespo et al.
-2007). Both gather (no atomics on pair terms), so a step does not depend on thread timing:
+2007; under mDBC the walls' densities come from sph/mdbc.py instead). Both gather (no atomics on pair terms), so a step does not depend on thread timing:
 `solver.pairs: gather`, the default. `solver.pairs: symmetric` evaluates each fluid-fluid pair
 once, from its lower slot, and adds the partner's share with atomics (their symmetric CPU
 evaluation, section 3; the fluid's share on a boundary particle, its continuity term, likewise):
@@ -254,11 +254,17 @@ class Interaction:
 
     @ti.func
     def boundary_particle(self, i):
+        """Continuity from the fluid (DBC); none for a particle whose density its mirror node
+        gives (sph/mdbc.py)."""
         s, grid = self.state, self.grid
         pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
         cell = grid.cell_coord(pos_i)
         drho = 0.0
-        for row in range(self.n_rows):
+        rows = self.n_rows
+        if ti.static(s.has_walls):
+            if s.has_mirror(i):
+                rows = 0
+        for row in range(rows):
             begin, end = self.neighbour_range(FLUID_GROUP, i, cell, row)
             for k in range(begin, end):
                 j = self.neighbour_slot(k)

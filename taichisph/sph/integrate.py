@@ -16,7 +16,8 @@
 - Optional particle shifting (Lind et al. 2012): dr = A h |v| dt grad C added to the position update.
 - Boundary particles do not move unless their body does (a prescribed motion, motion.py, or a
   floating body, floating.py: the bodies step first, then their particles are placed); their
-  density follows continuity, kept >= rho0 (DBC).
+  density follows continuity, kept >= rho0 (DBC), or with `physics.boundary: mdbc` the fluid at
+  their mirror nodes (sph/mdbc.py, before the step's first PI).
 - Ghosts (copies of another rank's particles, parallel/domain.py) are left to their owner.
 - Along a periodic axis a particle that leaves through one face comes back through the other.
 - A fluid particle is excluded when it leaves the domain, is not finite, leaves the density window
@@ -186,6 +187,15 @@ class Integrator:
 
     @ti.func
     def boundary_density(self, i, rho):
+        """Continuity's density for a wall particle under DBC; one with a mirror node keeps what
+        sph/mdbc.py set at the start of the step."""
+        if not self.state.has_mirror(i):
+            self.set_wall_density(i, rho)
+
+    @ti.func
+    def set_wall_density(self, i, rho):
+        """rho for wall particle i, kept >= rho0; a density not finite or above the window is
+        counted as a failure."""
         s = self.state
         if not (self.finite(rho) and rho <= self.rho_max):
             ti.atomic_add(self.n_boundary_failed[None], 1)

@@ -24,6 +24,7 @@ class SPHParams:
     visc_boundary: float    # viscosity factor on fluid-boundary pairs (ViscoBoundFactor)
     delta: float            # delta-SPH coefficient (0: off)
     diffusion: str          # 'molteni' | 'fourtakas' | 'none'
+    boundary: str           # 'dbc' | 'mdbc' (sph/mdbc.py)
     cell_size: float        # 2h or h (times 1 + skin with Verlet lists: the cells cover the list radius)
     cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)
     cell_order: str         # 'x': by x then id inside a cell; 'id': by id only
@@ -68,7 +69,7 @@ def params_from_case(case):
         gravity=tuple(phys.gravity), kernel=phys.kernel,
         viscosity=phys.viscosity.type, alpha=phys.viscosity.alpha, nu=phys.viscosity.nu,
         visc_boundary=phys.viscosity.boundary_factor,
-        delta=delta, diffusion=phys.density_diffusion.type,
+        delta=delta, diffusion=phys.density_diffusion.type, boundary=phys.boundary,
         cell_size=(2.0 * h if solver.cell == "2h" else h) * (1 + skin),
         cell_reach=1 if solver.cell == "2h" else 2,
         cell_order=solver.cell_order,

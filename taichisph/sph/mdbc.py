@@ -1,0 +1,81 @@
+"""Modified dynamic boundaries: wall densities from the fluid at mirror nodes (part of PI).
+
+English et al. 2022 ("Modified dynamic boundary conditions (mDBC) for general-purpose smoothed
+particle hydrodynamics (SPH)", Computational Particle Mechanics 9; walls.py places the nodes). At
+the start of each step, before the step's first PI, each wall particle b with a mirror node g
+(its image across the wall face) takes the density the fluid has at g, extrapolated back to b:
+
+    rho_b = rho_g + (r_b - r_g) . grad rho_g,
+
+with rho_g and grad rho_g from the first-order consistent interpolation over the fluid j near g
+(Liu & Liu 2006, "Restoring particle consistency in smoothed particle hydrodynamics", Applied
+Numerical Mathematics 56), which stays exact for a linear field however truncated the kernel is
+at a free surface or a corner: with d_j = r_j - r_g and V_j = m_j / rho_j, solve
+
+    [ sum V W        sum V W d^T       ] [ rho_g      ]   [ sum m W      ]
+    [ sum V grad W   sum V grad W d^T  ] [ grad rho_g ] = [ sum m grad W ]
+
+(3 x 3 in 2D, 4 x 4 in 3D). Where the system is near singular (|det| < DET_LIMIT: few fluid
+particles, all to one side) the Shepard average rho_g = sum m W / sum V W stands for both, and a
+node with no fluid near gives rho0. The result is kept >= rho0, as the DBC density is, so a wall
+never pulls the water towards it. The wall's velocity stays its body's (0, or the prescribed
+motion's): the pair terms see v_a - v_wall as with DBC.
+
+Every live wall particle with a node is updated, another rank's copies too (the halo is wide
+enough for their nodes' fluid, parallel/slabs.py), so the copies equal their owners' bit for bit.
+"""
+
+import taichi as ti
+
+from .cells import FLUID_GROUP
+from .kernels import make_kernel
+
+DET_LIMIT = 1e-3  # |det A| below which the first-order system gives way to Shepard (dimensionless)
+
+
+@ti.data_oriented
+class WallDensity:
+    def __init__(self, state, grid, params, integrator):
+        """`integrator`: its set_wall_density keeps the result >= rho0 and counts failures."""
+        self.state, self.grid, self.integrator = state, grid, integrator
+        self.dim = params.dim
+        self.kernel = make_kernel(params.kernel, params.dim, params.h)
+        self.support2 = (2.0 * params.h) ** 2
+        self.rho0 = params.rho0
+
+    @ti.kernel
+    def update(self):
+        s, grid = self.state, self.grid
+        n = ti.static(self.dim + 1)
+        for i in range(s.n_fluid[None], s.n_live[None]):
+            if s.has_mirror(i):
+                node = s.pos[i] + s.wall[i]
+                cell = grid.cell_coord(node)
+                a = ti.Matrix.zero(s.real, n, n)
+                b = ti.Vector.zero(s.real, n)
+                for row in range(grid.n_rows):
+                    begin, end = grid.row_range(FLUID_GROUP, cell, row)
+                    for j in range(begin, end):
+                        r = grid.separation(node, s.pos[j])  # r_g - r_j = -d_j
+                        r2 = r.dot(r)
+                        if r2 < self.support2:
+                            w = self.kernel.w(r2)
+                            grad = self.kernel.grad_factor(r2) * r  # grad_g W
+                            volume = s.mass[j] / s.rho[j]
+                            b[0] += s.mass[j] * w
+                            a[0, 0] += volume * w
+                            for p in ti.static(range(self.dim)):
+                                b[1 + p] += s.mass[j] * grad[p]
+                                a[1 + p, 0] += volume * grad[p]
+                                a[0, 1 + p] -= volume * w * r[p]
+                                for q in ti.static(range(self.dim)):
+                                    a[1 + p, 1 + q] -= volume * grad[p] * r[q]
+                rho = self.rho0
+                if ti.abs(a.determinant()) >= DET_LIMIT:
+                    u = a.inverse() @ b
+                    rho = u[0]
+                    for p in ti.static(range(self.dim)):
+                        rho -= u[1 + p] * s.wall[i][p]  # (r_b - r_g) . grad rho_g
+                elif a[0, 0] > 0:
+                    rho = b[0] / a[0, 0]
+                self.integrator.set_wall_density(i, rho)

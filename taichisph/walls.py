@@ -1,0 +1,92 @@
+"""Where each wall particle reads the fluid under modified dynamic boundaries (pure numpy).
+
+Modified dynamic boundaries (English, Domínguez, Vacondio, Crespo, Stansby, Lind, Chiapolino &
+Gómez-Gesteira 2022, "Modified dynamic boundary conditions (mDBC) for general-purpose smoothed
+particle hydrodynamics (SPH): application to tank sloshing, dam break and fish pass problems",
+Computational Particle Mechanics 9) give a wall particle the density that the fluid has at its
+ghost node, the particle's mirror image across the wall face, extrapolated back to the particle
+(sph/mdbc.py); here it is the mirror node ("ghost" names a copy of another rank's particle).
+The wall face lies dp/2 beyond the outermost layer of particles, where a shape's faces are
+(shapes.py): a box's faces, a tank's interior box.
+
+A shape offers the mirrors across each of its faces (`wall_mirrors`), nearest first; a particle
+takes the nearest face that is free: one whose mirror image does not fall inside a solid (a paddle
+resting on the floor meets no water through its bottom face, nor the floor under it through its
+top). A mirror lies inside a solid when a boundary particle of any body sits within
+SOLID_RADIUS dp of it: a free face's mirror is at least dp from every particle, since the
+particles stand dp/2 or more behind the face and the mirror dp/2 or more in front of it, while a
+point inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest
+particle. Particles with no free face within the kernel support, floating bodies' particles and
+those of shapes that do not know their faces (meshes, terrain) get no mirror node (offset 0): they
+keep dynamic boundaries.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+SOLID_RADIUS = 0.9  # in dp: a mirror image closer than this to a boundary particle is inside a solid
+
+
+def mirror_offsets(case, particles, reach):
+    """(N, dim) mirror node - particle position for every particle of `particles` (0 where it has
+    none); `reach`: the kernel support 2h, beyond which a face's fluid cannot reach the particle."""
+    from .geometry import FLUID
+
+    dp = case.dp
+    offsets = np.zeros_like(particles.pos, dtype=np.float64)
+    walls = particles.kind != FLUID
+    solids = _PointSet(particles.pos[walls], dp)
+    for index, body in enumerate(case.geometry):
+        if body.role != "boundary":
+            continue
+        mine = np.flatnonzero(particles.body == index)
+        mirrors = body.shape.wall_mirrors(particles.pos[mine])
+        if mirrors is None or not len(mine):
+            continue
+        chosen = np.zeros(len(mine), bool)
+        for k in range(mirrors.shape[1]):
+            candidate = mirrors[:, k]
+            face_distance = 0.5 * np.linalg.norm(candidate, axis=1)
+            free = ~chosen & (face_distance > 0) & (face_distance < reach)
+            if free.any():
+                nodes = particles.pos[mine[free]] + candidate[free]
+                free[free] = ~solids.any_within(nodes, SOLID_RADIUS * dp)
+            offsets[mine[free]] = candidate[free]
+            chosen |= free
+    return offsets
+
+
+class _PointSet:
+    """Points hashed on cells of side `size`, for "is any of them within r <= size of q" queries."""
+
+    def __init__(self, points, size):
+        self.points, self.size = np.asarray(points, dtype=np.float64), size
+        self.dim = self.points.shape[1]
+        cells = np.floor(self.points / size).astype(np.int64)
+        self.lo = cells.min(axis=0) - 2 if len(cells) else np.zeros(self.dim, np.int64)
+        self.shape = (cells.max(axis=0) + 2 - self.lo + 1) if len(cells) else np.ones(self.dim, np.int64)
+        keys = self._keys(cells)
+        self.order = np.argsort(keys, kind="stable")
+        self.keys = keys[self.order]
+
+    def _keys(self, cells):
+        c = np.clip(cells - self.lo, 0, self.shape - 1)
+        return np.ravel_multi_index(tuple(c.T), tuple(self.shape))
+
+    def any_within(self, queries, radius):
+        queries = np.asarray(queries, dtype=np.float64)
+        found = np.zeros(len(queries), bool)
+        if not len(self.keys):
+            return found
+        base = np.floor(queries / self.size).astype(np.int64)
+        inside = np.all((base >= self.lo + 1) & (base <= self.lo + self.shape - 2), axis=1)
+        for step in np.ndindex(*(3,) * self.dim):
+            keys = self._keys(base + np.asarray(step) - 1)
+            left = np.searchsorted(self.keys, keys, side="left")
+            right = np.searchsorted(self.keys, keys, side="right")
+            for k in range(int((right - left).max(initial=0))):
+                has = inside & (left + k < right)
+                j = self.order[np.minimum(left + k, len(self.order) - 1)]
+                d2 = ((self.points[j] - queries) ** 2).sum(axis=1)
+                found |= has & (d2 < radius * radius)
+        return found

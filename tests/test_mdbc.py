@@ -1,0 +1,118 @@
+"""Modified dynamic boundaries (walls.py, sph/mdbc.py; English et al. 2022): where the mirror
+nodes lie, that the wall density is the fluid's extrapolated to the wall particle (exact for a
+linear field, the first-order consistency of the interpolation), and that a run with it resumes
+to the same bits (1 vs 2 ranks: test_mpi.py; still water: test_hydrostatic.py)."""
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+import taichisph as ts
+from taichisph.geometry import build_particles
+from conftest import case_path
+
+FLUME = case_path("wave_flume2d.yaml")
+
+
+def flume(dp=0.04, **extra):
+    return ts.load_case(FLUME, overrides={"dp": dp, "physics.boundary": "mdbc", **extra})
+
+
+def test_walls_mirror_across_the_faces_the_water_meets():
+    case = flume()
+    dp = case.dp
+    p = build_particles(case)
+    pos, wall, body = p.pos, p.wall, p.body
+    assert not wall[p.kind == 0].any()
+    tank, paddle = 1, 2
+    # the floor in open water: straight up, twice the way to the floor's face at y = 0
+    floor = (body == tank) & (pos[:, 0] > 1.0) & (pos[:, 0] < 5.0) & (pos[:, 1] < 0)
+    np.testing.assert_allclose(wall[floor, 0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(wall[floor, 1], -2 * pos[floor, 1], rtol=1e-12)
+    # the far wall's corner particle (within 2h of the water): through the corner (8, 0)
+    corner = (body == tank) & np.isclose(pos[:, 0], 8 + dp / 2) & np.isclose(pos[:, 1], -dp / 2)
+    np.testing.assert_allclose(wall[corner], [[-dp, dp]], rtol=1e-12)
+    # the paddle rests on the floor: its bottom row meets the water through its front face (or
+    # the air through its back), never the floor; the floor under it meets no water
+    bottom = (body == paddle) & np.isclose(pos[:, 1], dp / 2)
+    assert np.all(wall[bottom, 1] == 0) and np.all(wall[bottom, 0] != 0)
+    front = bottom & (pos[:, 0] == pos[bottom, 0].max())
+    np.testing.assert_allclose(wall[front], [[-2 * pos[front, 0][0], 0.0]], rtol=1e-12)
+    under = (body == tank) & (pos[:, 0] > -0.1) & (pos[:, 0] < 0) & (pos[:, 1] < 0)
+    assert under.any() and not wall[under].any()
+
+
+def test_a_linear_density_is_extrapolated_to_the_walls_exactly(quiet):
+    """The fluid at rho = rho0 (1.01 + 0.002 x + 0.005 y) (x, y in m): every floor particle under
+    the water, whose mirror node sees the fluid on one side only, gets the field's value at its
+    own place to rounding (f64); a zeroth-order (Shepard) node value would be off by the gradient
+    times the way to the node, 1e-5 to 5e-5 of rho here."""
+    case = ts.load_case(case_path("still_water.yaml"), overrides={
+        **quiet, "dp": 0.04, "physics.boundary": "mdbc", "solver.precision": "f64"})
+    sim = ts.Simulation(case, outputs=False)
+    rho0 = case.physics.rho0
+
+    def density(x):
+        return rho0 * (1.01 + 0.002 * x[:, 0] + 0.005 * x[:, 1])
+
+    sim.set_fluid(pressure=lambda x: sim.params.pressure(density(x)))
+    sim.walls.update()
+    n_live, n_fluid = sim.state.counts()
+    pos = sim.state.pos.to_numpy()[n_fluid:n_live]
+    rho = sim.state.rho.to_numpy()[n_fluid:n_live]
+    floor = (pos[:, 1] < 0) & (pos[:, 0] > 0.2) & (pos[:, 0] < 0.8)
+    assert floor.sum() >= 3 * 15
+    np.testing.assert_allclose(rho[floor], density(pos[floor]), rtol=1e-11)
+    # and the side walls under the water, where the same holds
+    side = (pos[:, 0] < 0) & (pos[:, 1] > 0.1) & (pos[:, 1] < 0.35)
+    np.testing.assert_allclose(rho[side], density(pos[side]), rtol=1e-11)
+
+
+def test_a_turning_flap_turns_its_mirror_offsets_with_it(quiet):
+    """A flap hinged at the floor: after 0.3 s every particle's offset is its first one turned by
+    the flap's angle (bodies.csv's rotation), so the mirror nodes stay across its faces."""
+    case = flume(**quiet, **{"geometry.2.motion": [{"type": "flap", "wave_height": 0.1, "period": 1.4,
+                                                    "depth": 0.4, "ramp": 1, "centre": [0.0, 0.0]}],
+                             "solver.precision": "f64"})
+    sim = ts.Simulation(case, outputs=False)
+    first = sim.state.wall.to_numpy().copy()
+    body = sim.state.body.to_numpy()
+    pid = sim.state.pid.to_numpy()
+    sim.run(until=0.3)
+    angle = sim.bodies()["paddle"]["rotation"]
+    assert abs(angle) > 1e-3
+    turn = np.array([[math.cos(angle), -math.sin(angle)], [math.sin(angle), math.cos(angle)]])
+    now_pid, now = sim.state.pid.to_numpy(), sim.state.wall.to_numpy()
+    paddle = np.flatnonzero(body == 2)
+    before = first[paddle][np.argsort(pid[paddle])]
+    slots = np.flatnonzero(sim.state.body.to_numpy() == 2)
+    after = now[slots][np.argsort(now_pid[slots])]
+    np.testing.assert_allclose(after, before @ turn.T, atol=1e-12)
+
+
+def run_cli(*args):
+    env = dict(os.environ, TI_SKIP_VERSION_CHECK="ON")
+    result = subprocess.run([sys.executable, "-m", "taichisph", "run", *args], capture_output=True, text=True,
+                            timeout=600, env=env)
+    assert result.returncode == 0, result.stderr[-2000:]
+
+
+def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
+    sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", "time.output_every=0.1",
+            "--set", "output.frames=false", "--set", "output.vtk=false", "--set", "output.progress_every=0",
+            "--arch", "cpu", "--threads", "1"]
+    whole, parts = str(tmp_path / "whole"), str(tmp_path / "parts")
+    run_cli(FLUME, *sets, "--end", "0.4", "--set", f"output.dir={whole}")
+    run_cli(FLUME, *sets, "--end", "0.2", "--set", f"output.dir={parts}")
+    run_cli(FLUME, *sets, "--end", "0.4", "--resume", "--set", f"output.dir={parts}")
+    frames = []
+    for out in (whole, parts):
+        with h5py.File(os.path.join(out, "wave_flume2d.h5")) as f:
+            last = f["frames"][sorted(f["frames"])[-1]]
+            frames.append({k: last[k][()] for k in ("pos", "vel", "rho", "id")})
+    for key in frames[0]:
+        np.testing.assert_array_equal(frames[0][key], frames[1][key])
+    assert np.ptp(frames[0]["rho"]) > 0
+
