@@ -2,6 +2,7 @@
 
 - Transient Poiseuille flow between plates (Morris, Fox & Zhu 1997, eq. 22).
 - Taylor-Green vortex velocity field and its decay exp(-8 pi^2 t / Re) (unit box, U = 1).
+- The velocity field of a linear standing gravity wave as its surface passes through still water.
 - The published measurements shipped inside the package (`taichisph/data/`, CSV files whose `#`
   lines name their source; see the README there), and the dam-break front error against Martin &
   Moyce (1952) with the usual gate-opening shift.
@@ -20,6 +21,19 @@ def poiseuille_velocity(y, t, width, nu, force, terms=60):
         u -= (4 * force * width ** 2 / (nu * math.pi ** 3 * k ** 3) * np.sin(math.pi * y * k / width)
               * math.exp(-k ** 2 * math.pi ** 2 * nu * t / width ** 2))
     return u
+
+
+def standing_wave_velocity(pos, amplitude, wavenumber, depth, crest_x, g=9.81):
+    """Linear theory (Dean & Dalrymple 1991, "Water Wave Mechanics for Engineers and Scientists",
+    section 4.5) for eta = a cos(k (x - x_c)) sin(omega t), floor at y = 0, still water at y = d, at
+    t = 0: u = -a omega cosh(k y) / sinh(k d) sin(k (x - x_c)), v = a omega sinh(k y) / sinh(k d)
+    cos(k (x - x_c)), with omega^2 = g k tanh(k d); the surface is flat and rising at the crest."""
+    k, d = wavenumber, depth
+    omega = math.sqrt(g * k * math.tanh(k * d))
+    scale = amplitude * omega / math.sinh(k * d)
+    phase = k * (pos[:, 0] - crest_x)
+    y = pos[:, 1]
+    return scale * np.column_stack([-np.cosh(k * y) * np.sin(phase), np.sinh(k * y) * np.cos(phase)])
 
 
 def taylor_green_velocity(pos, t=0.0, re=100.0, u0=1.0):

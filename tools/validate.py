@@ -14,7 +14,8 @@ resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velo
 shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped),
 wave_flume2d (a piston's waves: period, height at one and two wavelengths, reflection),
 floating_still2d (a floating box's draft, its heave after a drop; a neutral box stays put),
-floating_box2d (a free box in waves: heave, surge, drift and roll).
+floating_box2d (a free box in waves: heave, surge, drift and roll), standing_wave (the method's own
+damping of a gravity wave, against the smoothing length and dp).
 The measurements come with the package (taichisph/data/, each file naming its source).
 The full runs take hours (spheric2 about half a day on 2 cores); --quick about 15 minutes.
 """
@@ -305,16 +306,12 @@ def spheric2(quick, out):
 
 
 def wave_flume2d(quick, out):
-    from taichisph import waves
-
     r = Result("wave_flume2d", "Regular waves from a piston (cases/wave_flume2d.yaml): H = 0.1 m, T = 1.4 s, d = 0.4 m",
                "period: mean of the zero up-crossing periods at one wavelength (L = 2.39 m) after the ramp's front "
                "has passed (t >= 5.5 s); height: crest to trough over the same window at one wavelength, and at "
                "two wavelengths for t >= 8 s, against the paddle's target H (first-order theory); reflection: "
                "reflected over incident amplitude from the gauges at x = 2.0 and 2.6 m (two-gauge method, Goda & "
                "Suzuki 1976) for t >= 6 s, with the damping zone one wavelength long at the end")
-    target, period = 0.1, 1.4
-    k = waves.wavenumber(period, 0.4)
     r.panel("t [s]", "free surface [m]", "surface elevation at one and two wavelengths")
     for dp in ((0.02,) if quick else (0.02, 0.0125, 0.01)):
         case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, f"dp{dp:g}"),
@@ -322,22 +319,37 @@ def wave_flume2d(quick, out):
         r.ran(case, sim)
         sim.run()
         data = gauges(case)
-        t = data["time"]
-        res = f"H/dp = {target / dp:.0f}"
-        for name, start in (("H_1L", 5.5), ("H_2L", 8.0)):
-            late = t >= start
-            h = data[name][late]
-            height = float(h.max() - h.min())
-            r.row(f"{name[2:]} wave height [m], {res}", height, target, abs(height / target - 1))
-            if name == "H_1L":
-                measured = float(np.diff(waves.up_crossings(t[late], h)).mean())
-                r.row(f"period at 1L [s], {res}", measured, period, abs(measured / period - 1))
-            r.curve(f"{name[2:]}, {res}", t, data[name] - 0.4)
-        late = t >= 6.0
-        incident, reflected = waves.incident_and_reflected(t[late], data["H_a"][late], data["H_b"][late],
-                                                           2.0, 2.6, period, k)
-        r.row(f"reflection coefficient, {res}", reflected / incident)
+        res = f"H/dp = {FLUME_H / dp:.0f}"
+        m = flume_measures(data["time"], data)
+        r.row(f"1L wave height [m], {res}", m["H_1L"], FLUME_H, abs(m["H_1L"] / FLUME_H - 1))
+        r.row(f"period at 1L [s], {res}", m["period"], FLUME_T, abs(m["period"] / FLUME_T - 1))
+        r.row(f"2L wave height [m], {res}", m["H_2L"], FLUME_H, abs(m["H_2L"] / FLUME_H - 1))
+        r.row(f"reflection coefficient, {res}", m["reflection"])
+        for name in ("H_1L", "H_2L"):
+            r.curve(f"{name[2:]}, {res}", data["time"], data[name] - 0.4)
     return r
+
+
+FLUME_H, FLUME_T, FLUME_D = 0.1, 1.4, 0.4  # cases/wave_flume2d.yaml's paddle
+
+
+def flume_measures(t, series):
+    """The wave flume's measures from its gauges' surface heights (`series`: name -> array over
+    `t`): crest to trough at one wavelength for t >= 5.5 s and at two for t >= 8 s, the mean zero
+    up-crossing period at one, and the reflection coefficient from H_a and H_b for t >= 6 s."""
+    from taichisph import waves
+
+    out = {}
+    for name, start in (("H_1L", 5.5), ("H_2L", 8.0)):
+        h = series[name][t >= start]
+        out[name] = float(h.max() - h.min())
+    late = t >= 5.5
+    out["period"] = float(np.diff(waves.up_crossings(t[late], series["H_1L"][late])).mean())
+    late = t >= 6.0
+    incident, reflected = waves.incident_and_reflected(t[late], series["H_a"][late], series["H_b"][late], 2.0, 2.6,
+                                                       FLUME_T, waves.wavenumber(FLUME_T, FLUME_D))
+    out["reflection"] = reflected / incident
+    return out
 
 
 def floating_still2d(quick, out):
@@ -417,10 +429,52 @@ def floating_box2d(quick, out):
     return r
 
 
+def standing_wave(quick, out):
+    from taichisph import waves
+
+    amplitude, length, depth, g = 0.05, 2.4, 0.4, 9.81
+    k = 2 * math.pi / length
+    omega = math.sqrt(g * k * math.tanh(k * depth))
+    period = 2 * math.pi / omega
+    group = 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)) * omega / k
+    r = Result("standing_wave", "A standing wave in a periodic channel (cases/validation/standing_wave2d.yaml)",
+               f"L = {length:g} m, d = {depth:g} m, a = {amplitude:g} m; period: mean zero up-crossing period at "
+               "the crest over t >= 0.5 s, against linear theory; decay rate: the slope of log |eta| at the "
+               "crest's extremes (one each half period) against t, where water's own viscosity gives 2 nu k^2 = "
+               f"{2e-6 * k * k:.1e} /s; loss per wavelength: the height a progressive wave of this period "
+               f"would lose travelling one wavelength at the group velocity ({group:.2f} m/s) at that rate")
+    r.panel("t [s]", "surface at the crest [m]", "the crest's elevation")
+    settings = [(0.02, 1.0), (0.02, 1.5)] if quick else [(0.02, 1.0), (0.02, 1.5), (0.0125, 1.5), (0.01, 1.5)]
+    for dp, coefh in settings:
+        floor = -math.ceil(2 * coefh * math.sqrt(2) - 1e-9) * dp  # the floor as deep as the support 2h
+        case, sim = run_case(os.path.join(CASES, "validation", "standing_wave2d.yaml"),
+                             os.path.join(out, f"dp{dp:g}_h{coefh:g}"),
+                             {"dp": dp, "physics.coefh": coefh, "domain.min": [0, floor],
+                              "geometry.1.boundary.box.min": [0, floor]})
+        r.ran(case, sim)
+        sim.set_fluid(velocity=lambda x: ref.standing_wave_velocity(x, amplitude, k, depth, 1.2))
+        sim.run()
+        data = gauges(case)
+        t, eta = data["time"], data["crest"] - depth
+        label = f"dp = {dp:g} m, coefh {coefh:g}"
+        late = t >= 0.5
+        measured = float(np.diff(waves.up_crossings(t[late], eta[late])).mean())
+        r.row(f"period [s], {label}", measured, period, abs(measured / period - 1))
+        half = np.floor(t / (period / 2)).astype(int)
+        peaks = [(t[half == n][np.argmax(np.abs(eta[half == n]))], np.abs(eta[half == n]).max())
+                 for n in range(half.max()) if (half == n).sum() > 2]
+        times, heights = np.array(peaks).T
+        rate = -float(np.polyfit(times, np.log(heights), 1)[0])
+        r.row(f"decay rate [1/s], {label}", rate)
+        r.row(f"loss of height per wavelength, {label}", 1 - math.exp(-rate * length / group))
+        r.curve(label, t, eta)
+    return r
+
+
 VALIDATIONS = {"hydrostatic": hydrostatic, "poiseuille": poiseuille, "taylor_green": taylor_green,
                "dambreak2d": dambreak2d, "lobovsky2d": lobovsky2d, "yeh_petroff3d": yeh_petroff3d,
                "spheric2": spheric2, "wave_flume2d": wave_flume2d, "floating_still2d": floating_still2d,
-               "floating_box2d": floating_box2d}
+               "floating_box2d": floating_box2d, "standing_wave": standing_wave}
 
 
 def plot(result, path):
