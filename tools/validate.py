@@ -439,8 +439,8 @@ def standing_wave(quick, out):
     group = 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)) * omega / k
     r = Result("standing_wave", "A standing wave in a periodic channel (cases/validation/standing_wave2d.yaml)",
                f"L = {length:g} m, d = {depth:g} m, a = {amplitude:g} m; period: mean zero up-crossing period at "
-               "the crest over t >= 0.5 s, against linear theory; decay rate: the slope of log |eta| at the "
-               "crest's extremes (one each half period) against t, where water's own viscosity gives 2 nu k^2 = "
+               "the crest over t >= 0.5 s, against linear theory; decay rate: the slope against t of log of the "
+               "crest's first-harmonic amplitude over windows one period long, half a period apart, where water's own viscosity gives 2 nu k^2 = "
                f"{2e-6 * k * k:.1e} /s; loss per wavelength: the height a progressive wave of this period "
                f"would lose travelling one wavelength at the group velocity ({group:.2f} m/s) at that rate")
     r.panel("t [s]", "surface at the crest [m]", "the crest's elevation")
@@ -460,15 +460,30 @@ def standing_wave(quick, out):
         late = t >= 0.5
         measured = float(np.diff(waves.up_crossings(t[late], eta[late])).mean())
         r.row(f"period [s], {label}", measured, period, abs(measured / period - 1))
-        half = np.floor(t / (period / 2)).astype(int)
-        peaks = [(t[half == n][np.argmax(np.abs(eta[half == n]))], np.abs(eta[half == n]).max())
-                 for n in range(half.max()) if (half == n).sum() > 2]
-        times, heights = np.array(peaks).T
+        times, heights = first_harmonic(t, eta, omega)
         rate = -float(np.polyfit(times, np.log(heights), 1)[0])
         r.row(f"decay rate [1/s], {label}", rate)
         r.row(f"loss of height per wavelength, {label}", 1 - math.exp(-rate * length / group))
         r.curve(label, t, eta)
     return r
+
+
+def first_harmonic(t, eta, omega):
+    """(window centres, amplitudes) of the omega component of eta over windows one period long,
+    half a period apart: least squares on 1, cos, sin of omega t and 2 omega t, so that the mean
+    level and the second harmonic (a steep standing wave's crests are higher than its troughs are
+    deep) do not enter the amplitude."""
+    period = 2 * math.pi / omega
+    centres, amplitudes = [], []
+    start = 0.0
+    while start + period <= t[-1] + 1e-9:
+        w = (t >= start) & (t < start + period)
+        basis = np.column_stack([np.ones(w.sum())] + [f(n * omega * t[w]) for n in (1, 2) for f in (np.cos, np.sin)])
+        coef = np.linalg.lstsq(basis, eta[w], rcond=None)[0]
+        centres.append(start + period / 2)
+        amplitudes.append(math.hypot(coef[1], coef[2]))
+        start += period / 2
+    return np.array(centres), np.array(amplitudes)
 
 
 VALIDATIONS = {"hydrostatic": hydrostatic, "poiseuille": poiseuille, "taylor_green": taylor_green,

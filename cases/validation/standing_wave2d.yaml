@@ -12,7 +12,7 @@ domain: {min: [0, -0.06], max: [2.4, 0.8], periodic: [x]}
 physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, hswl: 0.4,
           viscosity: {type: laminar, nu: 1.0e-6}, density_diffusion: {type: fourtakas, delta: 0.1}}
 solver:  {integrator: symplectic, cfl: 0.2}
-time:    {end: 3.0, output_every: 0.5, gauge_every: 0.01}
+time:    {end: 4.2, output_every: 0.6, gauge_every: 0.01}
 geometry:
   - {fluid: {box: {min: [0, 0], max: [2.4, 0.4]}}, name: water}
   - {boundary: {box: {min: [0, -0.06], max: [2.4, 0]}}, name: floor}
