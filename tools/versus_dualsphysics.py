@@ -1,5 +1,7 @@
-"""taichisph against DualSPHysics on the same floating box in waves (cases/floating_box2d.yaml):
-wave heights at the two gauges and the box's heave, surge and roll, over a window of the run.
+"""taichisph against DualSPHysics on the same cases: a floating box in waves
+(cases/floating_box2d.yaml: wave heights at the two gauges and the box's heave, surge and roll,
+over a window of the run) and the wave flume (cases/wave_flume2d.yaml: wave heights at one and two
+wavelengths, the period, the reflection).
 
 tools/dualsphysics/FloatingBox2D_Def.xml is the same case for DualSPHysics 5.4: the same lattice
 (its pointmin puts the particles where taichisph's boxes put them: the same 9,838 particles), the
@@ -12,7 +14,16 @@ rotation that best maps their first positions onto the current ones).
     wine GenCase_win64.exe tools/dualsphysics/FloatingBox2D_Def dsph/FloatingBox2D -save:all
     DualSPHysics5.4CPU_linux64 -cpu -sv:csv -tmax:6 dsph/FloatingBox2D dsph/run
     taichisph run cases/floating_box2d.yaml --end 6 --set output.dir=out/fb6
-    python tools/versus_dualsphysics.py --dualsphysics dsph/run --taichisph out/fb6 --start 4
+    python tools/versus_dualsphysics.py floating --dualsphysics dsph/run --taichisph out/fb6 --start 4
+
+The wave flume (cases/wave_flume2d.yaml) likewise: tools/dualsphysics/WaveFlume2D_Def.xml has the
+same 9,678 particles, piston, damping zone, gauges and settings (its laminar viscosity without SPS,
+ViscoTreatment 3, as ours). The measures are tools/validate.py's (flume_measures):
+
+    wine GenCase_win64.exe tools/dualsphysics/WaveFlume2D_Def dsph/WaveFlume2D -save:all
+    DualSPHysics5.4CPU_linux64 -cpu -svres:0 -tmax:12 dsph/WaveFlume2D dsph/flume
+    taichisph run cases/wave_flume2d.yaml --set output.dir=out/flume
+    python tools/versus_dualsphysics.py flume --dualsphysics dsph/flume --taichisph out/flume
 """
 import argparse
 import glob
@@ -42,12 +53,38 @@ def dualsphysics_box(folder):
     return np.array([times[n] for n in numbers]), np.array(centres), np.array(angles)
 
 
+def dualsphysics_surface(folder, name):
+    """(times, surface heights) of DualSPHysics' swl gauge `name`."""
+    swl = np.genfromtxt(os.path.join(folder, f"GaugesSWL_{name}.csv"), delimiter=";", skip_header=1)
+    return swl[:, 0], swl[:, 3]
+
+
+def flume(args):
+    from validate import FLUME_H, flume_measures
+
+    ours = np.genfromtxt(os.path.join(args.taichisph, "gauges.csv"), delimiter=",", names=True)
+    mine = flume_measures(ours["time"], ours)
+    t, _ = dualsphysics_surface(args.dualsphysics, "H_1L")
+    theirs = flume_measures(t, {name: np.interp(t, *dualsphysics_surface(args.dualsphysics, name))
+                                for name in ("H_1L", "H_2L", "H_a", "H_b")})
+    print(f"wave heights crest to trough (target {FLUME_H:g} m); period at one wavelength (1.4 s)")
+    print("| measure | DualSPHysics | taichisph |")
+    print("|---|---|---|")
+    for key, label in (("H_1L", "wave height at 1L [m]"), ("H_2L", "wave height at 2L [m]"),
+                       ("period", "period at 1L [s]"), ("reflection", "reflection coefficient")):
+        print(f"| {label} | {theirs[key]:.4f} | {mine[key]:.4f} |")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("case", choices=["floating", "flume"], help="which comparison")
     parser.add_argument("--dualsphysics", required=True, help="DualSPHysics' output folder")
-    parser.add_argument("--taichisph", required=True, help="taichisph's output folder of cases/floating_box2d.yaml")
-    parser.add_argument("--start", type=float, default=4.0, help="the window's start [s] (it ends with the runs)")
+    parser.add_argument("--taichisph", required=True, help="taichisph's output folder of the same case")
+    parser.add_argument("--start", type=float, default=4.0,
+                        help="floating: the window's start [s] (it ends with the runs)")
     args = parser.parse_args(argv)
+    if args.case == "flume":
+        return flume(args)
     gauges = np.genfromtxt(os.path.join(args.taichisph, "gauges.csv"), delimiter=",", names=True)
     bodies = np.genfromtxt(os.path.join(args.taichisph, "bodies.csv"), delimiter=",", names=True)
     print(f"window: t >= {args.start:g} s; wave heights crest to trough (target 0.1 m), motions' ranges")
