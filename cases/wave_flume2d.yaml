@@ -3,12 +3,16 @@
 # theory) from the paddle and die out in a damping zone one wavelength long at the far end.
 # bodies.csv holds the paddle's motion and the force of the water on it. Water's own (laminar)
 # viscosity: artificial viscosity (alpha = 0.01) takes some 15 % of the height within one
-# wavelength at this resolution. About 10k particles: some 15 minutes on 2 cores to t = 12 s.
+# wavelength at this resolution. h = 1.5 sqrt(2) dp (coefh 1.5): at h = sqrt(2) dp the scheme
+# itself damps a wave this steep by some 8 % per wavelength at dp 0.02 (tools/validate.py
+# standing_wave) and the waves arrive 16 % low at 1L and 31 % at 2L at dp 0.04, 2 % and 15 % at
+# coefh 1.5, in no more time (its longer steps pay for its larger support).
+# About 11k particles: some 15 minutes on 2 cores to t = 12 s.
 name: wave_flume2d
 dim: 2
 dp: 0.02
 domain: {min: [-0.3, 0], max: [8.0, 0.8]}
-physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, hswl: 0.4,
+physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, hswl: 0.4, coefh: 1.5,
           viscosity: {type: laminar, nu: 1.0e-6}, density_diffusion: {type: fourtakas, delta: 0.1}}
 solver:  {integrator: symplectic, cfl: 0.2}
 time:    {end: 12.0, output_every: 0.1, gauge_every: 0.01}

@@ -44,9 +44,9 @@ def flume(tmp_path_factory):
 def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(flume):
     """At one wavelength, once the ramp's front has passed (t >= 4.2 s): the mean period over the
     last two within 1 % of the paddle's 1.4 s (single periods jitter by 1.5 % at this coarse
-    surface); the height between 0.75 and 1.05 of the target 0.1 m: at H/dp = 2.5 the waves lose
-    some of it to numerical dissipation on the way (0.84 H was measured here, 0.95 H at H/dp = 5;
-    tools/validate.py wave_flume2d runs the finer resolutions)."""
+    surface); the height between 0.88 and 1.05 of the target 0.1 m: at H/dp = 2.5 the waves lose
+    some of it to numerical dissipation on the way (0.94 H was measured here with the case's
+    coefh 1.5, 0.84 H with coefh 1; tools/validate.py wave_flume2d runs the finer resolutions)."""
     gauges, _ = flume
     late = gauges["time"] >= 4.2
     t, h = gauges["time"][late], gauges["H_1L"][late]
@@ -54,7 +54,7 @@ def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(
     assert len(up) >= 3
     assert (up[-1] - up[-3]) / 2 == pytest.approx(1.4, rel=0.01)
     height = h.max() - h.min()
-    assert 0.075 < height < 0.105, height
+    assert 0.088 < height < 0.105, height
 
 
 def test_the_paddle_moves_with_the_wavemakers_stroke(flume):
