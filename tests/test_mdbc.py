@@ -27,10 +27,14 @@ def test_walls_mirror_across_the_faces_the_water_meets():
     pos, wall, body = p.pos, p.wall, p.body
     assert not wall[p.kind == 0].any()
     tank, paddle = 1, 2
-    # the floor in open water: straight up, twice the way to the floor's face at y = 0
-    floor = (body == tank) & (pos[:, 0] > 1.0) & (pos[:, 0] < 5.0) & (pos[:, 1] < 0)
+    reach = 2 * case.physics.coefh * math.sqrt(2) * dp  # the kernel support 2h
+    # the floor in open water: straight up, twice the way to the floor's face at y = 0, for the
+    # layers within 2h of it; deeper ones meet no water and keep DBC
+    open_floor = (body == tank) & (pos[:, 0] > 1.0) & (pos[:, 0] < 5.0) & (pos[:, 1] < 0)
+    floor = open_floor & (pos[:, 1] > -reach)
     np.testing.assert_allclose(wall[floor, 0], 0.0, atol=1e-12)
     np.testing.assert_allclose(wall[floor, 1], -2 * pos[floor, 1], rtol=1e-12)
+    assert not wall[open_floor & ~floor].any()
     # the far wall's corner particle (within 2h of the water): through the corner (8, 0)
     corner = (body == tank) & np.isclose(pos[:, 0], 8 + dp / 2) & np.isclose(pos[:, 1], -dp / 2)
     np.testing.assert_allclose(wall[corner], [[-dp, dp]], rtol=1e-12)
