@@ -96,7 +96,7 @@ SCHEMA = Section({
         "coefh": Number(1.0, low=0.5, high=3.0, doc="h = coefh sqrt(dim) dp (kernel support 2h)"),
         "boundary": Choice(["dbc", "mdbc"], "dbc",
                            doc="wall particles' density: from continuity (dynamic boundaries, Crespo et al. "
-                               "2007), or extrapolated from the fluid at ghost nodes mirrored across the wall "
+                               "2007), or extrapolated from the fluid at mirror nodes across the wall face "
                                "(modified DBC, English et al. 2022); walls without a known face (meshes, "
                                "terrain, floating bodies) keep DBC"),
         "kernel": Choice(["wendland", "cubic"], "wendland",

@@ -66,7 +66,7 @@ class Solver:
         self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
                        if self.params.verlet_skin > 0 else None)
         self.forces = Interaction(self.state, self.grid, self.params, self.verlet, self.floating)
-        self.walls = WallDensity(self.state, self.grid, self.params, self.integrator) if self.state.has_walls else None
+        self.walls = WallDensity(self.state, self.grid, self.forces, self.integrator) if self.state.has_walls else None
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
                                   self.integrator)
         self.gauges, points = make_gauges(case)

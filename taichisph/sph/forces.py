@@ -3,8 +3,8 @@
 As Domínguez et al. 2015 ("Optimisation and SPH tricks") do on GPU, fluid particles run one
 kernel over fluid and boundary neighbours (momentum, continuity, density diffusion), and boundary
 particles a separate, simpler one (continuity from fluid neighbours only: DBC, Crespo et al.
-2007; under mDBC the walls' densities come from sph/mdbc.py instead). Both gather (no atomics on pair terms), so a step does not depend on thread timing:
-`solver.pairs: gather`, the default. `solver.pairs: symmetric` evaluates each fluid-fluid pair
+2007; under mDBC the walls' densities come from sph/mdbc.py instead). Both gather (no atomics on
+pair terms), so a step does not depend on thread timing: `solver.pairs: gather`, the default. `solver.pairs: symmetric` evaluates each fluid-fluid pair
 once, from its lower slot, and adds the partner's share with atomics (their symmetric CPU
 evaluation, section 3; the fluid's share on a boundary particle, its continuity term, likewise):
 half the pair work, but sums in thread-timing order, so not bit-reproducible.

@@ -28,20 +28,18 @@ enough for their nodes' fluid, parallel/slabs.py), so the copies equal their own
 import taichi as ti
 
 from .cells import FLUID_GROUP
-from .kernels import make_kernel
 
 DET_LIMIT = 1e-3  # |det A| below which the first-order system gives way to Shepard (dimensionless)
 
 
 @ti.data_oriented
 class WallDensity:
-    def __init__(self, state, grid, params, integrator):
-        """`integrator`: its set_wall_density keeps the result >= rho0 and counts failures."""
+    def __init__(self, state, grid, forces, integrator):
+        """`forces`: PI (sph/forces.py), whose kernel this pass shares; `integrator`: its
+        set_wall_density keeps the result >= rho0 and counts failures."""
         self.state, self.grid, self.integrator = state, grid, integrator
-        self.dim = params.dim
-        self.kernel = make_kernel(params.kernel, params.dim, params.h)
-        self.support2 = (2.0 * params.h) ** 2
-        self.rho0 = params.rho0
+        self.dim = forces.dim
+        self.kernel, self.support2, self.rho0 = forces.kernel, forces.support2, forces.rho0
 
     @ti.kernel
     def update(self):
