@@ -1,5 +1,6 @@
 """Linear wave theory for wavemakers (pure numpy): the dispersion relation, the paddle stroke that
-makes a wave of a given height, and the second-order correction of a piston's motion.
+makes a wave of a given height, the second-order correction of a piston's motion, and irregular
+seas from a spectrum.
 
 - Dispersion: omega^2 = g k tanh(k d) (Airy), solved for k by Newton's method.
 - First-order wavemaker theory (Biesel & Suquet 1951, "Les appareils générateurs de houle en
@@ -19,6 +20,15 @@ makes a wave of a given height, and the second-order correction of a piston's mo
       X2(t) = H^2 / (32 d) (3 cosh(kd) / sinh^3(kd) - 2 / m1) sin(2 omega t),  m1 = H / S,
   to the first-order motion suppresses the spurious free second harmonic that a sinusoidal
   piston sheds.
+- Irregular waves: the JONSWAP spectrum (Hasselmann et al. 1973, "Measurements of wind-wave growth
+  and swell decay during the Joint North Sea Wave Project", Deutsche Hydrographische Zeitschrift
+  A8(12)), S(f) ~ f^-5 exp(-5/4 (fp/f)^4) gamma^exp(-(f - fp)^2 / (2 sigma^2 fp^2)), sigma 0.07 below
+  the peak frequency fp and 0.09 above (gamma = 1: Pierson-Moskowitz), is cut into equal frequency
+  bins over a band around fp; each bin is one linear wave of amplitude a = sqrt(2 S(f) df) at the
+  bin's centre with a random phase, the amplitudes scaled so that the components' m0 = sum a^2 / 2
+  is Hs^2 / 16 (Hm0 = 4 sqrt(m0) = Hs in linear theory). The bins' centres are whole multiples of
+  their width df, so the sea repeats after 1 / df. Each component's paddle amplitude is a / (H/S) at its own wavenumber (linear
+  superposition of the regular wavemaker).
 """
 import math
 
@@ -62,6 +72,39 @@ def madsen_second_order(height, k, depth, ratio):
     first-order H/S `ratio`."""
     kd = k * depth
     return height ** 2 / (32 * depth) * (3 * math.cosh(kd) / math.sinh(kd) ** 3 - 2 / ratio)
+
+
+def jonswap_shape(f, fp, gamma):
+    """The JONSWAP spectrum's shape at frequencies `f` [Hz] (any scale), peak frequency `fp`."""
+    f = np.asarray(f, dtype=float)
+    sigma = np.where(f <= fp, 0.07, 0.09)
+    peak = gamma ** np.exp(-((f - fp) ** 2) / (2 * sigma ** 2 * fp ** 2))
+    return f ** -5.0 * np.exp(-1.25 * (fp / f) ** 4) * peak
+
+
+def sea_components(hs, tp, gamma, n, band, seed):
+    """(omega [rad/s], amplitude [m], phase [rad]) of the `n` linear waves that make a JONSWAP sea of
+    significant height `hs` and peak period `tp`: equal bins over `band` (low and high frequency
+    in multiples of the peak's; the bins' centres whole multiples of their width df, the first
+    in (low, low + df]: the band moved by at most df / 2 to make them so), phases uniform on [0, 2 pi) from numpy's default generator with
+    `seed` (the same sea on every rank and every run)."""
+    fp = 1.0 / tp
+    df = (band[1] - band[0]) * fp / n
+    first = math.floor(band[0] * fp / df + 1e-9) + 1  # the first whole multiple of df above the band's low end
+    f = (first + np.arange(n)) * df
+    energy = jonswap_shape(f, fp, gamma) * df
+    amplitude = np.sqrt(2 * energy * (hs ** 2 / 16) / (energy.sum()))
+    phase = np.random.default_rng(seed).uniform(0.0, 2 * math.pi, n)
+    return 2 * math.pi * f, amplitude, phase
+
+
+def linear_surface(t, x, omega, amplitude, phase, depth):
+    """Surface elevation at `x` [m] from the paddle and times `t` of the progressive waves of a
+    wavemaker with these components, far from it (first order: each a cos(omega t - k x + phase),
+    in phase with the paddle's velocity)."""
+    t = np.asarray(t, dtype=float)[:, None]
+    k = np.array([wavenumber(2 * math.pi / w, depth) for w in omega])
+    return (amplitude * np.cos(omega * t - k * x + phase)).sum(axis=1)
 
 
 def up_crossings(t, eta):

@@ -28,6 +28,42 @@ def test_wavemaker_transfer_functions_have_their_limits():
     assert waves.height_over_stroke(k, 0.4, 0.3) < waves.height_over_stroke(k, 0.4, 0.4) < waves.height_over_stroke(k, 0.4)
 
 
+def test_a_jonswap_sea_has_its_significant_height_and_gamma_shapes_its_peak():
+    """The components' m0 makes Hm0 = 4 sqrt(m0) the asked Hs; gamma multiplies the spectrum at
+    the peak by gamma and leaves it far from the peak; with gamma = 1 and a band wide enough to
+    hold all its energy the components are the Pierson-Moskowitz spectrum
+    S(f) = 5/16 Hs^2 fp^4 f^-5 exp(-5/4 (fp/f)^4) (whose m0 is Hs^2 / 16 exactly)."""
+    hs, tp, n = 0.08, 1.4, 200
+    omega, a, phase = waves.sea_components(hs, tp, 3.3, n, [0.5, 2.5], seed=7)
+    f, df = omega / (2 * math.pi), (2.5 - 0.5) / tp / n
+    assert 4 * math.sqrt(np.sum(a ** 2 / 2)) == pytest.approx(hs, rel=1e-12)
+    assert np.all(np.diff(f) > 0) and 0.5 / tp < f[0] <= 0.5 / tp + df and f[-1] <= 2.5 / tp + 1e-12
+    assert np.all((phase >= 0) & (phase < 2 * math.pi))
+    fp = 1 / tp
+    enhanced = waves.jonswap_shape([fp, 2.5 * fp], fp, 3.3) / waves.jonswap_shape([fp, 2.5 * fp], fp, 1.0)
+    assert enhanced == pytest.approx([3.3, 1.0], rel=1e-9)
+    n, band = 2000, [0.3, 10.0]
+    omega, a, _ = waves.sea_components(hs, tp, 1.0, n, band, seed=7)
+    f, df = omega / (2 * math.pi), (band[1] - band[0]) * fp / n
+    pierson_moskowitz = 5 / 16 * hs ** 2 * fp ** 4 * f ** -5 * np.exp(-1.25 * (fp / f) ** 4)
+    np.testing.assert_allclose(a ** 2 / (2 * df), pierson_moskowitz, rtol=2e-3)
+
+
+def test_the_sea_repeats_and_its_surface_holds_its_energy_over_a_repeat():
+    """Equal bins of width df make a sea that repeats after 1 / df; over one repeat the variance of
+    the linear surface at any place is m0 = Hs^2 / 16 (Parseval); the seed fixes the phases."""
+    hs, tp, n = 0.05, 1.2, 32
+    omega, a, phase = waves.sea_components(hs, tp, 2.0, n, [0.6, 2.0], seed=3)
+    repeat = n * tp / (2.0 - 0.6)
+    t = np.linspace(0, repeat, 4096, endpoint=False)
+    eta = waves.linear_surface(t, 1.5, omega, a, phase, 0.5)
+    assert 4 * math.sqrt(np.mean(eta ** 2)) == pytest.approx(hs, rel=1e-9)
+    later = waves.linear_surface(t + repeat, 1.5, omega, a, phase, 0.5)
+    np.testing.assert_allclose(later, eta, rtol=0, atol=1e-12)
+    assert np.array_equal(waves.sea_components(hs, tp, 2.0, n, [0.6, 2.0], seed=3)[2], phase)
+    assert not np.array_equal(waves.sea_components(hs, tp, 2.0, n, [0.6, 2.0], seed=4)[2], phase)
+
+
 @pytest.fixture(scope="module")
 def flume(tmp_path_factory):
     """cases/wave_flume2d.yaml at dp = 0.04 m (H/dp = 2.5) to t = 8.6 s."""
