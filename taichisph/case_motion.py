@@ -16,15 +16,18 @@ import numpy as np
 
 from .schema import CaseError, Choice, ListOf, Number, Raw, Section, Vector, _join
 
-ROTATIONS = ("rotation", "flap")
-TYPES = ("linear", "rotation", "sinusoidal", "table", "piston", "flap")
+ROTATIONS = ("rotation", "flap", "flap_spectrum")
+WAVEMAKERS = ("piston", "flap", "piston_spectrum", "flap_spectrum")
+TYPES = ("linear", "rotation", "sinusoidal", "table") + WAVEMAKERS
 
 MOTION = Section({
     "type": Choice(TYPES, doc="linear: constant velocity (and acceleration); rotation: constant angular "
                               "velocity (and acceleration) about `centre`; sinusoidal: a translation "
                               "`amplitude` or a rotation `angle`; table: displacement or angle from a CSV "
                               "file; piston, flap: a wavemaker for regular waves of `wave_height` and "
-                              "`period` (first-order theory of Biesel & Suquet 1951, docs/formulation.md)"),
+                              "`period` (first-order theory of Biesel & Suquet 1951, docs/formulation.md); "
+                              "piston_spectrum, flap_spectrum: the same for an irregular sea from a JONSWAP "
+                              "spectrum"),
     "start": Number(0.0, low=0, doc="time the motion begins [s]"),
     "stop": Number(None, low=0, doc="time it ends [s]; default never"),
     "velocity": Vector(None, doc="linear: velocity [m/s]"),
@@ -33,7 +36,7 @@ MOTION = Section({
     "omega": Number(None, doc="rotation: angular velocity [rad/s], counter-clockwise about `axis` (2D: "
                               "from x towards y)"),
     "centre": Vector(None, doc="rotation, sinusoidal angle, table of angles: the centre of rotation; "
-                               "flap: its hinge [m]"),
+                               "flap, flap_spectrum: its hinge [m]"),
     "axis": Raw(None, values="a list of 3 numbers (3D only)", doc="3D rotations: the axis (default [0, 1, 0])"),
     "amplitude": Vector(None, doc="sinusoidal: translation amplitude [m]"),
     "angle": Number(None, doc="sinusoidal: rotation amplitude [rad]"),
@@ -45,12 +48,26 @@ MOTION = Section({
     "of": Choice(["displacement", "angle"], "displacement", doc="table: what the columns after time hold"),
     "wave_height": Number(None, low=0, low_open=True, doc="piston, flap: target wave height H [m]"),
     "depth": Number(None, low=0, low_open=True,
-                    doc="piston, flap: still-water depth in front of the paddle [m]"),
+                    doc="wavemakers: still-water depth in front of the paddle [m]"),
     "order": Number(1, low=1, high=2, integer=True,
                     doc="piston: 1, or 2 for second-order generation (Madsen 1971)"),
-    "ramp": Number(2.0, low=0, doc="piston, flap: periods over which the motion grows from rest"),
+    "ramp": Number(2.0, low=0, doc="wavemakers: periods (peak periods for a spectrum) over which the "
+                                   "motion grows from rest"),
+    "significant_height": Number(None, low=0, low_open=True,
+                                 doc="piston_spectrum, flap_spectrum: the sea's significant wave height "
+                                     "Hm0 = 4 sqrt(m0) [m]"),
+    "peak_period": Number(None, low=0, low_open=True, doc="piston_spectrum, flap_spectrum: peak period Tp [s]"),
+    "gamma": Number(3.3, low=1, doc="piston_spectrum, flap_spectrum: JONSWAP peak enhancement (1: "
+                                    "Pierson-Moskowitz)"),
+    "components": Number(64, low=1, integer=True,
+                         doc="piston_spectrum, flap_spectrum: linear waves the spectrum is cut into (equal "
+                             "frequency bins: the sea repeats after components / (bandwidth) seconds)"),
+    "frequency_range": Raw([0.5, 2.5], values="[low, high], multiples of the peak frequency, 0 < low < high",
+                           doc="piston_spectrum, flap_spectrum: the band the components cover"),
+    "seed": Number(0, low=0, integer=True, doc="piston_spectrum, flap_spectrum: seed of the components' "
+                                               "random phases"),
     "hinge_depth": Number(None, low=0, low_open=True,
-                          doc="flap: depth of the hinge below the still-water surface [m]; default "
+                          doc="flap, flap_spectrum: depth of the hinge below the still-water surface [m]; default "
                               "`depth` (hinged at the floor)"),
 }, doc="prescribed motion of a boundary body: one motion, or a list run one after another")
 
@@ -62,6 +79,7 @@ DAMPING = Section({
 }, doc="zones where the fluid's velocity is damped, to absorb waves (DualSPHysics' damping zone)")
 DAMPING_LIST = ListOf(DAMPING, default=[], doc="wave absorption zones")
 
+SPECTRUM = ("gamma", "components", "frequency_range", "seed", "ramp")
 # the keys each type takes beyond type, start and stop (with the ones it needs first)
 KEYS = {
     "linear": (("velocity",), ("acceleration",)),
@@ -70,6 +88,9 @@ KEYS = {
     "table": (("file",), ("of", "centre", "axis")),
     "piston": (("wave_height", "period", "depth"), ("phase", "order", "ramp")),
     "flap": (("wave_height", "period", "depth", "centre"), ("phase", "ramp", "hinge_depth", "axis")),
+    "piston_spectrum": (("significant_height", "peak_period", "depth"), SPECTRUM),
+    "flap_spectrum": (("significant_height", "peak_period", "depth", "centre"),
+                      SPECTRUM + ("hinge_depth", "axis")),
 }
 
 
@@ -118,12 +139,22 @@ def _check_motion(m, raw, path, ctx, case_dir):
     elif m.type == "rotation":
         m.acceleration = 0.0 if m.acceleration is None else Number().check(m.acceleration,
                                                                             _join(path, "acceleration"), ctx)
-    if m.type == "flap" and m.hinge_depth is not None and m.hinge_depth > m.depth + 1e-12:
+    if m.type in ("piston_spectrum", "flap_spectrum"):
+        m.frequency_range = _band(m.frequency_range, _join(path, "frequency_range"))
+    if m.type.startswith("flap") and m.hinge_depth is not None and m.hinge_depth > m.depth + 1e-12:
         raise CaseError(_join(path, "hinge_depth"), m.hinge_depth, f"at most the depth ({m.depth} m)")
     if m.type == "table":
         m.times, m.values = _read_table(m, _join(path, "file"), ctx, case_dir)
         m.start, m.stop = float(m.times[0]), float(m.times[-1])
     return m
+
+
+def _band(value, path):
+    ok = isinstance(value, (list, tuple)) and len(value) == 2 and \
+        all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+    if not ok or not 0 < value[0] < value[1]:
+        raise CaseError(path, value, "[low, high]: two multiples of the peak frequency, 0 < low < high")
+    return [float(v) for v in value]
 
 
 def _axis(m, path, ctx):
@@ -171,7 +202,7 @@ def check_wavemaker_depth(body, fluids, dp):
     dim = len(body.shape.min)
     front = body.shape.max[0]
     for m in body.motion:
-        if m.type not in ("piston", "flap"):
+        if m.type not in WAVEMAKERS:
             continue
         ahead = [f.shape for f in fluids if f.shape.min[0] >= front - dp and f.shape.min[0] <= front + 2 * dp]
         if not ahead:

@@ -12,8 +12,10 @@ t + dt/2, then t + dt); nothing is read back from the device.
 
 Wavemakers make first-order regular waves: the paddle's surface displacement is
 X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from waves.py, r(t) = (1 - cos(pi t / T_r)) / 2
-for t < T_r = ramp x period (then 1), plus Madsen's second harmonic for `order: 2` (piston). A
-flap turns about its hinge by atan(X / l), l the hinge's depth below the still-water surface.
+for t < T_r = ramp x period (then 1), plus Madsen's second harmonic for `order: 2` (piston); for
+an irregular sea (`piston_spectrum`, `flap_spectrum`) X is the sum of such motions over the
+spectrum's components, T_r in peak periods. A flap turns about its hinge by atan(X / l), l the
+hinge's depth below the still-water surface.
 """
 
 import math
@@ -130,22 +132,40 @@ class Table(Segment):
 
 @ti.data_oriented
 class Wavemaker(Segment):
-    """A piston (a translation along x) or a flap (a rotation about its hinge) for regular waves."""
+    """A piston (a translation along x) or a flap (a rotation about its hinge) for regular waves.
+    Subclasses give other surface displacements through `paddle(tau)`."""
 
     def __init__(self, spec, dim):
         super().__init__(spec, dim)
-        self.flap = spec.type == "flap"
-        k = waves.wavenumber(spec.period, spec.depth)
+        self.flap = spec.type.startswith("flap")
         self.hinge_depth = (spec.hinge_depth or spec.depth) if self.flap else None
+        period = self.ramp_period(spec)
+        self.ramp_time = spec.ramp * period
+        self.ramp_rate = math.pi / self.ramp_time if self.ramp_time > 0 else 0.0
+        # a flap's positive surface displacement (towards +x) turns it clockwise seen along +z in 2D
+        self.turn = -1.0 if dim == 2 else 1.0
+        self.prepare_paddle(spec)
+
+    def ramp_period(self, spec):
+        """The period `ramp` counts in."""
+        return spec.period
+
+    def prepare_paddle(self, spec):
+        """The constants of the paddle's displacement."""
+        k = waves.wavenumber(spec.period, spec.depth)
         ratio = waves.height_over_stroke(k, spec.depth, self.hinge_depth)
         self.stroke = spec.wave_height / ratio
         self.w, self.phase = 2 * math.pi / spec.period, float(spec.phase)
-        self.ramp_time = spec.ramp * spec.period
-        self.ramp_rate = math.pi / self.ramp_time if self.ramp_time > 0 else 0.0
         self.second = (waves.madsen_second_order(spec.wave_height, k, spec.depth, ratio)
                        if not self.flap and spec.order == 2 else 0.0)
-        # a flap's positive surface displacement (towards +x) turns it clockwise seen along +z in 2D
-        self.turn = -1.0 if dim == 2 else 1.0
+
+    @ti.func
+    def paddle(self, tau):
+        """The paddle's surface displacement before the ramp, and its rate."""
+        arg = self.w * tau + self.phase
+        x = 0.5 * self.stroke * ti.sin(arg) + self.second * ti.sin(2.0 * arg)
+        dx = 0.5 * self.stroke * self.w * ti.cos(arg) + 2.0 * self.w * self.second * ti.cos(2.0 * arg)
+        return x, dx
 
     @ti.func
     def ramp(self, tau):
@@ -159,9 +179,7 @@ class Wavemaker(Segment):
     @ti.func
     def law(self, tau):
         r, dr = self.ramp(tau)
-        arg = self.w * tau + self.phase
-        x = 0.5 * self.stroke * ti.sin(arg) + self.second * ti.sin(2.0 * arg)
-        dx = 0.5 * self.stroke * self.w * ti.cos(arg) + 2.0 * self.w * self.second * ti.cos(2.0 * arg)
+        x, dx = self.paddle(tau)
         surface, speed = r * x, dr * x + r * dx
         d = ti.Vector.zero(ti.f64, self.dim)
         v = ti.Vector.zero(ti.f64, self.dim)
@@ -175,8 +193,36 @@ class Wavemaker(Segment):
         return d, v, angle, omega
 
 
+@ti.data_oriented
+class SpectrumWavemaker(Wavemaker):
+    """A piston or flap for an irregular sea from a JONSWAP spectrum (waves.sea_components): the
+    surface displacement is the sum over the components of a / (H/S)(k) sin(omega tau + phase)."""
+
+    def ramp_period(self, spec):
+        return spec.peak_period
+
+    def prepare_paddle(self, spec):
+        omega, amplitude, phase = waves.sea_components(spec.significant_height, spec.peak_period, spec.gamma,
+                                                       spec.components, spec.frequency_range, spec.seed)
+        ratio = [waves.height_over_stroke(waves.wavenumber(2 * math.pi / w, spec.depth), spec.depth,
+                                          self.hinge_depth) for w in omega]
+        self.n = len(omega)
+        self.components = ti.Vector.field(3, ti.f64, self.n)  # (paddle amplitude, omega, phase) of each
+        self.components.from_numpy(np.column_stack([amplitude / np.array(ratio), omega, phase]))
+
+    @ti.func
+    def paddle(self, tau):
+        x, dx = ti.cast(0.0, ti.f64), ti.cast(0.0, ti.f64)
+        for j in range(self.n):
+            a, w, phase = self.components[j][0], self.components[j][1], self.components[j][2]
+            x += a * ti.sin(w * tau + phase)
+            dx += a * w * ti.cos(w * tau + phase)
+        return x, dx
+
+
 SEGMENTS = {"linear": Linear, "rotation": Rotation, "sinusoidal": Sinusoidal, "table": Table,
-            "piston": Wavemaker, "flap": Wavemaker}
+            "piston": Wavemaker, "flap": Wavemaker,
+            "piston_spectrum": SpectrumWavemaker, "flap_spectrum": SpectrumWavemaker}
 
 
 @ti.data_oriented

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import taichisph as ts
+from taichisph import waves
 from taichisph.case import CaseError, case_from_dict
 from conftest import case_path
 
@@ -91,6 +92,40 @@ def test_a_piston_follows_first_order_wavemaker_theory(quiet):
         np.testing.assert_array_equal(x[:, 1], x0[:, 1])
         assert np.ptp(v[:, 0]) < 1e-13 and np.all(v[:, 1] == 0)
     assert sim.time > 0.2 and np.abs(x[:, 0] - x0[:, 0]).max() > 0.005  # it did move, past the ramp
+
+
+@pytest.mark.parametrize("kind", ["piston_spectrum", "flap_spectrum"])
+def test_an_irregular_wavemaker_moves_as_the_sum_of_its_components(kind, quiet):
+    """A JONSWAP sea (Hs = 0.04 m, Tp = 0.8 s, 16 components) in d = 0.3 m: the paddle's surface
+    displacement is X(t) = r(t) sum a_i / m1(k_i) sin(omega_i t + phase_i), r the half-cosine ramp
+    over a quarter of a peak period, m1 the piston's or the floor-hinged flap's H/S; a piston translates
+    by X, a flap turns by -atan(X / d) (clockwise in 2D for X > 0)."""
+    motion = {"type": kind, "significant_height": 0.04, "peak_period": 0.8, "depth": 0.3, "components": 16,
+              "seed": 5, "ramp": 0.25, **({"centre": [0.0, 0.0]} if kind == "flap_spectrum" else {})}
+    raw = {"dim": 2, "dp": 0.025, "domain": {"min": [-0.2, 0], "max": [2.0, 0.6]}, "time": {"end": 1.0},
+           "solver": {"precision": "f64"}, "output": {"frames": False, "vtk": False, "hdf5": False},
+           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2.0, 0.3]}}},
+                        {"boundary": {"tank": {"min": [-0.2, 0], "max": [2.0, 0.6]}, "open": "top"}},
+                        {"boundary": {"box": {"min": [-0.075, 0], "max": [0, 0.5]}}, "name": "paddle",
+                         "motion": motion}]}
+    sim = ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+    x0, _, _ = block_particles(sim)
+    omega, a, phase = waves.sea_components(0.04, 0.8, 3.3, 16, [0.5, 2.5], 5)
+    hinge = 0.3 if kind == "flap_spectrum" else None
+    paddle = a / np.array([waves.height_over_stroke(waves.wavenumber(2 * math.pi / w, 0.3), 0.3, hinge) for w in omega])
+    for _ in range(6):
+        sim.advance(200)
+        t = sim.time
+        ramp = 0.5 * (1 - math.cos(math.pi * t / 0.2)) if t < 0.2 else 1.0
+        surface = ramp * np.sum(paddle * np.sin(omega * t + phase))
+        x, _, _ = block_particles(sim)
+        if kind == "piston_spectrum":
+            np.testing.assert_allclose(x[:, 0] - x0[:, 0], surface, rtol=0, atol=1e-13)
+            np.testing.assert_array_equal(x[:, 1], x0[:, 1])
+        else:
+            assert sim.bodies()["paddle"]["rotation"] == pytest.approx(-math.atan2(surface, 0.3), rel=0, abs=1e-13)
+            np.testing.assert_allclose(x, rotate2d(x0, -math.atan2(surface, 0.3)), rtol=0, atol=1e-13)
+    assert sim.time > 0.2 and abs(surface) > 0.002  # it did move, past the ramp
 
 
 def test_a_table_is_interpolated_and_held_at_its_end(tmp_path, quiet):
@@ -191,6 +226,12 @@ def test_a_run_with_a_moving_body_resumes_bit_identical(tmp_path, quiet):
     ({"type": "table", "file": "no_such.csv"}, "geometry[2].motion.file", "an existing CSV file"),
     ({"type": "piston", "wave_height": 0.1, "period": 1.0, "depth": 0.2}, "geometry[2].motion.depth",
      "water in front of the paddle"),
+    ({"type": "piston_spectrum", "significant_height": 0.1, "peak_period": 1.0, "depth": 0.3,
+      "frequency_range": [2.0, 1.0]}, "geometry[2].motion.frequency_range", "0 < low < high"),
+    ({"type": "piston_spectrum", "significant_height": 0.1, "depth": 0.3}, "geometry[2].motion.peak_period",
+     "a piston_spectrum motion needs it"),
+    ({"type": "piston_spectrum", "wave_height": 0.1, "peak_period": 1.0, "depth": 0.3},
+     "geometry[2].motion.wave_height", "no 'wave_height' for a piston_spectrum"),
 ])
 def test_bad_motions_name_their_key(motion, key, expected, quiet):
     with pytest.raises(CaseError) as err:
