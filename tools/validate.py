@@ -7,12 +7,14 @@ folder (running one case updates its section only).
     python tools/validate.py dambreak2d poiseuille   # chosen cases, full resolution (long)
     python tools/validate.py --quick --out report/   # where the report goes (default out/validation)
     python tools/validate.py --quick --docs          # the report as docs/validation.md
+    python tools/validate.py --resume wave_flume2d   # go on with interrupted runs (checkpoints)
 
 Plots need matplotlib (`pip install -e ".[validate]"`); without it the tables are still written.
 Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (front and residual height at three
 resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velocity; no data
 shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped),
-wave_flume2d (a piston's waves: period, height at one and two wavelengths, reflection),
+wave_flume2d (a piston's and a flap's waves: period, height at one and two wavelengths, reflection),
+irregular_flume2d (a JONSWAP sea from a piston against linear theory at the gauges),
 floating_still2d (a floating box's draft, its heave after a drop; a neutral box stays put),
 floating_box2d (a free box in waves: heave, surge, drift and roll), standing_wave (the method's own
 damping of a gravity wave, against the smoothing length and dp).
@@ -35,6 +37,7 @@ sys.path.insert(0, ROOT)
 import taichisph as ts  # noqa: E402
 from taichisph import references as ref  # noqa: E402
 from taichisph.case import case_from_dict  # noqa: E402
+from taichisph.output import checkpoint  # noqa: E402
 
 CASES = os.path.join(ROOT, "cases")
 QUIET = {"solver.arch": "auto", "output.progress_every": 0, "output.vtk": False, "output.hdf5": False,
@@ -62,9 +65,13 @@ class Result:
         self.panels[-1][4].append((label, x, y, style))
 
 
+RESUME = False  # --resume: a run continues from the newest checkpoint in its folder, if it has one
+
+
 def run_case(path, out, overrides):
     case = ts.load_case(path, overrides={**QUIET, "output.dir": out, **overrides})
-    return case, ts.Simulation(case, overwrite=True)
+    resume = RESUME and bool(checkpoint.candidates(out))
+    return case, ts.Simulation(case, overwrite=True, resume=resume)
 
 
 def gauges(case):
@@ -305,21 +312,28 @@ def spheric2(quick, out):
     return r
 
 
+FLAP = {"geometry.2.motion.type": "flap", "geometry.2.motion.centre": [0.0, 0.0]}  # hinged at the floor
+
+
 def wave_flume2d(quick, out):
-    r = Result("wave_flume2d", "Regular waves from a piston (cases/wave_flume2d.yaml): H = 0.1 m, T = 1.4 s, d = 0.4 m",
+    r = Result("wave_flume2d", "Regular waves from a piston and a flap (cases/wave_flume2d.yaml): H = 0.1 m, "
+                               "T = 1.4 s, d = 0.4 m",
                "period: mean of the zero up-crossing periods at one wavelength (L = 2.39 m) after the ramp's front "
                "has passed (t >= 5.5 s); height: crest to trough over the same window at one wavelength, and at "
                "two wavelengths for t >= 8 s, against the paddle's target H (first-order theory); reflection: "
                "reflected over incident amplitude from the gauges at x = 2.0 and 2.6 m (two-gauge method, Goda & "
-               "Suzuki 1976) for t >= 6 s, with the damping zone one wavelength long at the end")
+               "Suzuki 1976) for t >= 6 s, with the damping zone one wavelength long at the end. The flap is the "
+               "case's paddle turned about its front foot (x = 0 on the floor) instead of pushed")
     r.panel("t [s]", "free surface [m]", "surface elevation at one and two wavelengths")
-    for dp in ((0.02,) if quick else (0.02, 0.0125, 0.01)):
-        case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, f"dp{dp:g}"),
-                             {"dp": dp, "time.end": 12.0})
+    runs = [("piston", 0.02, {})] if quick else [("piston", 0.02, {}), ("piston", 0.0125, {}), ("flap", 0.0125, FLAP)]
+    for paddle, dp, overrides in runs:
+        folder = f"dp{dp:g}" if paddle == "piston" else f"{paddle}_dp{dp:g}"
+        case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, folder),
+                             {"dp": dp, "time.end": 12.0, **overrides})
         r.ran(case, sim)
         sim.run()
         data = gauges(case)
-        res = f"H/dp = {FLUME_H / dp:.0f}"
+        res = f"{paddle}, H/dp = {FLUME_H / dp:.0f}"
         m = flume_measures(data["time"], data)
         r.row(f"1L wave height [m], {res}", m["H_1L"], FLUME_H, abs(m["H_1L"] / FLUME_H - 1))
         r.row(f"period at 1L [s], {res}", m["period"], FLUME_T, abs(m["period"] / FLUME_T - 1))
@@ -350,6 +364,44 @@ def flume_measures(t, series):
                                                        FLUME_T, waves.wavenumber(FLUME_T, FLUME_D))
     out["reflection"] = reflected / incident
     return out
+
+
+SEA = {"type": "piston_spectrum", "significant_height": 0.08, "peak_period": 1.4, "depth": 0.4, "gamma": 3.3,
+       "components": 64, "frequency_range": [0.5, 2.0], "seed": 1, "ramp": 2}
+
+
+def irregular_flume2d(quick, out):
+    from taichisph import waves
+
+    omega, amplitude, phase = waves.sea_components(SEA["significant_height"], SEA["peak_period"], SEA["gamma"],
+                                                   SEA["components"], SEA["frequency_range"], SEA["seed"])
+    starts = {"H_1L": (2.39, 8.0), "H_2L": (4.79, 12.0)}
+    r = Result("irregular_flume2d", "An irregular sea from a piston (cases/wave_flume2d.yaml with a JONSWAP "
+                                    "paddle): Hs = 0.08 m, Tp = 1.4 s, gamma 3.3, d = 0.4 m",
+               "Hm0 = 4 sqrt(variance) of the surface at one wavelength (of Tp) for t >= 8 s and at two for "
+               "t >= 12 s (once the slowest component's ramp has passed), against linear theory's surface at the "
+               "same place over the same window (the paddle's 64 components, each travelling at its own "
+               "wavenumber: a deterministic reference, free of the sampling spread of a short record); "
+               "correlation: Pearson's coefficient between the two records")
+    r.panel("t [s]", "free surface [m]", "surface elevation at one wavelength")
+    for dp in ((0.02,) if quick else (0.02, 0.0125)):
+        case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, f"dp{dp:g}"),
+                             {"dp": dp, "time.end": 20.0, "geometry.2.motion": SEA})
+        r.ran(case, sim)
+        sim.run()
+        data = gauges(case)
+        res = f"Hs/dp = {SEA['significant_height'] / dp:.0f}"
+        for name, (x, start) in starts.items():
+            late = data["time"] >= start
+            t, eta = data["time"][late], data[name][late] - FLUME_D
+            theory = waves.linear_surface(t, x, omega, amplitude, phase, FLUME_D)
+            hm0, hm0_theory = 4 * float(np.std(eta)), 4 * float(np.std(theory))
+            r.row(f"Hm0 at {name[2:]} [m], {res}", hm0, hm0_theory, abs(hm0 / hm0_theory - 1))
+            r.row(f"correlation with linear theory at {name[2:]}, {res}", float(np.corrcoef(eta, theory)[0, 1]))
+            if name == "H_1L":
+                r.curve(f"taichisph, {res}", t, eta)
+                r.curve(f"linear theory, {res}", t, theory, "--")
+    return r
 
 
 def floating_still2d(quick, out):
@@ -488,7 +540,8 @@ def first_harmonic(t, eta, omega):
 
 VALIDATIONS = {"hydrostatic": hydrostatic, "poiseuille": poiseuille, "taylor_green": taylor_green,
                "dambreak2d": dambreak2d, "lobovsky2d": lobovsky2d, "yeh_petroff3d": yeh_petroff3d,
-               "spheric2": spheric2, "wave_flume2d": wave_flume2d, "floating_still2d": floating_still2d,
+               "spheric2": spheric2, "wave_flume2d": wave_flume2d, "irregular_flume2d": irregular_flume2d,
+               "floating_still2d": floating_still2d,
                "floating_box2d": floating_box2d, "standing_wave": standing_wave}
 
 
@@ -563,7 +616,12 @@ def main(argv=None):
     parser.add_argument("--docs", action="store_true",
                         help="write the report to docs/validation.md and its figures to docs/validation/")
     parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument("--resume", action="store_true",
+                        help="continue each run from the newest checkpoint in its folder (a finished run is "
+                             "read back, not rerun, whatever version of the code wrote it)")
     args = parser.parse_args(argv)
+    global RESUME
+    RESUME = args.resume
     names = args.names or list(VALIDATIONS)
     figures = os.path.join(ROOT, "docs", "validation") if args.docs else args.out
     report = os.path.join(ROOT, "docs", "validation.md") if args.docs else os.path.join(args.out, "README.md")
