@@ -325,8 +325,8 @@ def wave_flume2d(quick, out):
                "Suzuki 1976) for t >= 6 s, with the damping zone one wavelength long at the end. The flap is the "
                "case's paddle turned about its front foot (x = 0 on the floor) instead of pushed")
     r.panel("t [s]", "free surface [m]", "surface elevation at one and two wavelengths")
-    runs = [("piston", 0.02, {})] if quick else [("piston", 0.02, {}), ("piston", 0.0125, {}), ("flap", 0.0125, FLAP)]
-    for paddle, dp, overrides in runs:
+    for dp, (paddle, overrides) in ((dp, p) for dp in ((0.02,) if quick else (0.02, 0.0125))
+                                    for p in (("piston", {}), ("flap", FLAP))):
         folder = f"dp{dp:g}" if paddle == "piston" else f"{paddle}_dp{dp:g}"
         case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, folder),
                              {"dp": dp, "time.end": 12.0, **overrides})
