@@ -97,8 +97,8 @@ SCHEMA = Section({
         "boundary": Choice(["dbc", "mdbc"], "dbc",
                            doc="wall particles' density: from continuity (dynamic boundaries, Crespo et al. "
                                "2007), or extrapolated from the fluid at mirror nodes across the wall face "
-                               "(modified DBC, English et al. 2022); walls without a known face (meshes, "
-                               "terrain, floating bodies) keep DBC"),
+                               "(modified DBC, English et al. 2022; floating bodies too); walls without a known "
+                               "face (meshes, terrain) keep DBC"),
         "kernel": Choice(["wendland", "cubic"], "wendland",
                          doc="Wendland C2 (1995) or the cubic B-spline with Monaghan's (2000) tensile correction"),
         "viscosity": Section({

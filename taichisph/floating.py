@@ -226,18 +226,27 @@ class FloatingBodies:
             k = self.body_of(i)
             if k >= 0:
                 s = self.state
-                ref = ti.cast(s.pos_ref[i], ti.f64) - self.origin[k]
-                arm = ti.Vector.zero(ti.f64, self.dim)
+                arm = self.turned(k, ti.cast(s.pos_ref[i], ti.f64) - self.origin[k])
                 spun = ti.Vector.zero(ti.f64, self.dim)
                 if ti.static(self.dim == 2):
-                    c, sn = ti.cos(self.angle[k]), ti.sin(self.angle[k])
-                    arm = ti.Vector([c * ref[0] - sn * ref[1], sn * ref[0] + c * ref[1]], dt=ti.f64)
                     spun = self.omega[k] * ti.Vector([-arm[1], arm[0]], dt=ti.f64)
                 else:
-                    arm = self.rotation[k] @ ref
                     spun = self.omega[k].cross(arm)
                 s.pos[i] = ti.cast(self.centre[k] + arm, s.real)
                 s.vel[i] = ti.cast(self.velocity[k] + spun, s.real)
+                if ti.static(s.has_walls):  # its mirror nodes turn with it (modified dynamic boundaries)
+                    s.wall[i] = ti.cast(self.turned(k, ti.cast(s.wall_ref[i], ti.f64)), s.real)
+
+    @ti.func
+    def turned(self, k, r):
+        """r (f64) turned by body k's rotation."""
+        out = r
+        if ti.static(self.dim == 2):
+            c, sn = ti.cos(self.angle[k]), ti.sin(self.angle[k])
+            out = ti.Vector([c * r[0] - sn * r[1], sn * r[0] + c * r[1]], dt=ti.f64)
+        else:
+            out = self.rotation[k] @ r
+        return out
 
     # ------------------------------------------------------------------ kernels
     @ti.kernel

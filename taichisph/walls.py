@@ -7,7 +7,8 @@ Computational Particle Mechanics 9) give a wall particle the density that the fl
 ghost node, the particle's mirror image across the wall face, extrapolated back to the particle
 (sph/mdbc.py); here it is the mirror node ("ghost" names a copy of another rank's particle).
 The wall face lies dp/2 beyond the outermost layer of particles, where a shape's faces are
-(shapes.py): a box's faces, a tank's interior box.
+(shapes.py): a box's faces, a tank's interior box. A floating body's offsets turn with it
+(floating.py), as a rotating moving body's do (motion.py).
 
 A shape offers the mirrors across each of its faces (`wall_mirrors`), nearest first; a particle
 takes the nearest face that is free: one whose mirror image does not fall inside a solid (a paddle
@@ -16,20 +17,22 @@ top). A mirror lies inside a solid when a boundary particle of any body sits wit
 SOLID_RADIUS dp of it: a free face's mirror is at least dp from every particle, since the
 particles stand dp/2 or more behind the face and the mirror dp/2 or more in front of it, while a
 point inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest
-particle. Particles with no free face within the kernel support, floating bodies' particles and
-those of shapes that do not know their faces (meshes, terrain) get no mirror node (offset 0): they
-keep dynamic boundaries.
+particle. Faces are chosen once, at the start: a body that later moves against another keeps its
+faces. Particles with no free face within the kernel support and those of shapes that do not know
+their faces (meshes, terrain) get no mirror node (offset 0): they keep dynamic boundaries.
 """
 from __future__ import annotations
 
 import numpy as np
 
 SOLID_RADIUS = 0.9  # in dp: a mirror image closer than this to a boundary particle is inside a solid
+TIE = 1e-6  # in dp: faces nearer to a particle than this to one another are equally near
 
 
 def mirror_offsets(case, particles, reach):
     """(N, dim) mirror node - particle position for every particle of `particles` (0 where it has
     none); `reach`: the kernel support 2h, beyond which a face's fluid cannot reach the particle."""
+    from .bodies import FLOATING_ROLE
     from .geometry import FLUID
 
     dp = case.dp
@@ -37,22 +40,36 @@ def mirror_offsets(case, particles, reach):
     walls = particles.kind != FLUID
     solids = _PointSet(particles.pos[walls], dp)
     for index, body in enumerate(case.geometry):
-        if body.role != "boundary":
+        if body.role not in ("boundary", FLOATING_ROLE):
             continue
         mine = np.flatnonzero(particles.body == index)
         mirrors = body.shape.wall_mirrors(particles.pos[mine])
         if mirrors is None or not len(mine):
             continue
-        chosen = np.zeros(len(mine), bool)
-        for k in range(mirrors.shape[1]):
-            candidate = mirrors[:, k]
-            face_distance = 0.5 * np.linalg.norm(candidate, axis=1)
-            free = ~chosen & (face_distance > 0) & (face_distance < reach)
-            if free.any():
-                nodes = particles.pos[mine[free]] + candidate[free]
-                free[free] = ~solids.any_within(nodes, SOLID_RADIUS * dp)
-            offsets[mine[free]] = candidate[free]
-            chosen |= free
+        offsets[mine] = _nearest_free(particles.pos[mine], mirrors, solids, SOLID_RADIUS * dp, reach, TIE * dp)
+    return offsets
+
+
+def _nearest_free(pos, mirrors, solids, radius, reach, tie):
+    """Each particle's offset to its mirror across the nearest free face (0 if none is within
+    `reach`). Where free faces are equally near (a particle on a convex corner's diagonal) the
+    offsets add up, the mirror through the corner, which keeps a symmetric body's nodes symmetric;
+    if that image is not free, the first of them in the shape's order stands."""
+    face_distance = 0.5 * np.linalg.norm(mirrors, axis=2)
+    free = (face_distance > 0) & (face_distance < reach)
+    for k in range(mirrors.shape[1]):
+        if free[:, k].any():
+            free[free[:, k], k] = ~solids.any_within(pos[free[:, k]] + mirrors[free[:, k], k], radius)
+    distance = np.where(free, face_distance, np.inf)
+    tied = free & (distance <= distance.min(axis=1, initial=np.inf)[:, None] + tie)
+    offsets = (mirrors * tied[:, :, None]).sum(axis=1)
+    corner = tied.sum(axis=1) > 1
+    if corner.any():
+        outside = 0.5 * np.linalg.norm(offsets[corner], axis=1) < reach
+        outside[outside] = ~solids.any_within(pos[corner][outside] + offsets[corner][outside], radius)
+        first = np.argmax(tied[corner], axis=1)
+        single = mirrors[np.flatnonzero(corner), first]
+        offsets[corner] = np.where(outside[:, None], offsets[corner], single)
     return offsets
 
 

@@ -96,6 +96,52 @@ def test_a_turning_flap_turns_its_mirror_offsets_with_it(quiet):
     np.testing.assert_allclose(after, before @ turn.T, atol=1e-12)
 
 
+def test_a_symmetric_body_gets_symmetric_mirrors_through_its_corners():
+    """The floating box of cases/validation/floating_still2d.yaml (0.3 m x 0.2 m, dp 0.025): a
+    particle as near two faces as each other (on a corner's diagonal) is mirrored through the
+    corner, so the offsets mirror the box's symmetry about its vertical axis (choosing one of the
+    faces by rounding turned the box); all the box's particles within 2h of a face have nodes."""
+    case = ts.load_case(case_path("validation/floating_still2d.yaml"), {"physics.boundary": "mdbc"})
+    p = build_particles(case)
+    box = p.body == 2
+    pos, wall = p.pos[box], p.wall[box]
+    centre = 0.5 * (pos[:, 0].min() + pos[:, 0].max())
+    twin = np.array([np.argmin(np.linalg.norm(pos - [2 * centre - x, y], axis=1)) for x, y in pos])
+    np.testing.assert_allclose(wall[twin], wall * [-1, 1], atol=1e-12)
+    corner = np.argmin(np.linalg.norm(pos - [0.3125, 0.3125], axis=1))  # the bottom left particle
+    np.testing.assert_allclose(wall[corner], [-0.025, -0.025], atol=1e-12)
+    reach = 2 * case.physics.coefh * math.sqrt(2) * case.dp
+    near_face = np.minimum(np.minimum(pos[:, 0] - 0.3, 0.6 - pos[:, 0]), np.minimum(pos[:, 1] - 0.3, 0.5 - pos[:, 1]))
+    assert np.all((np.linalg.norm(wall, axis=1) > 0) == (near_face < reach))
+
+
+def test_a_floating_box_under_mdbc_turns_its_mirrors_rights_itself_and_floats_at_its_draft(quiet):
+    """The light box of cases/validation/floating_still2d.yaml under mDBC, set rolling at 0.3 rad/s:
+    every particle's mirror offset is its first one turned by the box's angle, the water's torque
+    turns the roll back within 0.6 s, and the draft stays within 2 % of Archimedes' 0.1 m."""
+    case = ts.load_case(case_path("validation/floating_still2d.yaml"),
+                        {**quiet, "physics.boundary": "mdbc", "geometry.2.floating.omega": 0.3,
+                         "solver.precision": "f64"})
+    sim = ts.Simulation(case, outputs=False)
+    box = np.flatnonzero(sim.state.body.to_numpy() == 2)
+    pid = sim.state.pid.to_numpy()
+    first = sim.state.wall.to_numpy()[box][np.argsort(pid[box])]
+    displaced = sum(sim.floating.properties[k][0] for k in (2, 3)) / 1000.0
+    level = (sim.n_fluid0 * case.dp ** 2 + displaced) / 1.5
+    roll = []
+    while sim.time < 0.6:
+        sim.advance(50)
+        b = sim.bodies()["light"]
+        roll.append((b["omega"], b["rotation"]))
+        assert abs((level - (b["centre"][1] - 0.1)) / 0.1 - 1) < 0.02
+    omega, angle = np.array(roll).T
+    assert omega[0] > 0 and omega[-1] < 0 and 0 < angle.max() < 0.05
+    turn = np.array([[math.cos(angle[-1]), -math.sin(angle[-1])], [math.sin(angle[-1]), math.cos(angle[-1])]])
+    slots = np.flatnonzero(sim.state.body.to_numpy() == 2)
+    now = sim.state.wall.to_numpy()[slots][np.argsort(sim.state.pid.to_numpy()[slots])]
+    np.testing.assert_allclose(now, first @ turn.T, atol=1e-12)
+
+
 def run_cli(*args):
     env = dict(os.environ, TI_SKIP_VERSION_CHECK="ON")
     result = subprocess.run([sys.executable, "-m", "taichisph", "run", *args], capture_output=True, text=True,

@@ -18,8 +18,8 @@ at a free surface or a corner: with d_j = r_j - r_g and V_j = m_j / rho_j, solve
 (3 x 3 in 2D, 4 x 4 in 3D). Where the system is near singular (|det| < DET_LIMIT: few fluid
 particles, all to one side) the Shepard average rho_g = sum m W / sum V W stands for both, and a
 node with no fluid near gives rho0. The result is kept >= rho0, as the DBC density is, so a wall
-never pulls the water towards it. The wall's velocity stays its body's (0, or the prescribed
-motion's): the pair terms see v_a - v_wall as with DBC.
+never pulls the water towards it. The wall's velocity stays its body's (0, the prescribed
+motion's or a floating body's rigid motion): the pair terms see v_a - v_wall as with DBC.
 
 Every live wall particle with a node is updated, another rank's copies too (the halo is wide
 enough for their nodes' fluid, parallel/slabs.py), so the copies equal their owners' bit for bit.
