@@ -167,8 +167,9 @@ SCHEMA = Section({
         "balance": Choice(["time", "count", "none"], "time",
                           doc="move the slab faces to equal PI time, equal particle counts, or never"),
         "balance_every": Number(200, low=1, integer=True, doc="steps between rebalances"),
-        "capacity": Number(2.0, low=1.0, doc="particle slots per rank, as a multiple of the mean "
-                                             "share (owned and ghosts; capped at all particles)"),
+        "capacity": Number(2.0, low=1.0, doc="particle slots per rank, as a multiple of the most "
+                                             "particles a rank holds at the start, its own and its "
+                                             "ghosts (capped at twice all particles)"),
     }, default={}, doc="multi-process runs (MPI ranks)"),
     "output": Section({
         "dir": Text(default=None, doc="output folder; default out/<name>"),

@@ -203,8 +203,8 @@ class SlabDomain:
         if n_live + len(reals) > self.state.capacity:
             raise RuntimeError(
                 f"rank {self.rank} needs {n_live + len(reals)} particle slots (owned and ghosts), "
-                f"more than its {self.state.capacity}; raise parallel.capacity (now a multiple of "
-                "the mean share of particles per rank)")
+                f"more than its {self.state.capacity}; raise parallel.capacity (a multiple of "
+                "the most particles, owned and ghosts, a rank held at the start)")
         self._append(reals, ints, origin)
 
     def update_neighbours(self, steps, step, force):

@@ -67,8 +67,19 @@ def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes, m
                         f"{width:.4g} m wide (the halo) fit; {'xyz'[axis]} spans {hi - lo:.4g} m")
     faces = balanced_faces(np.asarray(positions)[fluid, axis], 1.0, n_ranks, lo, hi, step, width)
     n = len(positions)
-    capacity = min(n, int(np.ceil(case.parallel.capacity * n / n_ranks)))
+    # a redistribution appends the new ghosts before the sort drops the old: up to 2n slots
+    capacity = min(2 * n, int(np.ceil(case.parallel.capacity * largest_share(np.asarray(positions)[:, axis],
+                                                                               faces, width))))
     return SlabPlan(axis, lo, hi, step, faces, width, capacity)
+
+
+def largest_share(coords, faces, width):
+    """The most particles any rank holds at the start, its own and its ghosts (those within
+    `width` beyond its faces), for the points at `coords` along the axis and the inner `faces`."""
+    coords = np.sort(np.asarray(coords))
+    bounds = np.concatenate([[-np.inf], faces, [np.inf]])
+    reach = np.searchsorted(coords, bounds[1:] + width) - np.searchsorted(coords, bounds[:-1] - width)
+    return int(reach.max())
 
 
 def choose_axis(lo, hi, periodic=()):
