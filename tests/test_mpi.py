@@ -183,10 +183,12 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary):
     np.testing.assert_allclose(bodies_two["paddle_Fx"], bodies_one["paddle_Fx"], rtol=0, atol=1e-11 * scale)
 
 
-def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
+@pytest.mark.parametrize("boundary", ["dbc", "mdbc"])
+def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary):
     """A box dropped into a tank (test_floating.dropped_box) on 1 and 2 ranks, the slab face
     through the box: its loads are sums of whole quanta (floating.py), so the two ranks' partial
-    sums add up to one rank's exactly, and the box and every particle move to the same bits."""
+    sums add up to one rank's exactly, and the box and every particle move to the same bits; under
+    mDBC too (the box's mirror nodes turn with it on both ranks)."""
     import yaml
 
     from test_floating import dropped_box
@@ -196,6 +198,7 @@ def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
         out = tmp_path / f"r{ranks}"
         raw = dropped_box(out)
         raw["parallel"] = {"axis": "x", "balance": "none"}
+        raw["physics"] = {"boundary": boundary}
         raw["output"]["hdf5"] = True
         path = tmp_path / f"box{ranks}.yaml"
         path.write_text(yaml.safe_dump(raw))
