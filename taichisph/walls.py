@@ -65,11 +65,11 @@ def _nearest_free(pos, mirrors, solids, radius, reach, tie):
     offsets = (mirrors * tied[:, :, None]).sum(axis=1)
     corner = tied.sum(axis=1) > 1
     if corner.any():
-        outside = 0.5 * np.linalg.norm(offsets[corner], axis=1) < reach
-        outside[outside] = ~solids.any_within(pos[corner][outside] + offsets[corner][outside], radius)
+        usable = 0.5 * np.linalg.norm(offsets[corner], axis=1) < reach
+        usable[usable] = ~solids.any_within(pos[corner][usable] + offsets[corner][usable], radius)
         first = np.argmax(tied[corner], axis=1)
         single = mirrors[np.flatnonzero(corner), first]
-        offsets[corner] = np.where(outside[:, None], offsets[corner], single)
+        offsets[corner] = np.where(usable[:, None], offsets[corner], single)
     return offsets
 
 
