@@ -5,8 +5,8 @@
 # viscosity: artificial viscosity (alpha = 0.01) takes some 15 % of the height within one
 # wavelength at this resolution. h = 1.5 sqrt(2) dp (coefh 1.5): at h = sqrt(2) dp the scheme
 # itself damps a wave this steep by some 8 % per wavelength at dp 0.02 (tools/validate.py
-# standing_wave) and the waves arrive 16 % low at 1L and 31 % at 2L at dp 0.04, 2 % and 15 % at
-# coefh 1.5, in no more time (its longer steps pay for its larger support).
+# standing_wave), against nothing measurable at coefh 1.5, which costs no more time (its longer
+# steps pay for its larger support).
 # About 11k particles: some 15 minutes on 2 cores to t = 12 s.
 name: wave_flume2d
 dim: 2

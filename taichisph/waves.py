@@ -107,12 +107,30 @@ def linear_surface(t, x, omega, amplitude, phase, depth):
     return (amplitude * np.cos(omega * t - k * x + phase)).sum(axis=1)
 
 
+def harmonic_amplitudes(t, eta, omega, n):
+    """Amplitudes of the first `n` harmonics of `omega` in the record `eta` over `t`: least squares
+    on 1 and cos, sin of k omega t for k = 1..n (the mean level and the other harmonics kept out of
+    each amplitude)."""
+    t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
+    basis = np.column_stack([np.ones(t.size)] + [f(k * omega * t) for k in range(1, n + 1) for f in (np.cos, np.sin)])
+    coef = np.linalg.lstsq(basis, eta, rcond=None)[0]
+    return np.hypot(coef[1::2], coef[2::2])
+
+
 def up_crossings(t, eta):
     """Times where eta - mean(eta) crosses zero upwards, interpolated between samples."""
     t, x = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
     x = x - x.mean()
     up = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
     return t[up] - x[up] * (t[up + 1] - t[up]) / (x[up + 1] - x[up])
+
+
+def wave_heights(t, eta):
+    """The height (crest to trough) of each whole wave of the record, waves cut at the zero
+    up-crossings of eta - mean(eta) (the zero up-crossing method of wave statistics)."""
+    t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
+    up = up_crossings(t, eta)
+    return np.array([np.ptp(eta[(t >= a) & (t < b)]) for a, b in zip(up[:-1], up[1:])])
 
 
 def incident_and_reflected(t, eta_a, eta_b, x_a, x_b, period, k):

@@ -64,6 +64,26 @@ def test_the_sea_repeats_and_its_surface_holds_its_energy_over_a_repeat():
     assert not np.array_equal(waves.sea_components(hs, tp, 2.0, n, [0.6, 2.0], seed=4)[2], phase)
 
 
+def test_wave_heights_are_crest_to_trough_of_each_whole_wave():
+    """Waves of heights 0.1, 0.08, 0.12 (a sine each, half a period up, half down, on a level of
+    0.4): the zero up-crossing method cuts three whole waves and gives their heights, not the
+    record's highest crest less its lowest trough (0.11)."""
+    heights = np.array([0.1, 0.08, 0.12])
+    t = np.arange(-0.001, 3.001, 0.001)  # from just below the level to just above it at the end
+    wave = np.clip(np.floor(t), 0, 2).astype(int)
+    eta = 0.4 + heights[wave] / 2 * np.sin(2 * math.pi * t)
+    np.testing.assert_allclose(waves.wave_heights(t, eta), heights, atol=2e-4)
+
+
+def test_harmonic_amplitudes_recover_a_known_record():
+    """0.02 + 0.05 cos(w t + 0.3) + 0.008 sin(2 w t) + 0.001 cos(3 w t - 1) over 4.5 periods:
+    each amplitude to rounding, whatever the phases and the record's partial last period."""
+    w = 2 * math.pi / 1.4
+    t = np.arange(0, 4.5 * 1.4, 0.01)
+    eta = 0.02 + 0.05 * np.cos(w * t + 0.3) + 0.008 * np.sin(2 * w * t) + 0.001 * np.cos(3 * w * t - 1)
+    np.testing.assert_allclose(waves.harmonic_amplitudes(t, eta, w, 3), [0.05, 0.008, 0.001], rtol=1e-9)
+
+
 @pytest.fixture(scope="module")
 def flume(tmp_path_factory):
     """cases/wave_flume2d.yaml at dp = 0.04 m (H/dp = 2.5) to t = 8.6 s."""
@@ -80,9 +100,11 @@ def flume(tmp_path_factory):
 def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(flume):
     """At one wavelength, once the ramp's front has passed (t >= 4.2 s): the mean period over the
     last two within 1 % of the paddle's 1.4 s (single periods jitter by 1.5 % at this coarse
-    surface); the height between 0.88 and 1.05 of the target 0.1 m: at H/dp = 2.5 the waves lose
-    some of it to numerical dissipation on the way (0.94 H was measured here with the case's
-    coefh 1.5, 0.84 H with coefh 1; tools/validate.py wave_flume2d runs the finer resolutions)."""
+    surface); the record's highest crest less its lowest trough between 0.88 and 1.05 of the
+    target 0.1 m: at H/dp = 2.5 the waves lose some of it to numerical dissipation on the way (0.94 H
+    was measured here with the case's coefh 1.5, 0.84 H with coefh 1). A coarse check: the extremes
+    of different waves overstate the height, so tools/validate.py wave_flume2d, which runs the finer
+    resolutions, takes the mean height of the whole waves and the first harmonic's."""
     gauges, _ = flume
     late = gauges["time"] >= 4.2
     t, h = gauges["time"][late], gauges["H_1L"][late]

@@ -319,11 +319,15 @@ def wave_flume2d(quick, out):
     r = Result("wave_flume2d", "Regular waves from a piston and a flap (cases/wave_flume2d.yaml): H = 0.1 m, "
                                "T = 1.4 s, d = 0.4 m",
                "period: mean of the zero up-crossing periods at one wavelength (L = 2.39 m) after the ramp's front "
-               "has passed (t >= 5.5 s); height: crest to trough over the same window at one wavelength, and at "
-               "two wavelengths for t >= 8 s, against the paddle's target H (first-order theory); reflection: "
+               "has passed (t >= 5.5 s); height: the mean crest-to-trough height of the whole waves (cut at zero "
+               "up-crossings) over the same window at one wavelength, and at two wavelengths for t >= 8 s, "
+               "against the paddle's target H (first-order theory); reflection: "
                "reflected over incident amplitude from the gauges at x = 2.0 and 2.6 m (two-gauge method, Goda & "
-               "Suzuki 1976) for t >= 6 s, with the damping zone one wavelength long at the end. The flap is the "
-               "case's paddle turned about its front foot (x = 0 on the floor) instead of pushed")
+               "Suzuki 1976) for t >= 6 s, with the damping zone one wavelength long at the end; first-harmonic "
+               "height: twice the amplitude at the paddle's frequency over the same windows (least squares with "
+               "the second and third harmonics), which the free second harmonic that first-order generation "
+               "also sheds does not enter. The flap is the case's paddle turned about its front foot (x = 0 on "
+               "the floor) instead of pushed")
     r.panel("t [s]", "free surface [m]", "surface elevation at one and two wavelengths")
     for dp, (paddle, overrides) in ((dp, p) for dp in ((0.02,) if quick else (0.02, 0.0125))
                                     for p in (("piston", {}), ("flap", FLAP))):
@@ -338,6 +342,9 @@ def wave_flume2d(quick, out):
         r.row(f"1L wave height [m], {res}", m["H_1L"], FLUME_H, abs(m["H_1L"] / FLUME_H - 1))
         r.row(f"period at 1L [s], {res}", m["period"], FLUME_T, abs(m["period"] / FLUME_T - 1))
         r.row(f"2L wave height [m], {res}", m["H_2L"], FLUME_H, abs(m["H_2L"] / FLUME_H - 1))
+        for gauge in ("1L", "2L"):
+            first = m[f"H_{gauge}_first"]
+            r.row(f"{gauge} first-harmonic height [m], {res}", first, FLUME_H, abs(first / FLUME_H - 1))
         r.row(f"reflection coefficient, {res}", m["reflection"])
         for name in ("H_1L", "H_2L"):
             r.curve(f"{name[2:]}, {res}", data["time"], data[name] - 0.4)
@@ -349,14 +356,17 @@ FLUME_H, FLUME_T, FLUME_D = 0.1, 1.4, 0.4  # cases/wave_flume2d.yaml's paddle
 
 def flume_measures(t, series):
     """The wave flume's measures from its gauges' surface heights (`series`: name -> array over
-    `t`): crest to trough at one wavelength for t >= 5.5 s and at two for t >= 8 s, the mean zero
-    up-crossing period at one, and the reflection coefficient from H_a and H_b for t >= 6 s."""
+    `t`): the mean height of the whole waves (zero up-crossing) at one wavelength for t >= 5.5 s and
+    at two for t >= 8 s, and twice their first harmonic's amplitude, the mean zero up-crossing
+    period at one, and the reflection coefficient from H_a and H_b for t >= 6 s."""
     from taichisph import waves
 
     out = {}
     for name, start in (("H_1L", 5.5), ("H_2L", 8.0)):
-        h = series[name][t >= start]
-        out[name] = float(h.max() - h.min())
+        late = t >= start
+        h = series[name][late]
+        out[name] = float(waves.wave_heights(t[late], h).mean())
+        out[name + "_first"] = 2 * float(waves.harmonic_amplitudes(t[late], h, 2 * math.pi / FLUME_T, 3)[0])
     late = t >= 5.5
     out["period"] = float(np.diff(waves.up_crossings(t[late], series["H_1L"][late])).mean())
     late = t >= 6.0
@@ -525,15 +535,15 @@ def first_harmonic(t, eta, omega):
     half a period apart: least squares on 1, cos, sin of omega t and 2 omega t, so that the mean
     level and the second harmonic (a steep standing wave's crests are higher than its troughs are
     deep) do not enter the amplitude."""
+    from taichisph import waves
+
     period = 2 * math.pi / omega
     centres, amplitudes = [], []
     start = 0.0
     while start + period <= t[-1] + 1e-9:
         w = (t >= start) & (t < start + period)
-        basis = np.column_stack([np.ones(w.sum())] + [f(n * omega * t[w]) for n in (1, 2) for f in (np.cos, np.sin)])
-        coef = np.linalg.lstsq(basis, eta[w], rcond=None)[0]
         centres.append(start + period / 2)
-        amplitudes.append(math.hypot(coef[1], coef[2]))
+        amplitudes.append(float(waves.harmonic_amplitudes(t[w], eta[w], omega, 2)[0]))
         start += period / 2
     return np.array(centres), np.array(amplitudes)
 
@@ -579,10 +589,12 @@ def plot(result, path):
 def markdown(result, image, quick, seconds):
     fmt = lambda v: "" if v is None else f"{v:.5g}"  # noqa: E731
     pct = lambda e: "" if e is None else f"{100 * e:.2f} %"  # noqa: E731
-    command = f"python tools/validate.py {'--quick ' if quick else ''}{result.name}"
+    command = f"python tools/validate.py {'--quick ' if quick else ''}{'--resume ' if RESUME else ''}{result.name}"
+    took = (f"{seconds:.0f} s on {os.cpu_count()} cores" if not RESUME else
+            f"{seconds:.0f} s on {os.cpu_count()} cores for what was left of its runs")
     lines = [f"## {result.title}", "",
-             f"`{command}`, {time.strftime('%Y-%m-%d')}, {'; '.join(result.resolutions)}; "
-             f"{seconds:.0f} s on {os.cpu_count()} cores.", "", result.definition, "",
+             f"`{command}`, {time.strftime('%Y-%m-%d')}, {'; '.join(dict.fromkeys(result.resolutions))}; "
+             f"{took}.", "", result.definition, "",
              "| measure | taichisph | reference | error |", "|---|---|---|---|"]
     lines += [f"| {m} | {fmt(s)} | {fmt(rf)} | {pct(e)} |" for m, s, rf, e in result.rows]
     if image:

@@ -67,7 +67,7 @@ def flume(args):
     t, _ = dualsphysics_surface(args.dualsphysics, "H_1L")
     theirs = flume_measures(t, {name: np.interp(t, *dualsphysics_surface(args.dualsphysics, name))
                                 for name in ("H_1L", "H_2L", "H_a", "H_b")})
-    print(f"wave heights crest to trough (target {FLUME_H:g} m); period at one wavelength (1.4 s)")
+    print(f"wave heights: the mean of the whole waves' (target {FLUME_H:g} m); period at one wavelength (1.4 s)")
     print("| measure | DualSPHysics | taichisph |")
     print("|---|---|---|")
     for key, label in (("H_1L", "wave height at 1L [m]"), ("H_2L", "wave height at 2L [m]"),
