@@ -3,7 +3,7 @@ Markdown table of error measures (each with its definition) and a PNG plot per c
 section is kept in <case>.md, so README.md gathers the newest run of every case run into the
 folder (running one case updates its section only).
 
-    python tools/validate.py --quick                 # all cases, coarse: a few minutes on 2 cores
+    python tools/validate.py --quick                 # all cases, coarse: some hours on 2 cores
     python tools/validate.py dambreak2d poiseuille   # chosen cases, full resolution (long)
     python tools/validate.py --quick --out report/   # where the report goes (default out/validation)
     python tools/validate.py --quick --docs          # the report as docs/validation.md
@@ -19,7 +19,8 @@ floating_still2d (a floating box's draft, its heave after a drop; a neutral box 
 floating_box2d (a free box in waves: heave, surge, drift and roll), standing_wave (the method's own
 damping of a gravity wave, against the smoothing length and dp).
 The measurements come with the package (taichisph/data/, each file naming its source).
-The full runs take hours (spheric2 about half a day on 2 cores); --quick about 15 minutes.
+The full runs take days on 2 cores (spheric2 about half a day); --quick some hours, the wave flumes
+(15 to 60 minutes each on 2 cores) the most.
 """
 import argparse
 import math
@@ -612,9 +613,10 @@ defined under its heading) and a plot per case, and gathers them into one report
 Every section names the command that produced it, the date, the resolution (dp and particle count)
 and the time it took. The measurements come with the package (`taichisph/data/`, each file with
 its source); for the two 3D cases no measurements are shipped, so their tables give the model's own
-figures. `--quick` runs coarse resolutions (about 10 minutes on 2 cores); without it the
+figures. `--quick` runs coarse resolutions (some hours on 2 cores, most of them the wave flumes); without it the
 resolutions are those of the published comparisons (hours; SPHERIC test 2 about half a day).
 `python tools/validate.py --quick --docs` rewrites this page and its figures in `docs/validation/`.
+`--resume` continues runs that were stopped, from their checkpoints.
 """
 
 
@@ -622,7 +624,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("names", nargs="*", choices=[[]] + list(VALIDATIONS), default=[],
                         help="cases to run (default: all)")
-    parser.add_argument("--quick", action="store_true", help="coarse resolution, a few minutes")
+    parser.add_argument("--quick", action="store_true", help="coarse resolution (some hours for all cases)")
     parser.add_argument("--out", default=os.path.join("out", "validation"),
                         help="the runs' outputs, and the report unless --docs")
     parser.add_argument("--docs", action="store_true",
