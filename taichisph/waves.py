@@ -27,8 +27,8 @@ seas from a spectrum.
   bins over a band around fp; each bin is one linear wave of amplitude a = sqrt(2 S(f) df) at the
   bin's centre with a random phase, the amplitudes scaled so that the components' m0 = sum a^2 / 2
   is Hs^2 / 16 (Hm0 = 4 sqrt(m0) = Hs in linear theory). The bins' centres are whole multiples of
-  their width df, so the sea repeats after 1 / df. Each component's paddle amplitude is a / (H/S) at its own wavenumber (linear
-  superposition of the regular wavemaker).
+  their width df, so the sea repeats after 1 / df. Each component's paddle amplitude is a / (H/S)
+  at its own wavenumber (linear superposition of the regular wavemaker).
 """
 import math
 
@@ -86,11 +86,11 @@ def sea_components(hs, tp, gamma, n, band, seed):
     """(omega [rad/s], amplitude [m], phase [rad]) of the `n` linear waves that make a JONSWAP sea of
     significant height `hs` and peak period `tp`: equal bins over `band` (low and high frequency
     in multiples of the peak's; the bins' centres whole multiples of their width df, the first
-    in (low, low + df]: the band moved by at most df / 2 to make them so), phases uniform on [0, 2 pi) from numpy's default generator with
-    `seed` (the same sea on every rank and every run)."""
+    in (low, low + df]: the band moved by at most df / 2 to make them so), phases uniform on
+    [0, 2 pi) from numpy's default generator with `seed` (the same sea on every rank and run)."""
     fp = 1.0 / tp
     df = (band[1] - band[0]) * fp / n
-    first = math.floor(band[0] * fp / df + 1e-9) + 1  # the first whole multiple of df above the band's low end
+    first = math.floor(band[0] * fp / df + 1e-9) + 1  # the first multiple of df above the low end
     f = (first + np.arange(n)) * df
     energy = jonswap_shape(f, fp, gamma) * df
     amplitude = np.sqrt(2 * energy * (hs ** 2 / 16) / (energy.sum()))

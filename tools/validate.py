@@ -23,6 +23,7 @@ The full runs take days on 2 cores (spheric2 about half a day); --quick some hou
 (15 to 60 minutes each on 2 cores) the most.
 """
 import argparse
+import itertools
 import math
 import os
 import shutil
@@ -330,8 +331,8 @@ def wave_flume2d(quick, out):
                "also sheds does not enter. The flap is the case's paddle turned about its front foot (x = 0 on "
                "the floor) instead of pushed")
     r.panel("t [s]", "free surface [m]", "surface elevation at one and two wavelengths")
-    for dp, (paddle, overrides) in ((dp, p) for dp in ((0.02,) if quick else (0.02, 0.0125))
-                                    for p in (("piston", {}), ("flap", FLAP))):
+    paddles = (("piston", {}), ("flap", FLAP))
+    for dp, (paddle, overrides) in itertools.product((0.02,) if quick else (0.02, 0.0125), paddles):
         folder = f"dp{dp:g}" if paddle == "piston" else f"{paddle}_dp{dp:g}"
         case, sim = run_case(os.path.join(CASES, "wave_flume2d.yaml"), os.path.join(out, folder),
                              {"dp": dp, "time.end": 12.0, **overrides})
@@ -591,8 +592,7 @@ def markdown(result, image, quick, seconds):
     fmt = lambda v: "" if v is None else f"{v:.5g}"  # noqa: E731
     pct = lambda e: "" if e is None else f"{100 * e:.2f} %"  # noqa: E731
     command = f"python tools/validate.py {'--quick ' if quick else ''}{'--resume ' if RESUME else ''}{result.name}"
-    took = (f"{seconds:.0f} s on {os.cpu_count()} cores" if not RESUME else
-            f"{seconds:.0f} s on {os.cpu_count()} cores for what was left of its runs")
+    took = f"{seconds:.0f} s on {os.cpu_count()} cores" + (" for what was left of its runs" if RESUME else "")
     lines = [f"## {result.title}", "",
              f"`{command}`, {time.strftime('%Y-%m-%d')}, {'; '.join(dict.fromkeys(result.resolutions))}; "
              f"{took}.", "", result.definition, "",
