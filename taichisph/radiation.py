@@ -6,7 +6,7 @@ A box of half-width b and draft T floats in water of depth h (floor z = -h, stil
 and heaves with velocity Re(V e^{-i omega t}). The radiation potential is found by matched
 eigenfunction expansions (the method of Black, Mei & Bray 1971, "Radiation and scattering of
 water waves by rigid bodies", Journal of Fluid Mechanics 46; see Mei, Stiassnie & Yue 2005,
-"Theory and Applications of Ocean Surface Waves", chapter 7), on the half x >= 0 of a flow
+"Theory and Applications of Ocean Surface Waves"), on the half x >= 0 of a flow
 symmetric about the box's centre:
 
 - under the box (0 < x < b, -h < z < -T, gap s = h - T), with u = z + h,
@@ -23,6 +23,11 @@ The pressure i omega rho phi on the bottom gives the force (i omega A - B) V: th
 A = 2 rho Re(I) and the damping B = 2 rho omega Im(I), I = integral_0^b phi(x, -T) dx / V. At
 infinite frequency the surface condition becomes phi = 0, the modes cos(q_m u) with
 q_m h = (m - 1/2) pi, all evanescent; that gives A_inf.
+
+In regular waves of amplitude a the box heaves with amplitude |X| a / |C - omega^2 (M + A) - i omega B|,
+C = rho g 2b, M = rho 2b T, the exciting force per unit amplitude |X| = sqrt(2 rho g c_g B) by the
+Haskind relation (Newman 1962, "The exciting forces on fixed bodies in waves", Journal of Ship
+Research 6) for a body symmetric about x = 0: the wave it radiates is the wave it feels.
 
 The free decay follows Cummins' equation (Cummins 1962, "The impulse response function and ship
 motions", Schiffstechnik 9):
@@ -94,6 +99,16 @@ def heave_radiation(omega, half_width, draft, depth, modes=80, rho=1000.0, g=wav
         return 2 * rho * integral.real, 0.0, 0.0
     wave = omega / g * abs(c[0] * np.cosh(k0 * h))  # eta = i omega phi(z = 0) / g far away
     return 2 * rho * integral.real, 2 * rho * omega * integral.imag, wave
+
+
+def heave_response(omega, half_width, draft, depth, modes=80, rho=1000.0, g=waves.G):
+    """The heave amplitude per unit amplitude of the regular waves of frequency omega (the RAO)."""
+    added, damping, _ = heave_radiation(omega, half_width, draft, depth, modes, rho, g)
+    k = waves.wavenumber(2 * math.pi / omega, depth, g)
+    group = 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)) * omega / k
+    force = math.sqrt(2 * rho * g * group * damping)
+    mass, stiffness = rho * 2 * half_width * draft, rho * g * 2 * half_width
+    return force / abs(stiffness - omega * omega * (mass + added) - 1j * omega * damping)
 
 
 def retardation(t, half_width, draft, depth, rho=1000.0, g=waves.G, modes=80, frequencies=600):

@@ -24,7 +24,7 @@ def test_radiated_waves_carry_off_the_power_the_damping_takes():
 
 def test_a_thin_plate_at_infinite_frequency_has_half_the_added_mass_of_a_plate_in_open_fluid():
     """A plate of half-width b in unbounded fluid has added mass rho pi b^2 (Lamb 1932,
-    "Hydrodynamics", section 71); with phi = 0 on the surface it drives half that fluid: a box of
+    "Hydrodynamics"); with phi = 0 on the surface it drives half that fluid: a box of
     almost no draft in water 50 b deep tends to rho pi b^2 / 2 (within 1 %: the modes converge
     slowly at the plate's sharp edge)."""
     added, _, _ = radiation.heave_radiation(math.inf, 1.0, 1e-3, 50.0, modes=300)
@@ -72,3 +72,10 @@ def test_the_free_decay_starts_as_its_mass_and_stiffness_say_and_converges_in_ti
     curvature = (fine[2] - 2 * fine[1] + fine[0]) / 0.002 ** 2
     assert curvature == pytest.approx(-RHO * G * 2 * b * x0 / mass, rel=1e-2)
     assert np.abs(fine[len(fine) // 2:]).max() < 0.5 * x0
+
+
+def test_in_long_waves_the_box_heaves_with_the_surface():
+    """As omega -> 0 the exciting force (Haskind, from B) tends to the hydrostatic rho g 2b a and
+    the response to the stiffness alone: the box rides the surface, RAO -> 1."""
+    assert radiation.heave_response(0.05, *BOX) == pytest.approx(1.0, rel=1e-3)
+    assert radiation.heave_response(30.0, *BOX) < 1e-3  # short waves pass beneath a body with draft

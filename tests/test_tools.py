@@ -93,6 +93,22 @@ def test_lobovsky_measures_on_a_known_signal():
     assert abs(peak - 0.7) < 0.002  # at the end the window is one-sided: 0.1 (7 - 0.0125)
 
 
+def test_heave_measures_on_a_damped_oscillation_let_go_at_rest():
+    """y = c + e^{-s t} (cos w t + s / w sin w t) starts at rest, has its extrema at t = n pi / w
+    with values c + (-1)^n e^{-s n pi / w}: the first crest at 2 pi / w, each swing e^{-s pi / w}
+    of the one before, whatever c is."""
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import validate
+
+    s, w = 0.8, 7.0
+    t = np.arange(0.0, 3.0, 1e-4)
+    y = 0.4 + np.exp(-s * t) * (np.cos(w * t) + s / w * np.sin(w * t))
+    measured = validate.heave_measures(t, y)
+    assert measured["period"] == pytest.approx(2 * np.pi / w, abs=2e-4)
+    assert measured["second"] == pytest.approx(np.exp(-s * np.pi / w), rel=1e-6)
+    assert measured["third"] == pytest.approx(np.exp(-s * np.pi / w), rel=1e-6)
+
+
 def test_gpu_check_script_runs_smoke_test_only(tmp_path):
     """A smoke test of tools/gpu_check.py, not a GPU check: with no GPU here its dry run compares
     the CPU with itself, which proves only that every line of the script runs and that it says so."""

@@ -15,7 +15,8 @@ resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velo
 shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped),
 wave_flume2d (a piston's and a flap's waves: period, height at one and two wavelengths, reflection),
 irregular_flume2d (a JONSWAP sea from a piston against linear theory at the gauges),
-floating_still2d (a floating box's draft, its heave after a drop; a neutral box stays put),
+floating_still2d (a floating box's draft, placed and after a drop; a neutral box stays put),
+heave_decay2d (a box's heave decay in open water against linear potential theory),
 floating_box2d (a free box in waves: heave, surge, drift and roll), standing_wave (the method's own
 damping of a gravity wave, against the smoothing length and dp).
 The measurements come with the package (taichisph/data/, each file naming its source).
@@ -416,19 +417,23 @@ def irregular_flume2d(quick, out):
     return r
 
 
-def floating_still2d(quick, out):
-    from taichisph import waves
+def still_level(case, sim):
+    """The still-water level of a tank (geometry entry 0) holding the run's water and floating
+    bodies: the water's area and the bodies' displaced area M / rho0 over the tank's width."""
+    tank = case.geometry[0].shape
+    displaced = sum(props[0] for props in sim.floating.properties.values()) / case.physics.rho0
+    return (sim.n_fluid0 * case.dp ** 2 + displaced) / (tank.max[0] - tank.min[0])
 
+
+def floating_still2d(quick, out):
     r = Result("floating_still2d", "Floating boxes in still water (cases/validation/floating_still2d.yaml)",
                "draft: the still-water level (the water's volume and the displaced volume M / rho0 over the "
                "tank's width) less the bottom of the density-500 box, mean over the last 0.5 s, against "
                "Archimedes' 0.1 m; placed: let go at that draft; dropped: let go 2.5 cm higher, after it has "
-               "heaved for 4 s; rise: the largest displacement of the density-1000 box held under water; heave period: "
-               "mean zero up-crossing period of the dropped box, against the lower bound 2 pi sqrt(d / g) that "
-               "leaves the added mass of the water out (the added mass of a box at the surface depends on the "
-               "frequency; no measurement shipped)")
+               "heaved for 4 s; rise: the largest displacement of the density-1000 box held under water "
+               "(the heave itself: heave_decay2d, in open water)")
     path = os.path.join(CASES, "validation", "floating_still2d.yaml")
-    draft, g = 0.1, 9.81
+    draft = 0.1
     r.panel("t [s]", "centre of the light box - still-water level [m]", "heave")
     for dp in ((0.025,) if quick else (0.025, 0.0125, 0.00625)):
         for start, end in (("placed", 1.5), ("dropped", 4.0)):
@@ -440,31 +445,75 @@ def floating_still2d(quick, out):
             sim.run()
             rows = bodies(case)
             t = rows["time"]
-            width = case.geometry[0].shape.max[0]
-            displaced = sum(sim.floating.properties[k][0] for k in (2, 3)) / case.physics.rho0
-            level = (sim.n_fluid0 * dp ** 2 + displaced) / width
+            level = still_level(case, sim)
             late = t >= end - 0.5
             measured = level - (rows["light_y"][late].mean() - 0.1)
             r.row(f"draft [m], {start}, dp = {dp:g}", measured, draft, abs(measured / draft - 1))
             if start == "placed":
                 r.row(f"rise of the neutral box [m], dp = {dp:g}", float(np.abs(rows["neutral_y"] - 0.15).max()))
-            else:
-                crossings = waves.up_crossings(t, rows["light_y"] - rows["light_y"][late].mean())
-                period = float(np.diff(crossings).mean()) if len(crossings) > 1 else None  # None: no oscillation
-                bound = 2 * math.pi * math.sqrt(draft / g)
-                r.row(f"heave period [s], dp = {dp:g} (bound without added mass)", period, bound)
             r.curve(f"{start}, dp = {dp:g}", t, rows["light_y"] - level)
     return r
 
 
+def extrema(t, x):
+    """(times, values) of the local extrema of a record."""
+    i = np.nonzero(np.diff(np.sign(np.diff(x))) != 0)[0] + 1
+    return t[i], x[i]
+
+
+def heave_measures(t, y):
+    """A heave decay's measures that its resting height does not enter (y: the box's height from
+    its release at rest, t from 0): the period, as the time of the first crest (the release being
+    one), and how each swing compares with the one before (swings: release to first trough, to
+    first crest, to second trough)."""
+    _, peaks = extrema(t, y)
+    swings = np.abs(np.diff(np.concatenate([[y[0]], peaks[:3]])))
+    return {"period": float(extrema(t, y)[0][1]), "second": swings[1] / swings[0], "third": swings[2] / swings[1]}
+
+
+def heave_decay2d(quick, out):
+    from taichisph import radiation
+
+    r = Result("heave_decay2d", "A box's heave decay in open water (cases/validation/heave_decay2d.yaml)",
+               "the box let go from rest 2.5 cm above its floating position; period: the time of its first "
+               "crest after release; swings: release to first trough, to first crest, to second trough, "
+               "each against the one before (the decay per half period); against linear potential theory "
+               "(taichisph/radiation.py: added mass and damping by matched eigenfunctions, Cummins' "
+               "equation in time) from the same height above the still-water level, which leaves out the "
+               "water's viscosity, the flow's separation at the box's corners and the motion's "
+               "nonlinearity (release height / draft = 0.22)")
+    r.panel("t [s]", "centre of the box - still-water level [m]", "heave after release")
+    half_width, draft, depth = 0.15, 0.1, 0.4
+    dt = 0.002
+    theory_t = np.arange(0.0, 3.0 + dt / 2, dt)
+    for dp in ((0.025,) if quick else (0.025, 0.0125, 0.00625)):
+        case, sim = run_case(os.path.join(CASES, "validation", "heave_decay2d.yaml"), os.path.join(out, f"dp{dp:g}"),
+                             {"dp": dp})
+        r.ran(case, sim)
+        sim.run()
+        rows = bodies(case)
+        window = rows["time"] <= 3.0
+        t, x = rows["time"][window], rows["box_y"][window] - still_level(case, sim)
+        theory = radiation.heave_decay(theory_t, x[0], half_width, draft, depth)
+        measured, expected = heave_measures(t, x), heave_measures(theory_t, theory)
+        for key, label in (("period", "period [s]"), ("second", "second swing / first"),
+                           ("third", "third swing / second")):
+            r.row(f"{label}, dp = {dp:g}", measured[key], expected[key], abs(measured[key] / expected[key] - 1))
+        r.curve(f"taichisph, dp = {dp:g}", t, x)
+        if dp == 0.025:
+            r.curve("linear potential theory", theory_t, theory, "--")
+    return r
+
+
 def floating_box2d(quick, out):
-    from taichisph import waves
+    from taichisph import radiation, waves
 
     r = Result("floating_box2d",
                "A free box in regular waves (cases/floating_box2d.yaml, the set-up of Ren et al. 2015)",
                "incident height: crest to trough at x = 1.5 m for t >= 6 s; the box's heave and surge: half their "
-               "crest to trough over t >= 6 s (surge about its drift), against half the incident height (a body "
-               "short against the wave, here B / L = 0.16, heaves with the surface); drift: the surge "
+               "crest to trough over t >= 6 s (surge about its drift), the heave against linear potential "
+               "theory's response to the incident wave (taichisph/radiation.py: added mass, damping and, by "
+               "Haskind's relation, the exciting force of the box at its draft); drift: the surge "
                "displacement at the end; roll: its amplitude; no measurement shipped (Ren et al. 2015, "
                "\"Nonlinear simulations of wave-induced motions of a freely floating body using WCSPH method\", "
                "Applied Ocean Research 50, plot theirs)")
@@ -481,7 +530,8 @@ def floating_box2d(quick, out):
         r.row(f"incident wave height [m], dp = {dp:g}", incident, 0.1, abs(incident / 0.1 - 1))
         t, heave = rows["time"][body_late], rows["box_y"][body_late]
         amplitude = 0.5 * float(np.ptp(heave))
-        r.row(f"heave amplitude [m], dp = {dp:g}", amplitude, incident / 2, abs(amplitude / (incident / 2) - 1))
+        expected = radiation.heave_response(2 * math.pi / 1.2, 0.15, 0.1, 0.4) * incident / 2
+        r.row(f"heave amplitude [m], dp = {dp:g}", amplitude, expected, abs(amplitude / expected - 1))
         surge = rows["box_x"][body_late] - np.polyval(np.polyfit(t, rows["box_x"][body_late], 1), t)
         r.row(f"surge amplitude [m], dp = {dp:g}", 0.5 * float(np.ptp(surge)))
         r.row(f"surge drift at the end [m], dp = {dp:g}", float(rows["box_x"][-1] - rows["box_x"][0]))
@@ -553,7 +603,7 @@ def first_harmonic(t, eta, omega):
 VALIDATIONS = {"hydrostatic": hydrostatic, "poiseuille": poiseuille, "taylor_green": taylor_green,
                "dambreak2d": dambreak2d, "lobovsky2d": lobovsky2d, "yeh_petroff3d": yeh_petroff3d,
                "spheric2": spheric2, "wave_flume2d": wave_flume2d, "irregular_flume2d": irregular_flume2d,
-               "floating_still2d": floating_still2d,
+               "floating_still2d": floating_still2d, "heave_decay2d": heave_decay2d,
                "floating_box2d": floating_box2d, "standing_wave": standing_wave}
 
 
