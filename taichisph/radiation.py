@@ -104,9 +104,7 @@ def heave_radiation(omega, half_width, draft, depth, modes=80, rho=1000.0, g=wav
 def heave_response(omega, half_width, draft, depth, modes=80, rho=1000.0, g=waves.G):
     """The heave amplitude per unit amplitude of the regular waves of frequency omega (the RAO)."""
     added, damping, _ = heave_radiation(omega, half_width, draft, depth, modes, rho, g)
-    k = waves.wavenumber(2 * math.pi / omega, depth, g)
-    group = 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)) * omega / k
-    force = math.sqrt(2 * rho * g * group * damping)
+    force = math.sqrt(2 * rho * g * waves.group_velocity(2 * math.pi / omega, depth, g) * damping)
     mass, stiffness = rho * 2 * half_width * draft, rho * g * 2 * half_width
     return force / abs(stiffness - omega * omega * (mass + added) - 1j * omega * damping)
 

@@ -56,6 +56,12 @@ def wavelength(period, depth, g=G):
     return 2 * math.pi / wavenumber(period, depth, g)
 
 
+def group_velocity(period, depth, g=G):
+    """c_g = (1 + 2kd / sinh 2kd) / 2 x omega / k, the speed of a wave's energy."""
+    k, omega = wavenumber(period, depth, g), 2 * math.pi / period
+    return 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)) * omega / k
+
+
 def height_over_stroke(k, depth, hinge_depth=None):
     """H/S of first-order theory: a piston (`hinge_depth` None) or a flap hinged `hinge_depth`
     below the still-water surface (= depth for a flap hinged at the floor)."""

@@ -16,10 +16,9 @@ def test_radiated_waves_carry_off_the_power_the_damping_takes():
     the damping from the pressure on the bottom against the far field's amplitude."""
     for omega in (1.0, 4.0, 7.0, 12.0):
         _, damping, wave = radiation.heave_radiation(omega, *BOX)
-        k = waves.wavenumber(2 * math.pi / omega, BOX[2])
-        group = 0.5 * (1 + 2 * k * BOX[2] / math.sinh(2 * k * BOX[2])) * omega / k
         assert damping > 0
-        assert damping == pytest.approx(2 * RHO * G * group * wave ** 2, rel=1e-6)
+        assert damping == pytest.approx(2 * RHO * G * waves.group_velocity(2 * math.pi / omega, BOX[2]) * wave ** 2,
+                                        rel=1e-6)
 
 
 def test_a_thin_plate_at_infinite_frequency_has_half_the_added_mass_of_a_plate_in_open_fluid():

@@ -17,6 +17,11 @@ def test_the_dispersion_relation_has_its_deep_and_shallow_limits():
     assert 9.81 * k * math.tanh(k * 0.4) == pytest.approx((2 * math.pi / 1.4) ** 2, rel=1e-12)
 
 
+def test_group_velocity_is_half_the_phase_speed_in_deep_water_and_all_of_it_in_shallow():
+    assert waves.group_velocity(1.0, 100.0) == pytest.approx(9.81 / (4 * math.pi), rel=1e-9)  # c / 2 = g T / 4 pi
+    assert waves.group_velocity(20.0, 0.1) == pytest.approx(math.sqrt(9.81 * 0.1), rel=2e-3)
+
+
 def test_wavemaker_transfer_functions_have_their_limits():
     """Shallow water: a piston's H/S tends to kd, a flap's to kd/2; deep water: both to 2, the
     flap as 2 (1 - 1/kd) (Dean & Dalrymple 1991, section 6.3); for the same stroke at the surface a

@@ -550,7 +550,7 @@ def standing_wave(quick, out):
     k = 2 * math.pi / length
     omega = math.sqrt(g * k * math.tanh(k * depth))
     period = 2 * math.pi / omega
-    group = 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)) * omega / k
+    group = waves.group_velocity(period, depth, g)
     r = Result("standing_wave", "A standing wave in a periodic channel (cases/validation/standing_wave2d.yaml)",
                f"L = {length:g} m, d = {depth:g} m, a = {amplitude:g} m; period: mean zero up-crossing period at "
                "the crest over t >= 0.5 s, against linear theory; decay rate: the slope against t of log of the "
