@@ -57,9 +57,11 @@ def wavelength(period, depth, g=G):
 
 
 def group_velocity(period, depth, g=G):
-    """c_g = (1 + 2kd / sinh 2kd) / 2 x omega / k, the speed of a wave's energy."""
+    """c_g = (1 + 2kd / sinh 2kd) / 2 x omega / k, the speed of a wave's energy (2kd / sinh 2kd as
+    4kd e^{-2kd} / (1 - e^{-4kd}), which does not overflow in deep water)."""
     k, omega = wavenumber(period, depth, g), 2 * math.pi / period
-    return 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)) * omega / k
+    kd = k * depth
+    return 0.5 * (1 + 4 * kd * math.exp(-2 * kd) / -math.expm1(-4 * kd)) * omega / k
 
 
 def height_over_stroke(k, depth, hinge_depth=None):
