@@ -475,25 +475,23 @@ def heave_decay2d(quick, out):
     from taichisph import radiation
 
     r = Result("heave_decay2d", "A box's heave decay in open water (cases/validation/heave_decay2d.yaml)",
-               "the box let go from rest 2.5 cm above its floating position; period: the time of its first "
+               "the box let go from rest 2.4 cm above its floating position; period: the time of its first "
                "crest after release; swings: release to first trough, to first crest, to second trough, "
                "each against the one before (the decay per half period); against linear potential theory "
                "(taichisph/radiation.py: added mass and damping by matched eigenfunctions, Cummins' "
                "equation in time) from the same height above the still-water level, which leaves out the "
                "water's viscosity, the flow's separation at the box's corners and the motion's "
-               "nonlinearity (release height / draft = 0.22)")
+               "nonlinearity (release height / draft = 0.24)")
     r.panel("t [s]", "centre of the box - still-water level [m]", "heave after release")
     half_width, draft, depth = 0.15, 0.1, 0.4
-    dt = 0.002
-    theory_t = np.arange(0.0, 3.0 + dt / 2, dt)
     for dp in ((0.025,) if quick else (0.025, 0.0125, 0.00625)):
         case, sim = run_case(os.path.join(CASES, "validation", "heave_decay2d.yaml"), os.path.join(out, f"dp{dp:g}"),
                              {"dp": dp})
         r.ran(case, sim)
         sim.run()
         rows = bodies(case)
-        window = rows["time"] <= 3.0
-        t, x = rows["time"][window], rows["box_y"][window] - still_level(case, sim)
+        t, x = rows["time"], rows["box_y"] - still_level(case, sim)
+        theory_t = np.arange(0.0, t[-1], 0.002)
         theory = radiation.heave_decay(theory_t, x[0], half_width, draft, depth)
         measured, expected = heave_measures(t, x), heave_measures(theory_t, theory)
         for key, label in (("period", "period [s]"), ("second", "second swing / first"),
