@@ -477,16 +477,18 @@ def heave_decay2d(quick, out):
     r = Result("heave_decay2d", "A box's heave decay in open water (cases/validation/heave_decay2d.yaml)",
                "the box let go from rest 2.4 cm above its floating position; period: the time of its first "
                "crest after release; swings: release to first trough, to first crest, to second trough, "
-               "each against the one before (the decay per half period); against linear potential theory "
+               "each against the one before (the decay per half period); with dynamic boundaries (DBC) and "
+               "modified ones (mDBC) on the tank and the box; against linear potential theory "
                "(taichisph/radiation.py: added mass and damping by matched eigenfunctions, Cummins' "
                "equation in time) from the same height above the still-water level, which leaves out the "
                "water's viscosity, the flow's separation at the box's corners and the motion's "
                "nonlinearity (release height / draft = 0.24)")
     r.panel("t [s]", "centre of the box - still-water level [m]", "heave after release")
     half_width, draft, depth = 0.15, 0.1, 0.4
-    for dp in ((0.025,) if quick else (0.025, 0.0125, 0.00625)):
-        case, sim = run_case(os.path.join(CASES, "validation", "heave_decay2d.yaml"), os.path.join(out, f"dp{dp:g}"),
-                             {"dp": dp})
+    spelling = {"dbc": "DBC", "mdbc": "mDBC"}
+    for dp, boundary in itertools.product((0.025,) if quick else (0.025, 0.0125), ("dbc", "mdbc")):
+        case, sim = run_case(os.path.join(CASES, "validation", "heave_decay2d.yaml"),
+                             os.path.join(out, f"{boundary}_dp{dp:g}"), {"dp": dp, "physics.boundary": boundary})
         r.ran(case, sim)
         sim.run()
         rows = bodies(case)
@@ -496,10 +498,10 @@ def heave_decay2d(quick, out):
         measured, expected = heave_measures(t, x), heave_measures(theory_t, theory)
         for key, label in (("period", "period [s]"), ("second", "second swing / first"),
                            ("third", "third swing / second")):
-            r.row(f"{label}, dp = {dp:g}", measured[key], expected[key], abs(measured[key] / expected[key] - 1))
-        r.curve(f"taichisph, dp = {dp:g}", t, x)
-        if dp == 0.025:
-            r.curve("linear potential theory", theory_t, theory, "--")
+            r.row(f"{label}, {spelling[boundary]}, dp = {dp:g}", measured[key], expected[key],
+                  abs(measured[key] / expected[key] - 1))
+        r.curve(f"taichisph, {spelling[boundary]}, dp = {dp:g}", t, x)
+    r.curve("linear potential theory", theory_t, theory, "--")
     return r
 
 
