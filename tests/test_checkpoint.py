@@ -132,6 +132,18 @@ def test_checkpoint_of_another_case_is_refused(tmp_path):
         checkpoint.newest_valid(case.output.dir, other)
 
 
+def test_the_fingerprint_holds_what_makes_the_simulation_and_not_how_it_is_run():
+    """Damping zones, the time step and shifting change the simulation; the end, the outputs, the
+    threads and the pair loop do not (a resumed run may change those)."""
+    flume = case_path("wave_flume2d.yaml")
+    base = checkpoint.case_fingerprint(ts.load_case(flume))
+    for key, value in (("damping.0.strength", 5), ("solver.cfl", 0.1), ("solver.shifting.coef", -2.0),
+                       ("geometry.2.motion.period", 1.2)):
+        assert checkpoint.case_fingerprint(ts.load_case(flume, overrides={key: value})) != base, key
+    for key, value in (("time.end", 1.0), ("output.vtk", False), ("solver.threads", 1), ("solver.pairs", "symmetric")):
+        assert checkpoint.case_fingerprint(ts.load_case(flume, overrides={key: value})) == base, key
+
+
 def test_output_folder_of_another_case_is_refused_unless_asked(tmp_path):
     case, sim = short_run(tmp_path)
     sim.run(until=0.005)

@@ -28,11 +28,14 @@ class CheckpointError(RuntimeError):
 
 
 def case_fingerprint(case):
-    """A hash of what makes two runs the same simulation: the physics, the geometry and the
-    resolution (not the end time, outputs or thread count, which a resumed run may change)."""
+    """A hash of what makes two runs the same simulation: the physics, the geometry with its motions,
+    the damping zones, the resolution and the scheme (integrator, time step, shifting, precision);
+    not the end time, outputs, thread count or how the pairs are found, which a resumed run may
+    change."""
     raw = case.raw
-    keys = ("name", "dim", "dp", "domain", "physics", "geometry")
-    solver = {k: v for k, v in (raw.get("solver") or {}).items() if k in ("integrator", "precision")}
+    keys = ("name", "dim", "dp", "domain", "physics", "geometry", "damping")
+    scheme = ("integrator", "verlet_euler_every", "cfl", "dt", "precision", "shifting")
+    solver = {k: v for k, v in (raw.get("solver") or {}).items() if k in scheme}
     text = yaml.safe_dump({**{k: raw.get(k) for k in keys}, "solver": solver}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
