@@ -109,7 +109,7 @@ def heave_response(omega, half_width, draft, depth, modes=80, rho=1000.0, g=wave
     return force / abs(stiffness - omega * omega * (mass + added) - 1j * omega * damping)
 
 
-def retardation(t, half_width, draft, depth, rho=1000.0, g=waves.G, modes=80, frequencies=600):
+def retardation(t, half_width, draft, depth, modes=80, frequencies=600, rho=1000.0, g=waves.G):
     """Cummins' kernel K(t) = 2 / pi integral_0^inf B(omega) cos(omega t) domega, by the trapezoidal
     rule on `frequencies` points up to where k_0 T = 12 (B falls as e^{-2 k_0 T}); B tends to a
     constant as omega -> 0 in finite depth, which the first bin takes."""
@@ -122,13 +122,13 @@ def retardation(t, half_width, draft, depth, rho=1000.0, g=waves.G, modes=80, fr
                                + 0.5 * damping[0] - 0.5 * damping[-1] * np.cos(top * t))
 
 
-def heave_decay(t, x0, half_width, draft, depth, rho=1000.0, g=waves.G, modes=80, frequencies=600):
+def heave_decay(t, x0, half_width, draft, depth, modes=80, frequencies=600, rho=1000.0, g=waves.G):
     """The box's height above equilibrium at times t (from 0, evenly spaced) after it is let go
     from rest at x0, by Cummins' equation: the convolution by the trapezoidal rule, the motion by
     velocity Verlet."""
     t = np.asarray(t, float)
     dt = t[1] - t[0]
-    kernel = retardation(t, half_width, draft, depth, rho, g, modes, frequencies)
+    kernel = retardation(t, half_width, draft, depth, modes, frequencies, rho, g)
     mass = rho * 2 * half_width * draft + heave_radiation(math.inf, half_width, draft, depth, modes, rho, g)[0]
     stiffness = rho * g * 2 * half_width
     x, v = np.zeros(len(t)), np.zeros(len(t))

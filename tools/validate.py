@@ -466,9 +466,9 @@ def heave_measures(t, y):
     its release at rest, t from 0): the period, as the time of the first crest (the release being
     one), and how each swing compares with the one before (swings: release to first trough, to
     first crest, to second trough)."""
-    _, peaks = extrema(t, y)
+    times, peaks = extrema(t, y)
     swings = np.abs(np.diff(np.concatenate([[y[0]], peaks[:3]])))
-    return {"period": float(extrema(t, y)[0][1]), "second": swings[1] / swings[0], "third": swings[2] / swings[1]}
+    return {"period": float(times[1]), "second": swings[1] / swings[0], "third": swings[2] / swings[1]}
 
 
 def heave_decay2d(quick, out):
