@@ -176,10 +176,14 @@ def main(argv=None):
 
 
 def _abort(comm, rank, message, code):
+    import time
     import traceback
 
     traceback.print_exc(file=sys.stderr)
     print(f"rank {rank} of {comm.Get_size()}: {message}; ending every rank", file=sys.stderr, flush=True)
+    # the launcher forwards each rank's output through a pipe and may drop what it has not yet
+    # passed on when Abort tears the job down: give it a moment, so the message reaches the user
+    time.sleep(0.5)
     comm.Abort(code)
 
 
