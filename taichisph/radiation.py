@@ -101,11 +101,16 @@ def heave_radiation(omega, half_width, draft, depth, modes=80, rho=1000.0, g=wav
     return 2 * rho * integral.real, 2 * rho * omega * integral.imag, wave
 
 
+def _mass_and_stiffness(half_width, draft, rho, g):
+    """M = rho 2b T of the box floating at its draft, and the hydrostatic C = rho g 2b."""
+    return rho * 2 * half_width * draft, rho * g * 2 * half_width
+
+
 def heave_response(omega, half_width, draft, depth, modes=80, rho=1000.0, g=waves.G):
     """The heave amplitude per unit amplitude of the regular waves of frequency omega (the RAO)."""
     added, damping, _ = heave_radiation(omega, half_width, draft, depth, modes, rho, g)
     force = math.sqrt(2 * rho * g * waves.group_velocity(2 * math.pi / omega, depth, g) * damping)
-    mass, stiffness = rho * 2 * half_width * draft, rho * g * 2 * half_width
+    mass, stiffness = _mass_and_stiffness(half_width, draft, rho, g)
     return force / abs(stiffness - omega * omega * (mass + added) - 1j * omega * damping)
 
 
@@ -129,8 +134,8 @@ def heave_decay(t, x0, half_width, draft, depth, modes=80, frequencies=600, rho=
     t = np.asarray(t, float)
     dt = t[1] - t[0]
     kernel = retardation(t, half_width, draft, depth, modes, frequencies, rho, g)
-    mass = rho * 2 * half_width * draft + heave_radiation(math.inf, half_width, draft, depth, modes, rho, g)[0]
-    stiffness = rho * g * 2 * half_width
+    mass, stiffness = _mass_and_stiffness(half_width, draft, rho, g)
+    mass += heave_radiation(math.inf, half_width, draft, depth, modes, rho, g)[0]
     x, v = np.zeros(len(t)), np.zeros(len(t))
     x[0] = x0
 

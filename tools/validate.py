@@ -425,6 +425,10 @@ def still_level(case, sim):
     return (sim.n_fluid0 * case.dp ** 2 + displaced) / (tank.max[0] - tank.min[0])
 
 
+# the 0.3 m x 0.2 m box of density 500 of the floating cases in 0.4 m of water: half-width, draft, depth
+LIGHT_BOX = (0.15, 0.1, 0.4)
+
+
 def floating_still2d(quick, out):
     r = Result("floating_still2d", "Floating boxes in still water (cases/validation/floating_still2d.yaml)",
                "draft: the still-water level (the water's volume and the displaced volume M / rho0 over the "
@@ -484,7 +488,6 @@ def heave_decay2d(quick, out):
                "water's viscosity, the flow's separation at the box's corners and the motion's "
                "nonlinearity (release height / draft = 0.24)")
     r.panel("t [s]", "centre of the box - still-water level [m]", "heave after release")
-    half_width, draft, depth = 0.15, 0.1, 0.4
     spelling = {"dbc": "DBC", "mdbc": "mDBC"}
     for dp, boundary in itertools.product((0.025,) if quick else (0.025, 0.0125), ("dbc", "mdbc")):
         case, sim = run_case(os.path.join(CASES, "validation", "heave_decay2d.yaml"),
@@ -494,7 +497,7 @@ def heave_decay2d(quick, out):
         rows = bodies(case)
         t, x = rows["time"], rows["box_y"] - still_level(case, sim)
         theory_t = np.arange(0.0, t[-1], 0.002)
-        theory = radiation.heave_decay(theory_t, x[0], half_width, draft, depth)
+        theory = radiation.heave_decay(theory_t, x[0], *LIGHT_BOX)
         measured, expected = heave_measures(t, x), heave_measures(theory_t, theory)
         for key, label in (("period", "period [s]"), ("second", "second swing / first"),
                            ("third", "third swing / second")):
@@ -530,7 +533,7 @@ def floating_box2d(quick, out):
         r.row(f"incident wave height [m], dp = {dp:g}", incident, 0.1, abs(incident / 0.1 - 1))
         t, heave = rows["time"][body_late], rows["box_y"][body_late]
         amplitude = 0.5 * float(np.ptp(heave))
-        expected = radiation.heave_response(2 * math.pi / 1.2, 0.15, 0.1, 0.4) * incident / 2
+        expected = radiation.heave_response(2 * math.pi / 1.2, *LIGHT_BOX) * incident / 2
         r.row(f"heave amplitude [m], dp = {dp:g}", amplitude, expected, abs(amplitude / expected - 1))
         surge = rows["box_x"][body_late] - np.polyval(np.polyfit(t, rows["box_x"][body_late], 1), t)
         r.row(f"surge amplitude [m], dp = {dp:g}", 0.5 * float(np.ptp(surge)))
