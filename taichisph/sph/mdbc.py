@@ -47,27 +47,9 @@ class WallDensity:
         n = ti.static(self.dim + 1)
         for i in range(s.n_fluid[None], s.n_live[None]):
             if s.has_mirror(i):
-                node = s.pos[i] + s.wall[i]
-                cell = grid.cell_coord(node)
-                a = ti.Matrix.zero(s.real, n, n)
-                b = ti.Vector.zero(s.real, n)
-                for row in range(grid.n_rows):
-                    begin, end = grid.row_range(FLUID_GROUP, cell, row)
-                    for j in range(begin, end):
-                        r = grid.separation(node, s.pos[j])  # r_g - r_j = -d_j
-                        r2 = r.dot(r)
-                        if r2 < self.support2:
-                            w = self.kernel.w(r2)
-                            grad = self.kernel.grad_factor(r2) * r  # grad_g W
-                            volume = s.mass[j] / s.rho[j]
-                            b[0] += s.mass[j] * w
-                            a[0, 0] += volume * w
-                            for p in ti.static(range(self.dim)):
-                                b[1 + p] += s.mass[j] * grad[p]
-                                a[1 + p, 0] += volume * grad[p]
-                                a[0, 1 + p] -= volume * w * r[p]
-                                for q in ti.static(range(self.dim)):
-                                    a[1 + p, 1 + q] -= volume * grad[p] * r[q]
+                system = first_order_system(s, grid, self.kernel, self.support2, s.pos[i] + s.wall[i])
+                a = ti.Matrix([[system[p, q] for q in range(n)] for p in range(n)])
+                b = ti.Vector([system[p, n] for p in range(n)])
                 rho = self.rho0
                 if ti.abs(a.determinant()) >= DET_LIMIT:
                     u = a.inverse() @ b
@@ -77,3 +59,32 @@ class WallDensity:
                 elif a[0, 0] > 0:
                     rho = b[0] / a[0, 0]
                 self.integrator.set_wall_density(i, rho)
+
+
+@ti.func
+def first_order_system(s: ti.template(), grid: ti.template(), kernel: ti.template(), support2, node):
+    """The first-order consistent interpolation's system at `node` over the fluid near it, as one
+    (dim + 1) x (dim + 2) matrix [A | b] (the module's docstring: rho_g and grad rho_g solve
+    A u = b). Its sums add over disjoint sets of fluid particles, so another rank's part of a
+    node's fluid adds to it (the gauges' sums)."""
+    n = ti.static(s.dim + 1)
+    system = ti.Matrix.zero(s.real, n, n + 1)
+    cell = grid.cell_coord(node)
+    for row in range(grid.n_rows):
+        begin, end = grid.row_range(FLUID_GROUP, cell, row)
+        for j in range(begin, end):
+            r = grid.separation(node, s.pos[j])  # r_g - r_j = -d_j
+            r2 = r.dot(r)
+            if r2 < support2:
+                w = kernel.w(r2)
+                grad = kernel.grad_factor(r2) * r  # grad_g W
+                volume = s.mass[j] / s.rho[j]
+                system[0, n] += s.mass[j] * w
+                system[0, 0] += volume * w
+                for p in ti.static(range(s.dim)):
+                    system[1 + p, n] += s.mass[j] * grad[p]
+                    system[1 + p, 0] += volume * grad[p]
+                    system[0, 1 + p] -= volume * w * r[p]
+                    for q in ti.static(range(s.dim)):
+                        system[1 + p, 1 + q] -= volume * grad[p] * r[q]
+    return system
