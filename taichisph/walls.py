@@ -18,7 +18,8 @@ SOLID_RADIUS dp of it: a free face's mirror is at least dp from every particle, 
 particles stand dp/2 or more behind the face and the mirror dp/2 or more in front of it, while a
 point inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest
 particle. Faces are chosen once, at the start: a body that later moves against another keeps its
-faces. Particles with no free face within the kernel support and those of shapes that do not know
+faces. Along a periodic axis the solids repeat (`periodic_images`), so a body that spans the
+domain there has no faces at its ends. Particles with no free face within the kernel support and those of shapes that do not know
 their faces (meshes, terrain) get no mirror node (offset 0): they keep dynamic boundaries.
 """
 from __future__ import annotations
@@ -38,7 +39,7 @@ def mirror_offsets(case, particles, reach):
     dp = case.dp
     offsets = np.zeros_like(particles.pos, dtype=np.float64)
     walls = particles.kind != FLUID
-    solids = _PointSet(particles.pos[walls], dp)
+    solids = _PointSet(periodic_images(case, particles.pos[walls]), dp)
     for index, body in enumerate(case.geometry):
         if body.role not in ("boundary", FLOATING_ROLE):
             continue
@@ -48,6 +49,16 @@ def mirror_offsets(case, particles, reach):
             continue
         offsets[mine] = _nearest_free(particles.pos[mine], mirrors, solids, SOLID_RADIUS * dp, reach, TIE * dp)
     return offsets
+
+
+def periodic_images(case, points):
+    """`points` and their copies one domain length away along each periodic axis: across a
+    periodic end a body goes on (a plate spanning a periodic channel has no face at its ends)."""
+    for axis in (a for a in range(case.dim) if "xyz"[a] in case.domain.periodic):
+        shift = np.zeros(case.dim)
+        shift[axis] = case.domain.max[axis] - case.domain.min[axis]
+        points = np.concatenate([points, points - shift, points + shift])
+    return points
 
 
 def _nearest_free(pos, mirrors, solids, radius, reach, tie):
