@@ -69,8 +69,9 @@ GAUGE = Section({
     "at": Raw(default=None, values="a list of dim numbers; for height, dim - 1 (the line's x, or x and y)",
               doc="where a pressure, velocity or height gauge measures"),
     "wall_normal": Raw(default=None, values="a list of dim numbers",
-                       doc="a sensor on a wall: `at` lies on the wall face and the probe sits 1.5 h along "
-                           "this normal, which points into the fluid (pressure and velocity gauges)"),
+                       doc="a sensor on a wall: `at` lies on the wall face; this normal points into the "
+                           "fluid (pressure and velocity gauges). Under DBC the probe sits 1.5 h along it; "
+                           "under mDBC a pressure sensor reads the face itself"),
     "body": Text(default=None, doc="the name of the boundary body a force gauge measures"),
 }, doc="measurements written to gauges.csv every time.gauge_every")
 
@@ -99,6 +100,11 @@ SCHEMA = Section({
                                "2007), or extrapolated from the fluid at mirror nodes across the wall face "
                                "(modified DBC, English et al. 2022; floating bodies too); walls without a known "
                                "face (meshes, terrain) keep DBC"),
+        "wall_velocity": Choice(["body", "no_slip", "free_slip"], "body",
+                                doc="under mDBC, the velocity a wall particle shows the fluid: its body's, or "
+                                    "from the fluid at its mirror node: no_slip (2 v_body - v_node: the water at "
+                                    "the face moves with the wall) or free_slip (the node's velocity along the "
+                                    "face, its normal part mirrored: no shear, no flow through the wall)"),
         "kernel": Choice(["wendland", "cubic"], "wendland",
                          doc="Wendland C2 (1995) or the cubic B-spline with Monaghan's (2000) tensile correction"),
         "viscosity": Section({
@@ -335,6 +341,9 @@ def _check_wall_normal(gauge, path, ctx):
 
 
 def _check_consistency(case):
+    if case.physics.wall_velocity != "body" and case.physics.boundary != "mdbc":
+        raise CaseError("physics.wall_velocity", case.physics.wall_velocity,
+                        "body unless physics.boundary is mdbc (the velocity comes from the mirror nodes)")
     lo, hi = case.domain.min, case.domain.max
     for axis, (l, h) in enumerate(zip(lo, hi)):
         if h <= l:

@@ -3,9 +3,12 @@
 - front: the largest x of the fluid particles (the surge front of a dam break).
 - pressure / velocity at a point: kernel interpolation over fluid particles with Shepard
   normalisation, f(x) = sum_b f_b V_b W(x - x_b) / sum_b V_b W(x - x_b), V_b = m_b/rho_b;
-  0 where no fluid particle is within 2h. DBC keeps the fluid about 1.5h off a wall, so a sensor
-  on a wall is given by its point on the wall face and `wall_normal` (towards the fluid): the probe
-  then sits 1.5h along the normal, whatever the resolution (docs/formulation.md).
+  0 where no fluid particle is within 2h. A sensor on a wall is given by its point on the wall
+  face and `wall_normal` (towards the fluid). DBC keeps the fluid about 1.5h off a wall, so there
+  the probe sits 1.5h along the normal, whatever the resolution (docs/formulation.md). Under mDBC
+  the fluid comes to the wall and a pressure sensor reads the face itself: the density that the
+  first-order consistent interpolation of the fluid gives there (sph/mdbc.py's, the walls' own
+  rule, exact for a linear field on a half-full kernel), through the equation of state.
 - height along a vertical line: the highest point where the fluid fraction sum_b V_b W passes 0.5,
   sampled every dp/4 and interpolated linearly between samples (the bottom of the line if none).
 - force on a named boundary body: the sum over its particles of the force the fluid exerts on
@@ -19,13 +22,15 @@ import taichi as ti
 
 from .geometry import smoothing_length
 from .sph.cells import FLUID_GROUP
+from .sph.mdbc import DET_LIMIT, first_order_system
 
 WALL_PROBE_OFFSET = 1.5  # probe distance from a wall face, in h: where DBC keeps the fluid
 
 
 @ti.data_oriented
 class Probes:
-    """Kernel sums over fluid neighbours at fixed points: sum V W, sum P V W, sum v V W."""
+    """Kernel sums over fluid neighbours at fixed points: sum V W, sum P V W, sum v V W, and the
+    first-order consistent system [A | b] of the density (sph/mdbc.py)."""
 
     def __init__(self, state, grid, forces, points):
         self.state, self.grid, self.forces = state, grid, forces
@@ -36,6 +41,7 @@ class Probes:
         self.weight = ti.field(state.real, self.n)
         self.press = ti.field(state.real, self.n)
         self.vel = ti.Vector.field(self.dim, state.real, self.n)
+        self.system = ti.Matrix.field(self.dim + 1, self.dim + 2, state.real, self.n)
         self.points_np = np.asarray(points, dtype=np.float64).reshape(-1, self.dim)
         if self.count:
             self.points.from_numpy(self.points_np.astype(state.np_real))
@@ -59,10 +65,11 @@ class Probes:
                         press += vw * f.pressure(s.rho[j])
                         vel += vw * s.vel[j]
             self.weight[k], self.press[k], self.vel[k] = weight, press, vel
+            self.system[k] = first_order_system(s, grid, f.kernel, f.support2, x, False)
 
     def read(self):
         self.evaluate()
-        return self.weight.to_numpy(), self.press.to_numpy(), self.vel.to_numpy()
+        return self.weight.to_numpy(), self.press.to_numpy(), self.vel.to_numpy(), self.system.to_numpy()
 
 
 class Readings:
@@ -110,14 +117,27 @@ class PointGauge(Gauge):
         cols = [spec.name] if spec.type == "pressure" else [f"{spec.name}_{a}" for a in axes]
         super().__init__(spec, cols)
         self.points = np.asarray([spec.at])
-        if spec.wall_normal is not None:
+        on_wall = spec.wall_normal is not None
+        self.on_face = on_wall and spec.type == "pressure" and case.physics.boundary == "mdbc"
+        if on_wall and not self.on_face:
             self.points = self.points + WALL_PROBE_OFFSET * smoothing_length(case) * np.asarray(spec.wall_normal)
 
     def values(self, readings):
-        weight, press, vel = (a[self.first] for a in readings.probe)
+        weight, press, vel, system = (a[self.first] for a in readings.probe)
         if weight <= 0:
             return [0.0] * len(self.columns)
+        if self.on_face:
+            return [float(readings.sim.params.pressure(face_density(system)))]
         return [press / weight] if self.type == "pressure" else list(vel / weight)
+
+
+def face_density(system):
+    """The density at a sensor on the wall face from the first-order system [A | b] summed there
+    (sph/mdbc.py's rule: Shepard where A is near singular)."""
+    a, b = system[:, :-1].astype(np.float64), system[:, -1].astype(np.float64)
+    if abs(np.linalg.det(a)) >= DET_LIMIT:
+        return float(np.linalg.solve(a, b)[0])
+    return float(b[0] / a[0, 0])
 
 
 class HeightGauge(Gauge):

@@ -33,13 +33,14 @@ SEND = SEND_LOWER | SEND_UPPER
 @ti.data_oriented
 class ParticleState:
     def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False,
-                 layout="packed", reference=False):
+                 layout="packed", reference=False, slip=False):
         """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
         ids (default 0..N-1); `roles`: allocate the role field (a multi-process run); `layout`:
         'packed' interleaves (position, density) and (velocity, mass) per particle, the
         4-vectors of Domínguez et al. 2015 (section 4; pressure and sound speed are derived from
         the density, not stored), 'separate' gives each its own array. `reference`: keep every
-        particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; motion.py)."""
+        particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; motion.py).
+        `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/mdbc.py)."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real
@@ -81,12 +82,16 @@ class ParticleState:
             if reference:  # a moving body's offsets turn with it from these
                 self.wall_ref = ti.Vector.field(dim, real, cap)
                 self.carried["wall_ref"] = self.wall_ref
+        self.has_slip = slip and self.has_walls
+        if self.has_slip:  # carried: a gauge between steps reads the velocity the last PI saw
+            self.wall_vel = ti.Vector.field(dim, real, cap)
+            self.carried["wall_vel"] = self.wall_vel
         order = np.argsort(particles.kind, kind="stable")  # fluid (0) before boundary (1)
         self.np_real = np.float64 if real == ti.f64 else np.float32
         ids = np.arange(n) if ids is None else np.asarray(ids)
         initial = {"pos": particles.pos, "vel": particles.vel, "rho": particles.rho,
                    "mass": particles.mass, "pid": ids, "body": particles.body, "pos_ref": particles.pos,
-                   "wall": particles.wall, "wall_ref": particles.wall}
+                   "wall": particles.wall, "wall_ref": particles.wall, "wall_vel": particles.vel}
         if roles:
             initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
         for name, field in self.carried.items():
@@ -119,6 +124,17 @@ class ParticleState:
         if ti.static(self.has_walls):
             has = self.wall[i].norm_sqr() > 0
         return has
+
+    @ti.func
+    def pair_velocity(self, i):
+        """The velocity boundary particle i shows the fluid in the pair terms: its body's, or
+        under mDBC with `physics.wall_velocity` no_slip or free_slip, the one its mirror node
+        gives it (sph/mdbc.py)."""
+        vel = self.vel[i]
+        if ti.static(self.has_slip):
+            if self.has_mirror(i):
+                vel = self.wall_vel[i]
+        return vel
 
     @ti.func
     def is_ghost(self, i):

@@ -56,6 +56,8 @@ def broken(**changes):
     ({"gauges/1/wall_normal": [-1]}, "gauges[1].wall_normal", "a list of 2"),
     ({"output/vtk": "yes"}, "output.vtk", "true or false"),
     ({"physics/rho0": float("nan")}, "physics.rho0", "finite"),
+    ({"physics/wall_velocity": "no_slip"}, "physics.wall_velocity", "body unless physics.boundary is mdbc"),
+    ({"physics/wall_velocity": "slip"}, "physics.wall_velocity", "one of 'body', 'no_slip', 'free_slip'"),
 ])
 def test_bad_case_names_key_value_and_expectation(changes, path, expected):
     with pytest.raises(CaseError) as err:

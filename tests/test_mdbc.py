@@ -9,6 +9,7 @@ import sys
 
 import h5py
 import numpy as np
+import pytest
 import taichisph as ts
 from taichisph.geometry import build_particles
 from conftest import case_path
@@ -72,6 +73,52 @@ def test_a_linear_density_is_extrapolated_to_the_walls_exactly(quiet):
     # and the side walls under the water, where the same holds
     side = (pos[:, 0] < 0) & (pos[:, 1] > 0.1) & (pos[:, 1] < 0.35)
     np.testing.assert_allclose(rho[side], density(pos[side]), rtol=1e-11)
+
+
+WALL_SENSORS = [{"type": "pressure", "name": "floor", "at": [0.5, 0.0], "wall_normal": [0, 1]},
+                {"type": "pressure", "name": "corner", "at": [0.04, 0.0], "wall_normal": [0, 1]},
+                {"type": "pressure", "name": "left", "at": [0.0, 0.1], "wall_normal": [1, 0]},
+                {"type": "pressure", "name": "right", "at": [1.0, 0.25], "wall_normal": [-1, 0]},
+                {"type": "pressure", "name": "high", "at": [0.0, 0.4], "wall_normal": [1, 0]}]
+
+
+def test_a_pressure_sensor_on_the_wall_reads_the_face_itself(quiet):
+    """Under mDBC a wall sensor reads the density at its point on the face, from the fluid on one
+    side of it only: a linear density field gives its own value there to rounding (f64), on the
+    floor, beside a corner and on the side walls; the probe sits on the face, not 1.5 h off it."""
+    case = ts.load_case(case_path("still_water.yaml"), overrides={
+        **quiet, "dp": 0.04, "physics.boundary": "mdbc", "solver.precision": "f64", "gauges": WALL_SENSORS})
+    sim = ts.Simulation(case, outputs=False)
+    rho0 = case.physics.rho0
+
+    def density(x):
+        return rho0 * (1.01 + 0.002 * x[:, 0] + 0.005 * x[:, 1])
+
+    sim.set_fluid(pressure=lambda x: sim.params.pressure(density(x)))
+    at = np.array([g["at"] for g in WALL_SENSORS])
+    np.testing.assert_array_equal(sim.probes.points_np, at)
+    values = sim.gauge_values()
+    expected = sim.params.pressure(density(at))
+    np.testing.assert_allclose([values[g["name"]] for g in WALL_SENSORS], expected, rtol=1e-9)
+
+
+def test_still_water_presses_on_the_wall_face_with_rho_g_depth(quiet):
+    """Still water 0.5 m deep under mDBC with Fourtakas' diffusion, after 1 s: each sensor on the
+    floor and the side walls reads rho0 g depth within 2 % (the aim of modified boundaries: the
+    pressure at the wall itself; in the fluid the probes read 0.5-1 % high, test_hydrostatic.py).
+    Molteni's diffusion, which leaves the hydrostatic part in, lowers the density next to the floor
+    by some 2.5 %."""
+    case = ts.load_case(case_path("still_water.yaml"), overrides={
+        **quiet, "physics.boundary": "mdbc", "physics.density_diffusion.type": "fourtakas", "time.end": 1.0,
+        "gauges": WALL_SENSORS})
+    sim = ts.Simulation(case)
+    sim.run()
+    data = np.genfromtxt(os.path.join(case.output.dir, "gauges.csv"), delimiter=",", names=True)
+    late = data[data["time"] >= 0.5]
+    for sensor in WALL_SENSORS:
+        depth = 0.5 - sensor["at"][1]
+        expected = 1000 * 9.81 * depth
+        assert np.all(np.abs(late[sensor["name"]] / expected - 1) < 0.02), sensor["name"]
 
 
 def test_a_turning_flap_turns_its_mirror_offsets_with_it(quiet):
@@ -149,8 +196,12 @@ def run_cli(*args):
     assert result.returncode == 0, result.stderr[-2000:]
 
 
-def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
-    sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", "time.output_every=0.1",
+@pytest.mark.parametrize("wall_velocity", ["body", "no_slip"])
+def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path, wall_velocity):
+    """0 -> 0.4 s against 0 -> 0.2 s and a resume to 0.4 s; with no-slip walls the velocity each
+    wall shows the fluid is part of the checkpoint (a gauge between steps reads it)."""
+    sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", f"physics.wall_velocity={wall_velocity}",
+            "--set", "time.output_every=0.1",
             "--set", "output.frames=false", "--set", "output.vtk=false", "--set", "output.progress_every=0",
             "--arch", "cpu", "--threads", "1"]
     whole, parts = str(tmp_path / "whole"), str(tmp_path / "parts")

@@ -18,8 +18,15 @@ at a free surface or a corner: with d_j = r_j - r_g and V_j = m_j / rho_j, solve
 (3 x 3 in 2D, 4 x 4 in 3D). Where the system is near singular (|det| < DET_LIMIT: few fluid
 particles, all to one side) the Shepard average rho_g = sum m W / sum V W stands for both, and a
 node with no fluid near gives rho0. The result is kept >= rho0, as the DBC density is, so a wall
-never pulls the water towards it. The wall's velocity stays its body's (0, the prescribed
-motion's or a floating body's rigid motion): the pair terms see v_a - v_wall as with DBC.
+never pulls the water towards it.
+
+The velocity a wall particle shows the fluid in the pair terms (`physics.wall_velocity`): its
+body's v_w (0, the prescribed motion's or a floating body's rigid motion), as with DBC; or from
+the fluid's velocity v_g at the node, by the same first-order interpolation (English et al.'s
+slip conditions): no_slip, v_b = 2 v_w - v_g, so that the velocity halfway, at the wall face, is
+the wall's; free_slip, v_g's part along the face with its normal part mirrored about the wall's,
+v_b = v_g - 2 ((v_g - v_w) . n) n (n along the node's offset), so that the wall exerts no shear
+and lets no water through. A node with no fluid near shows v_w.
 
 Every live wall particle with a node is updated, another rank's copies too (the halo is wide
 enough for their nodes' fluid, parallel/slabs.py), so the copies equal their owners' bit for bit.
@@ -40,6 +47,7 @@ class WallDensity:
         self.state, self.grid, self.integrator = state, grid, integrator
         self.dim = forces.dim
         self.kernel, self.support2, self.rho0 = forces.kernel, forces.support2, forces.rho0
+        self.slip = forces.p.wall_velocity
 
     @ti.kernel
     def update(self):
@@ -47,28 +55,53 @@ class WallDensity:
         n = ti.static(self.dim + 1)
         for i in range(s.n_fluid[None], s.n_live[None]):
             if s.has_mirror(i):
-                system = first_order_system(s, grid, self.kernel, self.support2, s.pos[i] + s.wall[i])
+                system = first_order_system(s, grid, self.kernel, self.support2, s.pos[i] + s.wall[i],
+                                            ti.static(s.has_slip))
                 a = ti.Matrix([[system[p, q] for q in range(n)] for p in range(n)])
                 b = ti.Vector([system[p, n] for p in range(n)])
                 rho = self.rho0
+                v_g = s.vel[i]  # the node's fluid velocity (with slip), the wall's where no fluid is near
                 if ti.abs(a.determinant()) >= DET_LIMIT:
-                    u = a.inverse() @ b
+                    inverse = a.inverse()
+                    u = inverse @ b
                     rho = u[0]
                     for p in ti.static(range(self.dim)):
                         rho -= u[1 + p] * s.wall[i][p]  # (r_b - r_g) . grad rho_g
+                    if ti.static(s.has_slip):
+                        for c in ti.static(range(self.dim)):
+                            v_g[c] = 0.0
+                            for p in ti.static(range(n)):
+                                v_g[c] += inverse[0, p] * system[p, n + 1 + c]
                 elif a[0, 0] > 0:
                     rho = b[0] / a[0, 0]
+                    if ti.static(s.has_slip):
+                        for c in ti.static(range(self.dim)):
+                            v_g[c] = system[0, n + 1 + c] / a[0, 0]
                 self.integrator.set_wall_density(i, rho)
+                if ti.static(s.has_slip):
+                    s.wall_vel[i] = self.shown_velocity(s.vel[i], v_g, s.wall[i])
+
+    @ti.func
+    def shown_velocity(self, v_w, v_g, offset):
+        """The velocity a wall particle moving at v_w shows the fluid, from the fluid's v_g at its
+        node (`offset` from it): the module's docstring."""
+        shown = 2.0 * v_w - v_g
+        if ti.static(self.slip == "free_slip"):
+            normal = offset.normalized()
+            shown = v_g - 2.0 * (v_g - v_w).dot(normal) * normal
+        return shown
 
 
 @ti.func
-def first_order_system(s: ti.template(), grid: ti.template(), kernel: ti.template(), support2, node):
+def first_order_system(s: ti.template(), grid: ti.template(), kernel: ti.template(), support2, node,
+                       velocity: ti.template()):
     """The first-order consistent interpolation's system at `node` over the fluid near it, as one
     (dim + 1) x (dim + 2) matrix [A | b] (the module's docstring: rho_g and grad rho_g solve
-    A u = b). Its sums add over disjoint sets of fluid particles, so another rank's part of a
-    node's fluid adds to it (the gauges' sums)."""
+    A u = b); with `velocity`, dim more columns b_v whose solutions are each velocity component
+    and its gradient. Its sums add over disjoint sets of fluid particles, so another rank's part
+    of a node's fluid adds to it (the gauges' sums)."""
     n = ti.static(s.dim + 1)
-    system = ti.Matrix.zero(s.real, n, n + 1)
+    system = ti.Matrix.zero(s.real, n, n + 1 + (s.dim if ti.static(velocity) else 0))
     cell = grid.cell_coord(node)
     for row in range(grid.n_rows):
         begin, end = grid.row_range(FLUID_GROUP, cell, row)
@@ -87,4 +120,9 @@ def first_order_system(s: ti.template(), grid: ti.template(), kernel: ti.templat
                     system[0, 1 + p] -= volume * w * r[p]
                     for q in ti.static(range(s.dim)):
                         system[1 + p, 1 + q] -= volume * grad[p] * r[q]
+                if ti.static(velocity):
+                    for c in ti.static(range(s.dim)):
+                        system[0, n + 1 + c] += volume * s.vel[j][c] * w
+                        for p in ti.static(range(s.dim)):
+                            system[1 + p, n + 1 + c] += volume * s.vel[j][c] * grad[p]
     return system

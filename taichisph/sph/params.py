@@ -25,6 +25,7 @@ class SPHParams:
     delta: float            # delta-SPH coefficient (0: off)
     diffusion: str          # 'molteni' | 'fourtakas' | 'none'
     boundary: str           # 'dbc' | 'mdbc' (sph/mdbc.py)
+    wall_velocity: str      # 'body' | 'no_slip' | 'free_slip': what mDBC walls show the fluid
     cell_size: float        # 2h or h (times 1 + skin with Verlet lists: the cells cover the list radius)
     cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)
     cell_order: str         # 'x': by x then id inside a cell; 'id': by id only
@@ -70,6 +71,7 @@ def params_from_case(case):
         viscosity=phys.viscosity.type, alpha=phys.viscosity.alpha, nu=phys.viscosity.nu,
         visc_boundary=phys.viscosity.boundary_factor,
         delta=delta, diffusion=phys.density_diffusion.type, boundary=phys.boundary,
+        wall_velocity=phys.wall_velocity,
         cell_size=(2.0 * h if solver.cell == "2h" else h) * (1 + skin),
         cell_reach=1 if solver.cell == "2h" else 2,
         cell_order=solver.cell_order,
