@@ -127,7 +127,7 @@ class ParticleState:
 
     @ti.func
     def pair_velocity(self, i):
-        """The velocity boundary particle i shows the fluid in the pair terms: its body's, or
+        """The velocity boundary particle i shows the fluid in the viscous terms: its body's, or
         under mDBC with `physics.wall_velocity` no_slip or free_slip, the one its mirror node
         gives it (sph/mdbc.py)."""
         vel = self.vel[i]

@@ -3,7 +3,8 @@
 As Domínguez et al. 2015 ("Optimisation and SPH tricks") do on GPU, fluid particles run one
 kernel over fluid and boundary neighbours (momentum, continuity, density diffusion), and boundary
 particles a separate, simpler one (continuity from fluid neighbours only: DBC, Crespo et al.
-2007; under mDBC the walls' densities come from sph/mdbc.py instead). Both gather (no atomics on
+2007; under mDBC the walls' densities come from sph/mdbc.py instead, and the velocity a wall
+shows the viscous terms may too: `physics.wall_velocity`). Both gather (no atomics on
 pair terms), so a step does not depend on thread timing: `solver.pairs: gather`, the default. `solver.pairs: symmetric` evaluates each fluid-fluid pair
 once, from its lower slot, and adds the partner's share with atomics (their symmetric CPU
 evaluation, section 3; the fluid's share on a boundary particle, its continuity term, likewise):
@@ -232,9 +233,10 @@ class Interaction:
                     r2 = r.dot(r)
                     if r2 < self.support2 and j != i:
                         fac = self.kernel.grad_factor(r2)
-                        v_ab = vel_i - (s.vel[j] if ti.static(group == FLUID_GROUP) else s.pair_velocity(j))
+                        v_ab = vel_i - s.vel[j]
                         visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
-                        dv, mu = self.momentum_pair(r, r2, fac, v_ab, rho_i, press_i, c_i, j, visc_scale)
+                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.pair_velocity(j)
+                        dv, mu = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, visc_scale)
                         acc += dv
                         mu_max = ti.max(mu_max, ti.abs(mu))
                         volume_b = s.mass[j] * (1.0 / s.rho[j])  # the 1/rho_b of momentum_pair
@@ -299,8 +301,9 @@ class Interaction:
                     r2 = r.dot(r)
                     if r2 < self.support2 and s.body[j] != body_i:
                         fac = self.kernel.grad_factor(r2)
-                        v_ab = (s.pair_velocity(i) if ti.static(group == FLUID_GROUP) else vel_i) - s.vel[j]
-                        dv, _ = self.momentum_pair(r, r2, fac, v_ab, rho_i, press_i, c_i, j, self.visc_boundary)
+                        v_ab = vel_i - s.vel[j]
+                        shown = (s.pair_velocity(i) if ti.static(group == FLUID_GROUP) else vel_i) - s.vel[j]
+                        dv, _ = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, self.visc_boundary)
                         acc += dv
                         drho += self.continuity_pair(rho_i, s.rho[j], s.mass[j] / s.rho[j], fac, v_ab, r, r2,
                                                      group == FLUID_GROUP)
@@ -359,10 +362,11 @@ class Interaction:
                     r2 = r.dot(r)
                     if r2 < self.support2:
                         fac = self.kernel.grad_factor(r2)
-                        v_ab = vel_i - (s.vel[j] if ti.static(group == FLUID_GROUP) else s.pair_velocity(j))
+                        v_ab = vel_i - s.vel[j]
                         rho_j = s.rho[j]
                         visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
-                        dv, mu = self.momentum_pair(r, r2, fac, v_ab, rho_i, press_i, c_i, j, visc_scale)
+                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.pair_velocity(j)
+                        dv, mu = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, visc_scale)
                         acc += dv
                         mu_max = ti.max(mu_max, ti.abs(mu))
                         volume_j = s.mass[j] / rho_j

@@ -20,8 +20,10 @@ particles, all to one side) the Shepard average rho_g = sum m W / sum V W stands
 node with no fluid near gives rho0. The result is kept >= rho0, as the DBC density is, so a wall
 never pulls the water towards it.
 
-The velocity a wall particle shows the fluid in the pair terms (`physics.wall_velocity`): its
-body's v_w (0, the prescribed motion's or a floating body's rigid motion), as with DBC; or from
+The velocity a wall particle shows the fluid in the viscous terms (`physics.wall_velocity`; the
+continuity term keeps the body's velocity, as under DBC: the flow into the wall is the wall's
+density's business, and a mirrored normal velocity there doubles the compression of water
+striking a wall, which blew up a dam break's impact on a corner): its body's v_w (0, the prescribed motion's or a floating body's rigid motion), as with DBC; or from
 the fluid's velocity v_g at the node, by the same first-order interpolation (English et al.'s
 slip conditions): no_slip, v_b = 2 v_w - v_g, so that the velocity halfway, at the wall face, is
 the wall's; free_slip, v_g's part along the face with its normal part mirrored about the wall's,
