@@ -3,12 +3,17 @@
 # (L = 1.93 m, linear theory) from a piston; a damping zone one wavelength long at the far end.
 # The box is free: bodies.csv holds its surge (box_x), heave (box_y) and roll (box_angle) with the
 # water's force and torque on it. Its faces lie on the fluid's lattice (multiples of dp), so the
-# water starts one particle spacing from its particles, as from any wall.
+# water starts one particle spacing from its particles, as from any wall. h = 1.5 sqrt(2) dp, as in
+# wave_flume2d.yaml: a smaller h damps the waves on their way to the box. Modified dynamic
+# boundaries (mDBC) on the walls and the box: under dynamic ones a box let go in still water heaves
+# back some 25 % less per swing than linear potential theory says, under mDBC as it says
+# (tools/validate.py heave_decay2d); in these waves the box heaves 13 % less than linear theory's
+# response under mDBC and 17 % less under DBC (floating_box2d).
 name: floating_box2d
 dim: 2
 dp: 0.02
 domain: {min: [-0.3, 0], max: [8.0, 1.0]}
-physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, hswl: 0.4,
+physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, hswl: 0.4, coefh: 1.5, boundary: mdbc,
           viscosity: {type: laminar, nu: 1.0e-6}, density_diffusion: {type: fourtakas, delta: 0.1}}
 solver:  {integrator: symplectic, cfl: 0.2}
 time:    {end: 12.0, output_every: 0.1, gauge_every: 0.01}

@@ -15,7 +15,8 @@ def test_validate_writes_a_report(tmp_path):
                           "poiseuille", "--out", str(tmp_path)], capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr
     report = (tmp_path / "README.md").read_text()
-    assert "| u(y) at t = 1.0000 s |" in report and "error =" in report
+    assert "| u(y) at t = 1.0000 s, DBC |" in report and "| u(y) at t = 1.0000 s, mDBC no-slip |" in report
+    assert "error =" in report
 
 
 def test_bench_prints_particle_steps_per_second():

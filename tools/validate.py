@@ -29,6 +29,7 @@ import math
 import os
 import shutil
 import sys
+import textwrap
 import time
 
 import numpy as np
@@ -64,8 +65,8 @@ class Result:
     def panel(self, xlabel, ylabel, title=None, ylim=None):
         self.panels.append((title, xlabel, ylabel, ylim, []))
 
-    def curve(self, label, x, y, style="-"):
-        self.panels[-1][4].append((label, x, y, style))
+    def curve(self, label, x, y, style="-", panel=-1):
+        self.panels[panel][4].append((label, x, y, style))
 
 
 RESUME = False  # --resume: a run continues from the newest checkpoint in its folder, if it has one
@@ -109,26 +110,34 @@ def hydrostatic(quick, out):
 def poiseuille(quick, out):
     nu, force, width = 1e-6, 2e-4, 1e-3
     r = Result("poiseuille", "Transient Poiseuille flow (cases/validation/poiseuille.yaml)",
-               "error = max over particles |u - u_series| / u_max,steady; walls at the first wall-particle "
-               "rows (width L + dp)")
-    case, sim = run_case(os.path.join(CASES, "validation", "poiseuille.yaml"), out,
-                         {} if quick else {"dp": 2.5e-5})
-    r.ran(case, sim)
-    w = width + case.dp
+               "error = max over particles |u - u_series| / u_max,steady; with dynamic boundaries (DBC) the "
+               "walls at the first wall-particle rows (width L + dp), with modified ones and no-slip wall "
+               "velocities (mDBC no-slip) at the plates' faces (width L)")
     r.panel("u [um/s]", "y [mm]")
-    u_max = force * w ** 2 / (8 * nu)
-    for t in (0.0225, 0.045, 0.1125, 0.225, 1.0):
-        sim.run(until=t)
-        p = sim.particles()
-        fluid = p["kind"] == 0
-        y = p["pos"][fluid, 1] + case.dp / 2
-        u = p["vel"][fluid, 0]
-        exact = ref.poiseuille_velocity(y, sim.time, w, nu, force)
-        r.row(f"u(y) at t = {sim.time:.4f} s", float(u.max()), float(exact.max()), float(np.abs(u - exact).max() / u_max))
-        order = np.argsort(y)
-        r.curve(f"t = {t:g} s", u[order] * 1e6, y[order] * 1e3, "o")
-        yy = np.linspace(0, w, 100)
-        r.curve(None, ref.poiseuille_velocity(yy, sim.time, w, nu, force) * 1e6, yy * 1e3, "k-")
+    walls = (("DBC", {}, 0.5),  # (label, overrides, where the wall lies beyond the plate's face, in dp)
+             ("mDBC no-slip", {"physics.boundary": "mdbc", "physics.wall_velocity": "no_slip"}, 0.0))
+    for label, physics, outside in walls:
+        resolution = {} if quick else {"dp": 2.5e-5}
+        case, sim = run_case(os.path.join(CASES, "validation", "poiseuille.yaml"),
+                             os.path.join(out, label.replace(" ", "_")), {**physics, **resolution})
+        r.ran(case, sim)
+        w = width + 2 * outside * case.dp
+        u_max = force * w ** 2 / (8 * nu)
+        for t in (0.0225, 0.045, 0.1125, 0.225, 1.0):
+            sim.run(until=t)
+            p = sim.particles()
+            fluid = p["kind"] == 0
+            y = p["pos"][fluid, 1] + outside * case.dp
+            u = p["vel"][fluid, 0]
+            exact = ref.poiseuille_velocity(y, sim.time, w, nu, force)
+            r.row(f"u(y) at t = {sim.time:.4f} s, {label}", float(u.max()), float(exact.max()),
+                  float(np.abs(u - exact).max() / u_max))
+            yy = np.linspace(0, w, 100)  # the series solution for this wall, dashed for mDBC's
+            r.curve(None, ref.poiseuille_velocity(yy, sim.time, w, nu, force) * 1e6, (yy - outside * case.dp) * 1e3,
+                    "k-" if label == "DBC" else "k--")
+            order = np.argsort(y)
+            r.curve(f"t = {t:g} s, {label}" if t == 1.0 else None, u[order] * 1e6, p["pos"][fluid, 1][order] * 1e3,
+                    "o" if label == "DBC" else "x")
     return r
 
 
@@ -219,41 +228,52 @@ def first_time(t, values, level):
     return float(t[above[0]]) if len(above) else None
 
 
+LOBOVSKY_WALLS = (("DBC", "dbc", {"physics.boundary": "dbc"}),  # (label, run folder, overrides)
+                  ("mDBC", "mdbc", {"physics.boundary": "mdbc"}),
+                  ("mDBC free-slip", "mdbc_free_slip",
+                   {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip"}))
+
+
 def lobovsky2d(quick, out):
     r = Result("lobovsky2d", "2D dam break, H = 300 mm, wall pressure against Lobovsky et al. (2014)",
                "T* = t sqrt(g/H), P* = p/(rho0 g H). impact: first T* with P* >= 0.2 (error |dT*|/T*_exp); "
                f"peak: largest P* after a running mean over dT* = {LOBOVSKY_SMOOTHING} (the digitised data "
                "resolve no finer; the raw SPH peak is acoustic noise); mean: P* averaged over 3 <= T* <= 5, "
-               "the run-up after the impact. Sensor 2 (z = 15 mm) has no shipped data.")
+               "the run-up after the impact. Sensor 2 (z = 15 mm) has no shipped data. With dynamic "
+               "boundaries (DBC) the sensors read the fluid 1.5 h off the wall; with modified ones (mDBC, the "
+               "walls showing the water their own velocity, or free-slip ones) the wall face itself "
+               "(taichisph/gauges.py).")
     height, g = 0.3, 9.81
-    case, sim = run_case(os.path.join(CASES, "validation", "lobovsky2d.yaml"), out,
-                         {"dp": 0.01} if quick else {})
-    r.ran(case, sim)
-    sim.run()
-    data = gauges(case)
-    t_star = data["time"] * math.sqrt(g / height)
-    for gauge in (g for g in case.gauges if g.type == "pressure"):
-        sensor = gauge.name[1:]
-        z_mm = gauge.at[1] * 1000
-        p_star = data[gauge.name] / (case.physics.rho0 * g * height)
-        smooth = running_mean(t_star, p_star, LOBOVSKY_SMOOTHING)
-        name = f"sensor {sensor} (z = {z_mm:g} mm)"
-        sim_measures = pressure_measures(t_star, p_star, smooth)
-        data_file = f"lobovsky2014_H300_sensor{sensor}_digitised_pysph.csv"
-        exp = ref.read_csv(data_file) if data_file in ref.data_files() else None
-        top = 1.3 * max(smooth.max(), exp["Pstar"].max() if exp is not None else 0)
-        r.panel("T* = t sqrt(g/H)", "P* = p/(rho g H)", f"sensor {sensor}, z = {z_mm:g} mm "
-                "(raw peaks clipped)", ylim=(-0.2 * top, top))
-        r.curve(f"taichisph, dp = {case.dp * 1000:g} mm", t_star, p_star, "-")
-        r.curve(f"running mean dT* = {LOBOVSKY_SMOOTHING}", t_star, smooth, "-")
-        if exp is None:
-            for what, value in zip(("impact T*", "peak P*", "mean P*"), sim_measures):
-                r.row(f"{name}: {what}", value)
-            continue
-        r.curve("Lobovsky et al. 2014", exp["Tstar"], exp["Pstar"], "k.")
-        exp_measures = pressure_measures(exp["Tstar"], exp["Pstar"], exp["Pstar"])
-        for what, value, expected in zip(("impact T*", "peak P*", "mean P*"), sim_measures, exp_measures):
-            r.row(f"{name}: {what}", value, expected, abs(value - expected) / expected)
+    for run, (spelling, folder, physics) in enumerate(LOBOVSKY_WALLS):
+        case, sim = run_case(os.path.join(CASES, "validation", "lobovsky2d.yaml"), os.path.join(out, folder),
+                             {**physics, **({"dp": 0.01} if quick else {})})
+        r.ran(case, sim)
+        sim.run()
+        data = gauges(case)
+        t_star = data["time"] * math.sqrt(g / height)
+        for index, gauge in enumerate(g for g in case.gauges if g.type == "pressure"):
+            sensor = gauge.name[1:]
+            z_mm = gauge.at[1] * 1000
+            p_star = data[gauge.name] / (case.physics.rho0 * g * height)
+            smooth = running_mean(t_star, p_star, LOBOVSKY_SMOOTHING)
+            name = f"sensor {sensor} (z = {z_mm:g} mm), {spelling}"
+            sim_measures = pressure_measures(t_star, p_star, smooth)
+            data_file = f"lobovsky2014_H300_sensor{sensor}_digitised_pysph.csv"
+            exp = ref.read_csv(data_file) if data_file in ref.data_files() else None
+            if run == 0:  # one panel per sensor, made with the first run
+                top = 1.3 * max(smooth.max(), exp["Pstar"].max() if exp is not None else 0)
+                r.panel("T* = t sqrt(g/H)", "P* = p/(rho g H)", f"sensor {sensor}, z = {z_mm:g} mm "
+                        "(running mean dT* = " f"{LOBOVSKY_SMOOTHING})", ylim=(-0.2 * top, top))
+                if exp is not None:
+                    r.curve("Lobovsky et al. 2014", exp["Tstar"], exp["Pstar"], "k.")
+            r.curve(f"taichisph, {spelling}, dp = {case.dp * 1000:g} mm", t_star, smooth, panel=index)
+            if exp is None:
+                for what, value in zip(("impact T*", "peak P*", "mean P*"), sim_measures):
+                    r.row(f"{name}: {what}", value)
+                continue
+            exp_measures = pressure_measures(exp["Tstar"], exp["Pstar"], exp["Pstar"])
+            for what, value, expected in zip(("impact T*", "peak P*", "mean P*"), sim_measures, exp_measures):
+                r.row(f"{name}: {what}", value, expected, abs(value - expected) / expected)
     return r
 
 
@@ -482,67 +502,113 @@ def heave_decay2d(quick, out):
                "the box let go from rest 2.4 cm above its floating position; period: the time of its first "
                "crest after release; swings: release to first trough, to first crest, to second trough, "
                "each against the one before (the decay per half period); with dynamic boundaries (DBC) and "
-               "modified ones (mDBC) on the tank and the box; against linear potential theory "
+               "modified ones (mDBC) on the tank and the box, and with mDBC let go 4.8 cm above (release / draft "
+               "0.48, the heave amplitude of floating_box2d's box in its waves); against linear potential theory "
                "(taichisph/radiation.py: added mass and damping by matched eigenfunctions, Cummins' "
                "equation in time) from the same height above the still-water level, which leaves out the "
                "water's viscosity, the flow's separation at the box's corners and the motion's "
-               "nonlinearity (release height / draft = 0.24)")
+               "nonlinearity (release height / draft = 0.24 and 0.48)")
     r.panel("t [s]", "centre of the box - still-water level [m]", "heave after release")
-    spelling = {"dbc": "DBC", "mdbc": "mDBC"}
-    for dp, boundary in itertools.product((0.025,) if quick else (0.025, 0.0125), ("dbc", "mdbc")):
+    spelling = {"dbc": "DBC", "mdbc": "mDBC", "mdbc_high": "mDBC, let go twice as high"}
+    high = {"geometry.2.floating.box": {"min": [-0.15, 0.35], "max": [0.15, 0.55]}}  # 4.8 cm above
+    theories = {}
+    for dp, boundary in itertools.product((0.025,) if quick else (0.025, 0.0125), ("dbc", "mdbc", "mdbc_high")):
         case, sim = run_case(os.path.join(CASES, "validation", "heave_decay2d.yaml"),
-                             os.path.join(out, f"{boundary}_dp{dp:g}"), {"dp": dp, "physics.boundary": boundary})
+                             os.path.join(out, f"{boundary}_dp{dp:g}"),
+                             {"dp": dp, "physics.boundary": boundary[:4], **(high if boundary == "mdbc_high" else {})})
         r.ran(case, sim)
         sim.run()
         rows = bodies(case)
         t, x = rows["time"], rows["box_y"] - still_level(case, sim)
         theory_t = np.arange(0.0, t[-1], 0.002)
-        theory = radiation.heave_decay(theory_t, x[0], *LIGHT_BOX)
+        theory = radiation.heave_decay(theory_t, x[0], *LIGHT_BOX)  # linear: the same decay at any height
         measured, expected = heave_measures(t, x), heave_measures(theory_t, theory)
         for key, label in (("period", "period [s]"), ("second", "second swing / first"),
                            ("third", "third swing / second")):
             r.row(f"{label}, {spelling[boundary]}, dp = {dp:g}", measured[key], expected[key],
                   abs(measured[key] / expected[key] - 1))
         r.curve(f"taichisph, {spelling[boundary]}, dp = {dp:g}", t, x)
-    r.curve("linear potential theory", theory_t, theory, "--")
+        theories[f"linear potential theory, let go {100 * x[0]:.1f} cm above"] = (theory_t, theory)
+    for label, (theory_t, theory) in theories.items():
+        r.curve(label, theory_t, theory, "--")
     return r
+
+
+BOX_WAVE = (1.2, 0.1)  # cases/floating_box2d.yaml's paddle: period [s], target height [m]
+BOX_WINDOW = (5.0, 8.0)  # full waves at the box, before its reflection comes back from the paddle
+
+
+def box_station(raw):
+    """x of the floating box's centre in the raw floating_box2d case."""
+    box = next(entry for entry in raw["geometry"] if "floating" in entry)["floating"]["box"]
+    return 0.5 * (box["min"][0] + box["max"][0])
+
+
+def floating_box2d_runs(dp):
+    """The floating box's validation runs at one resolution, for dynamic and for modified
+    boundaries: (boundary, (folder, overrides) of the flume without the box, a height gauge where
+    the box's centre would be (the incident wave, as a laboratory calibrates it), (folder,
+    overrides) of the box in it)."""
+    with open(os.path.join(CASES, "floating_box2d.yaml")) as f:
+        raw = yaml.safe_load(f)
+    empty = {"geometry": [entry for entry in raw["geometry"] if "floating" not in entry],
+             "gauges": [{"type": "height", "name": "H_box", "at": [box_station(raw)]}]}
+    runs = []
+    for boundary in ("dbc", "mdbc"):
+        common = {"dp": dp, "time.end": BOX_WINDOW[1], "physics.boundary": boundary}
+        runs.append((boundary, (f"empty_{boundary}_dp{dp:g}", {**common, **empty}), (f"{boundary}_dp{dp:g}", common)))
+    return runs
 
 
 def floating_box2d(quick, out):
     from taichisph import radiation, waves
 
+    period, target = BOX_WAVE
+    omega = 2 * math.pi / period
     r = Result("floating_box2d",
                "A free box in regular waves (cases/floating_box2d.yaml, the set-up of Ren et al. 2015)",
-               "incident height: crest to trough at x = 1.5 m for t >= 6 s; the box's heave and surge: half their "
-               "crest to trough over t >= 6 s (surge about its drift), the heave against linear potential "
-               "theory's response to the incident wave (taichisph/radiation.py: added mass, damping and, by "
-               "Haskind's relation, the exciting force of the box at its draft); drift: the surge "
-               "displacement at the end; roll: its amplitude; no measurement shipped (Ren et al. 2015, "
-               "\"Nonlinear simulations of wave-induced motions of a freely floating body using WCSPH method\", "
-               "Applied Ocean Research 50, plot theirs)")
-    end = 8.0 if quick else 12.0
+               f"over t = {BOX_WINDOW[0]:g} - {BOX_WINDOW[1]:g} s (full waves at the box, before its reflection "
+               "returns from the paddle); incident wave: the same flume without the box, with the same "
+               "boundaries, at the box's centre (x = 2.49 m): the mean height of its whole waves (zero "
+               "up-crossings) and twice its first harmonic's amplitude (least squares with the second and "
+               "third); the box's heave, surge (less its drift, a straight line) and roll: their first "
+               "harmonic's amplitude, the heave against "
+               "linear potential theory's response to the incident first harmonic (taichisph/radiation.py: "
+               "added mass, damping and, by Haskind's relation, the exciting force of the box at its draft; "
+               f"{radiation.heave_response(omega, *LIGHT_BOX):.3f} of the wave's amplitude at T = {period:g} s), "
+               "which leaves out the wave's steepness (H / L = 0.05) and the box's large motion; drift: the "
+               "surge displacement at the end; with dynamic (DBC) and modified (mDBC) boundaries; no "
+               "measurement shipped (Ren et al. 2015, \"Nonlinear simulations of wave-induced motions of a "
+               "freely floating body using WCSPH method\", Applied Ocean Research 50, plot theirs)")
     r.panel("t [s]", "[m] or [rad]", "the box's motion")
     for dp in ((0.02,) if quick else (0.02, 0.01)):
-        case, sim = run_case(os.path.join(CASES, "floating_box2d.yaml"), os.path.join(out, f"dp{dp:g}"),
-                             {"dp": dp, "time.end": end})
-        r.ran(case, sim)
-        sim.run()
-        data, rows = gauges(case), bodies(case)
-        late, body_late = data["time"] >= 6.0, rows["time"] >= 6.0
-        incident = float(np.ptp(data["H_up"][late]))
-        r.row(f"incident wave height [m], dp = {dp:g}", incident, 0.1, abs(incident / 0.1 - 1))
-        t, heave = rows["time"][body_late], rows["box_y"][body_late]
-        amplitude = 0.5 * float(np.ptp(heave))
-        expected = radiation.heave_response(2 * math.pi / 1.2, *LIGHT_BOX) * incident / 2
-        r.row(f"heave amplitude [m], dp = {dp:g}", amplitude, expected, abs(amplitude / expected - 1))
-        surge = rows["box_x"][body_late] - np.polyval(np.polyfit(t, rows["box_x"][body_late], 1), t)
-        r.row(f"surge amplitude [m], dp = {dp:g}", 0.5 * float(np.ptp(surge)))
-        r.row(f"surge drift at the end [m], dp = {dp:g}", float(rows["box_x"][-1] - rows["box_x"][0]))
-        r.row(f"roll amplitude [rad], dp = {dp:g}", 0.5 * float(np.ptp(rows["box_angle"][body_late])))
-        period = float(np.diff(waves.up_crossings(t, heave - heave.mean())).mean())
-        r.row(f"heave period [s], dp = {dp:g}", period, 1.2, abs(period / 1.2 - 1))
-        for column, label in (("box_y", "heave"), ("box_x", "surge"), ("box_angle", "roll")):
-            r.curve(f"{label}, dp = {dp:g}", rows["time"], rows[column] - rows[column][0])
+        for boundary, (empty, empty_overrides), (folder, overrides) in floating_box2d_runs(dp):
+            label = f"{'mDBC' if boundary == 'mdbc' else 'DBC'}, dp = {dp:g}"
+            case, sim = run_case(os.path.join(CASES, "floating_box2d.yaml"), os.path.join(out, empty), empty_overrides)
+            r.ran(case, sim)
+            sim.run()
+            data = gauges(case)
+            w = data["time"] >= BOX_WINDOW[0]
+            t, eta = data["time"][w], data["H_box"][w] - case.physics.hswl
+            height = float(waves.wave_heights(t, eta).mean())
+            incident = float(waves.harmonic_amplitudes(t, eta, omega, 3)[0])
+            r.row(f"incident wave height at the box [m], {label}", height, target, abs(height / target - 1))
+            r.row(f"incident first-harmonic height [m], {label}", 2 * incident, target, abs(2 * incident / target - 1))
+            case, sim = run_case(os.path.join(CASES, "floating_box2d.yaml"), os.path.join(out, folder), overrides)
+            r.ran(case, sim)
+            sim.run()
+            rows = bodies(case)
+            w = rows["time"] >= BOX_WINDOW[0]
+            t = rows["time"][w]
+            first = lambda x: float(waves.harmonic_amplitudes(t, x, omega, 3)[0])  # noqa: E731
+            heave, expected = first(rows["box_y"][w]), radiation.heave_response(omega, *LIGHT_BOX) * incident
+            r.row(f"heave amplitude [m], {label}", heave, expected, abs(heave / expected - 1))
+            surge = rows["box_x"][w] - np.polyval(np.polyfit(t, rows["box_x"][w], 1), t)
+            r.row(f"surge amplitude [m], {label}", first(surge))
+            r.row(f"surge drift at the end [m], {label}", float(rows["box_x"][-1] - rows["box_x"][0]))
+            r.row(f"roll amplitude [rad], {label}", first(rows["box_angle"][w]))
+            for column, motion in (("box_y", "heave"), ("box_x", "surge"), ("box_angle", "roll")):
+                r.curve(f"{motion}, {label}", rows["time"], rows[column] - rows[column][0])
     return r
 
 
@@ -557,7 +623,8 @@ def standing_wave(quick, out):
     r = Result("standing_wave", "A standing wave in a periodic channel (cases/validation/standing_wave2d.yaml)",
                f"L = {length:g} m, d = {depth:g} m, a = {amplitude:g} m; period: mean zero up-crossing period at "
                "the crest over t >= 0.5 s, against linear theory; decay rate: the slope against t of log of the "
-               "crest's first-harmonic amplitude over windows one period long, half a period apart, where water's own viscosity gives 2 nu k^2 = "
+               "crest's first-harmonic amplitude over windows one period long, half a period apart, where "
+               "water's own viscosity gives 2 nu k^2 = "
                f"{2e-6 * k * k:.1e} /s; loss per wavelength: the height a progressive wave of this period "
                f"would lose travelling one wavelength at the group velocity ({group:.2f} m/s) at that rate")
     r.panel("t [s]", "surface at the crest [m]", "the crest's elevation")
@@ -634,7 +701,7 @@ def plot(result, path):
         ax.legend(fontsize=7)
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
-    fig.suptitle(result.title, fontsize=10)
+    fig.suptitle("\n".join(textwrap.wrap(result.title, 60 * cols)), fontsize=10)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

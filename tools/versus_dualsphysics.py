@@ -6,14 +6,16 @@ wavelengths, the period, the reflection).
 tools/dualsphysics/FloatingBox2D_Def.xml is the same case for DualSPHysics 5.4: the same lattice
 (its pointmin puts the particles where taichisph's boxes put them: the same 9,838 particles), the
 same piston (DualSPHysics computes the same stroke, 0.0807 m), box, damping zone and settings
-(Wendland, symplectic, CFL 0.2, c0 from coefsound 20, Fourtakas diffusion 0.1, nu = 1e-6 m^2/s;
-DualSPHysics adds its SPS turbulence model to the laminar term, taichisph has none). Its floating
+(dynamic boundaries and h = sqrt(2) dp, to which the bundled case's mDBC and coefh 1.5 are set
+back, Wendland, symplectic, CFL 0.2, c0 from coefsound 20, Fourtakas diffusion 0.1, nu = 1e-6
+m^2/s; DualSPHysics adds its SPS turbulence model to the laminar term, taichisph has none). Its floating
 box is read back from its particle output (the 150 particles with ids 1763-1912, centroid and the
 rotation that best maps their first positions onto the current ones).
 
     wine GenCase_win64.exe tools/dualsphysics/FloatingBox2D_Def dsph/FloatingBox2D -save:all
     DualSPHysics5.4CPU_linux64 -cpu -sv:csv -tmax:6 dsph/FloatingBox2D dsph/run
-    taichisph run cases/floating_box2d.yaml --end 6 --set output.dir=out/fb6
+    taichisph run cases/floating_box2d.yaml --end 6 --set physics.coefh=1 --set physics.boundary=dbc \
+        --set output.dir=out/fb6
     python tools/versus_dualsphysics.py floating --dualsphysics dsph/run --taichisph out/fb6 --start 4
 
 The wave flume (cases/wave_flume2d.yaml) likewise: tools/dualsphysics/WaveFlume2D_Def.xml has the
