@@ -19,8 +19,9 @@ particles stand dp/2 or more behind the face and the mirror dp/2 or more in fron
 point inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest
 particle. Faces are chosen once, at the start: a body that later moves against another keeps its
 faces. Along a periodic axis the solids repeat (`periodic_images`), so a body that spans the
-domain there has no faces at its ends. Particles with no free face within the kernel support and those of shapes that do not know
-their faces (meshes, terrain) get no mirror node (offset 0): they keep dynamic boundaries.
+domain there has no faces at its ends. Particles with no free face within the kernel support and
+those of shapes that do not know their faces (meshes, terrain) get no mirror node (offset 0):
+they keep dynamic boundaries.
 """
 from __future__ import annotations
 
