@@ -7,8 +7,9 @@
 # wave_flume2d.yaml: a smaller h damps the waves on their way to the box. Modified dynamic
 # boundaries (mDBC) on the walls and the box: under dynamic ones a box let go in still water heaves
 # back some 25 % less per swing than linear potential theory says, under mDBC as it says
-# (tools/validate.py heave_decay2d); in these waves the box heaves 13 % less than linear theory's
-# response under mDBC and 17 % less under DBC (floating_box2d).
+# (tools/validate.py heave_decay2d), and the flume's waves reach the box 3 % low under mDBC, 6 %
+# under DBC. In these steep waves the box heaves 16-17 % less than linear theory's response to the
+# wave at its place under either (floating_box2d).
 name: floating_box2d
 dim: 2
 dp: 0.02
