@@ -49,30 +49,36 @@ def test_walls_mirror_across_the_faces_the_water_meets():
     assert under.any() and not wall[under].any()
 
 
-def test_a_linear_density_is_extrapolated_to_the_walls_exactly(quiet):
-    """The fluid at rho = rho0 (1.01 + 0.002 x + 0.005 y) (x, y in m): every floor particle under
-    the water, whose mirror node sees the fluid on one side only, gets the field's value at its
-    own place to rounding (f64); a zeroth-order (Shepard) node value would be off by the gradient
-    times the way to the node, 1e-5 to 5e-5 of rho here."""
+def linear_density(x):
+    """rho0 (1.01 + 0.002 x + 0.005 y) (x, y in m) at points x."""
+    return 1000.0 * (1.01 + 0.002 * x[:, 0] + 0.005 * x[:, 1])
+
+
+def still_water_of_linear_density(quiet, **extra):
+    """Still water under mDBC (f64, dp 0.04) whose fluid holds `linear_density`, not yet stepped."""
     case = ts.load_case(case_path("still_water.yaml"), overrides={
-        **quiet, "dp": 0.04, "physics.boundary": "mdbc", "solver.precision": "f64"})
+        **quiet, "dp": 0.04, "physics.boundary": "mdbc", "solver.precision": "f64", **extra})
     sim = ts.Simulation(case, outputs=False)
-    rho0 = case.physics.rho0
+    sim.set_fluid(pressure=lambda x: sim.params.pressure(linear_density(x)))
+    return sim
 
-    def density(x):
-        return rho0 * (1.01 + 0.002 * x[:, 0] + 0.005 * x[:, 1])
 
-    sim.set_fluid(pressure=lambda x: sim.params.pressure(density(x)))
+def test_a_linear_density_is_extrapolated_to_the_walls_exactly(quiet):
+    """The fluid at a linear density: every floor particle under the water, whose mirror node
+    sees the fluid on one side only, gets the field's value at its own place to rounding (f64); a
+    zeroth-order (Shepard) node value would be off by the gradient times the way to the node, 1e-5
+    to 5e-5 of rho here."""
+    sim = still_water_of_linear_density(quiet)
     sim.walls.update()
     n_live, n_fluid = sim.state.counts()
     pos = sim.state.pos.to_numpy()[n_fluid:n_live]
     rho = sim.state.rho.to_numpy()[n_fluid:n_live]
     floor = (pos[:, 1] < 0) & (pos[:, 0] > 0.2) & (pos[:, 0] < 0.8)
     assert floor.sum() >= 3 * 15
-    np.testing.assert_allclose(rho[floor], density(pos[floor]), rtol=1e-11)
+    np.testing.assert_allclose(rho[floor], linear_density(pos[floor]), rtol=1e-11)
     # and the side walls under the water, where the same holds
     side = (pos[:, 0] < 0) & (pos[:, 1] > 0.1) & (pos[:, 1] < 0.35)
-    np.testing.assert_allclose(rho[side], density(pos[side]), rtol=1e-11)
+    np.testing.assert_allclose(rho[side], linear_density(pos[side]), rtol=1e-11)
 
 
 WALL_SENSORS = [{"type": "pressure", "name": "floor", "at": [0.5, 0.0], "wall_normal": [0, 1]},
@@ -86,19 +92,11 @@ def test_a_pressure_sensor_on_the_wall_reads_the_face_itself(quiet):
     """Under mDBC a wall sensor reads the density at its point on the face, from the fluid on one
     side of it only: a linear density field gives its own value there to rounding (f64), on the
     floor, beside a corner and on the side walls; the probe sits on the face, not 1.5 h off it."""
-    case = ts.load_case(case_path("still_water.yaml"), overrides={
-        **quiet, "dp": 0.04, "physics.boundary": "mdbc", "solver.precision": "f64", "gauges": WALL_SENSORS})
-    sim = ts.Simulation(case, outputs=False)
-    rho0 = case.physics.rho0
-
-    def density(x):
-        return rho0 * (1.01 + 0.002 * x[:, 0] + 0.005 * x[:, 1])
-
-    sim.set_fluid(pressure=lambda x: sim.params.pressure(density(x)))
+    sim = still_water_of_linear_density(quiet, gauges=WALL_SENSORS)
     at = np.array([g["at"] for g in WALL_SENSORS])
     np.testing.assert_array_equal(sim.probes.points_np, at)
     values = sim.gauge_values()
-    expected = sim.params.pressure(density(at))
+    expected = sim.params.pressure(linear_density(at))
     np.testing.assert_allclose([values[g["name"]] for g in WALL_SENSORS], expected, rtol=1e-9)
 
 
