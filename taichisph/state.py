@@ -126,7 +126,7 @@ class ParticleState:
         return has
 
     @ti.func
-    def pair_velocity(self, i):
+    def viscous_velocity(self, i):
         """The velocity boundary particle i shows the fluid in the viscous terms: its body's, or
         under mDBC with `physics.wall_velocity` no_slip or free_slip, the one its mirror node
         gives it (sph/mdbc.py)."""

@@ -235,7 +235,7 @@ class Interaction:
                         fac = self.kernel.grad_factor(r2)
                         v_ab = vel_i - s.vel[j]
                         visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
-                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.pair_velocity(j)
+                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.viscous_velocity(j)
                         dv, mu = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, visc_scale)
                         acc += dv
                         mu_max = ti.max(mu_max, ti.abs(mu))
@@ -302,7 +302,7 @@ class Interaction:
                     if r2 < self.support2 and s.body[j] != body_i:
                         fac = self.kernel.grad_factor(r2)
                         v_ab = vel_i - s.vel[j]
-                        shown = (s.pair_velocity(i) if ti.static(group == FLUID_GROUP) else vel_i) - s.vel[j]
+                        shown = (s.viscous_velocity(i) if ti.static(group == FLUID_GROUP) else vel_i) - s.vel[j]
                         dv, _ = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, self.visc_boundary)
                         acc += dv
                         drho += self.continuity_pair(rho_i, s.rho[j], s.mass[j] / s.rho[j], fac, v_ab, r, r2,
@@ -365,7 +365,7 @@ class Interaction:
                         v_ab = vel_i - s.vel[j]
                         rho_j = s.rho[j]
                         visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
-                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.pair_velocity(j)
+                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.viscous_velocity(j)
                         dv, mu = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, visc_scale)
                         acc += dv
                         mu_max = ti.max(mu_max, ti.abs(mu))
@@ -396,7 +396,7 @@ class Interaction:
         own boundary term). Run at gauge times only; PI leaves boundary `acc` alone."""
         s, grid = self.state, self.grid
         for i in range(s.n_fluid[None], s.n_live[None]):
-            pos_i, vel_i, rho_i = s.pos[i], s.pair_velocity(i), s.rho[i]
+            pos_i, vel_i, rho_i = s.pos[i], s.viscous_velocity(i), s.rho[i]
             press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
             cell = grid.cell_coord(pos_i)
             acc = ti.Vector.zero(s.real, self.dim)
