@@ -29,10 +29,11 @@ WALL_PROBE_OFFSET = 1.5  # probe distance from a wall face, in h: where DBC keep
 
 @ti.data_oriented
 class Probes:
-    """Kernel sums over fluid neighbours at fixed points: sum V W, sum P V W, sum v V W, and the
-    first-order consistent system [A | b] of the density (sph/mdbc.py)."""
+    """Kernel sums over fluid neighbours at fixed points: sum V W, sum P V W, sum v V W, and at
+    the points on a wall face (`faces`, a mask) the first-order consistent system [A | b] of the
+    density (sph/mdbc.py)."""
 
-    def __init__(self, state, grid, forces, points):
+    def __init__(self, state, grid, forces, points, faces):
         self.state, self.grid, self.forces = state, grid, forces
         self.dim = state.dim
         self.count = len(points)
@@ -42,9 +43,11 @@ class Probes:
         self.press = ti.field(state.real, self.n)
         self.vel = ti.Vector.field(self.dim, state.real, self.n)
         self.system = ti.Matrix.field(self.dim + 1, self.dim + 2, state.real, self.n)
+        self.on_face = ti.field(ti.i32, self.n)
         self.points_np = np.asarray(points, dtype=np.float64).reshape(-1, self.dim)
         if self.count:
             self.points.from_numpy(self.points_np.astype(state.np_real))
+            self.on_face.from_numpy(np.asarray(faces, dtype=np.int32))
 
     @ti.kernel
     def evaluate(self):
@@ -65,7 +68,8 @@ class Probes:
                         press += vw * f.pressure(s.rho[j])
                         vel += vw * s.vel[j]
             self.weight[k], self.press[k], self.vel[k] = weight, press, vel
-            self.system[k] = first_order_system(s, grid, f.kernel, f.support2, x, False)
+            if self.on_face[k]:
+                self.system[k] = first_order_system(s, grid, f.kernel, f.support2, x, False)
 
     def read(self):
         self.evaluate()
@@ -101,6 +105,7 @@ class Gauge:
         self.name, self.type, self.columns = spec.name, spec.type, columns
         self.points = np.zeros((0, 0))  # probe points, if the gauge needs any
         self.first = 0  # index of its first point in the shared probe list
+        self.on_face = False  # a pressure sensor that reads the wall face itself (mDBC)
 
 
 class FrontGauge(Gauge):
@@ -179,11 +184,13 @@ GAUGE_TYPES = {"front": FrontGauge, "pressure": PointGauge, "velocity": PointGau
 
 
 def make_gauges(case):
-    """The case's gauges, with their probe points laid end to end in one list."""
+    """The case's gauges, their probe points laid end to end in one list, and which of the points
+    are sensors on a wall face (mDBC)."""
     gauges = [GAUGE_TYPES[spec.type](spec, case) for spec in case.gauges]
     first = 0
     for g in gauges:
         g.first = first
         first += len(g.points)
     points = [p for g in gauges for p in g.points]
-    return gauges, np.asarray(points, dtype=np.float64).reshape(-1, case.dim)
+    faces = [g.on_face for g in gauges for _ in g.points]
+    return gauges, np.asarray(points, dtype=np.float64).reshape(-1, case.dim), np.asarray(faces, dtype=bool)

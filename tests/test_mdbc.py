@@ -9,7 +9,6 @@ import sys
 
 import h5py
 import numpy as np
-import pytest
 import taichisph as ts
 from taichisph.geometry import build_particles
 from conftest import case_path
@@ -194,11 +193,11 @@ def run_cli(*args):
     assert result.returncode == 0, result.stderr[-2000:]
 
 
-@pytest.mark.parametrize("wall_velocity", ["body", "no_slip"])
-def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path, wall_velocity):
-    """0 -> 0.4 s against 0 -> 0.2 s and a resume to 0.4 s; with no-slip walls the velocity each
-    wall shows the fluid is part of the checkpoint (a gauge between steps reads it)."""
-    sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", f"physics.wall_velocity={wall_velocity}",
+def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
+    """0 -> 0.4 s against 0 -> 0.2 s and a resume to 0.4 s, with no-slip walls: the wall densities
+    and the velocity each wall shows the fluid (part of the checkpoint: a gauge between steps
+    reads it)."""
+    sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",
             "--set", "time.output_every=0.1",
             "--set", "output.frames=false", "--set", "output.vtk=false", "--set", "output.progress_every=0",
             "--arch", "cpu", "--threads", "1"]

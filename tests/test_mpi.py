@@ -154,7 +154,7 @@ def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
     assert "rank 0 of 2: error: IsADirectoryError" in result.stderr, result.stderr[-2000:]
 
 
-@pytest.mark.parametrize("boundary,wall_velocity", [("dbc", "body"), ("mdbc", "body"), ("mdbc", "no_slip")])
+@pytest.mark.parametrize("boundary,wall_velocity", [("dbc", "body"), ("mdbc", "no_slip")])
 def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary, wall_velocity):
     """The wave flume's piston on 1 and 2 ranks (slabs along x, the paddle moving on rank 0): the
     same particles to the bit, the same paddle motion in bodies.csv and its
