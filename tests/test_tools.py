@@ -110,6 +110,29 @@ def test_heave_measures_on_a_damped_oscillation_let_go_at_rest():
     assert measured["third"] == pytest.approx(np.exp(-s * np.pi / w), rel=1e-6)
 
 
+def test_spheric2_measures_on_the_experiment_itself_and_late():
+    """SPHERIC test 2's record (taichisph/data/kleefsman2005_spheric2.csv) gives Kleefsman et al.'s
+    arrivals (H3 0.22 s, H2 0.37 s, the box at P1 0.395 s: its columns are named by the gauges'
+    positions), measured against itself no height difference, and the same record 30 ms late the
+    arrivals 30 ms later and a difference on the rising H2 and the falling H4."""
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import validate
+
+    experiment, arrivals = validate.spheric2_experiment()
+    assert arrivals["H3 arrival"] == pytest.approx(0.22, abs=0.003)
+    assert arrivals["H2 arrival"] == pytest.approx(0.37, abs=0.003)
+    assert arrivals["P1 arrival"] == pytest.approx(0.395, abs=0.003)
+    assert arrivals["H1 arrival"] > 0.8  # behind the box
+    t = experiment["t"]
+    same = validate.spheric2_measures(t, experiment, experiment)
+    assert all(same[f"{name} height"] == 0 for name in ("H2", "H3", "H4"))
+    late = {name: np.interp(t - 0.03, t, values) for name, values in experiment.items()}
+    lagged = validate.spheric2_measures(t, late, experiment)
+    for name, _ in validate.SPHERIC2_ARRIVALS:
+        assert lagged[f"{name} arrival"] == pytest.approx(arrivals[f"{name} arrival"] + 0.03, abs=1e-9)
+    assert lagged["H2 height"] > 0.02 and lagged["H4 height"] > 0.01
+
+
 def test_gpu_check_script_runs_smoke_test_only(tmp_path):
     """A smoke test of tools/gpu_check.py, not a GPU check: with no GPU here its dry run compares
     the CPU with itself, which proves only that every line of the script runs and that it says so."""

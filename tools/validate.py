@@ -12,7 +12,8 @@ folder (running one case updates its section only).
 Plots need matplotlib (`pip install -e ".[validate]"`); without it the tables are still written.
 Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (front and residual height at three
 resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velocity; no data
-shipped), spheric2 (Kleefsman et al. 2005: heights and box pressures, gauges CSV; no data shipped),
+shipped), spheric2 (Kleefsman et al. 2005: arrivals, heights and box pressures against the
+experiment; `spheric2 --study`: the same at dp 0.05-0.02 for two boundary settings),
 wave_flume2d (a piston's and a flap's waves: period, height at one and two wavelengths, reflection),
 irregular_flume2d (a JONSWAP sea from a piston against linear theory at the gauges),
 floating_still2d (a floating box's draft, placed and after a drop; a neutral box stays put),
@@ -63,7 +64,9 @@ class Result:
         self.rows.append((measure, simulated, reference, error))
 
     def panel(self, xlabel, ylabel, title=None, ylim=None):
+        """Open a panel (the next curves go to it); returns its index, for curve(panel=)."""
         self.panels.append((title, xlabel, ylabel, ylim, []))
+        return len(self.panels) - 1
 
     def curve(self, label, x, y, style="-", panel=-1):
         self.panels[panel][4].append((label, x, y, style))
@@ -300,11 +303,49 @@ def yeh_petroff3d(quick, out):
     return r
 
 
+SPHERIC2_STUDY = {  # label -> (the settings the convergence study compares, as overrides of the case)
+    "DBC, alpha 0.1 (the case)": ("dbc_alpha0.1", {}),
+    "mDBC free-slip, alpha 0.01": ("mdbc_free_slip_alpha0.01",
+                                   {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip",
+                                    "physics.viscosity.alpha": 0.01}),
+}
+SPHERIC2_DPS = (0.05, 0.04, 0.03, 0.02)
+SPHERIC2_END = 1.0  # s: the front has reached every gauge, and the heights' window 0.3-1.0 s is whole
+SPHERIC2_ARRIVALS = (("H3", 0.02), ("H2", 0.02), ("H1", 0.02), ("P1", 2000.0))  # gauge, level (m or Pa)
+SPHERIC2_WINDOW, SPHERIC2_DEPTH = (0.3, 1.0), 0.55  # the heights' window [s] and scale [m] (the column's depth)
+
+
+def spheric2_measures(t, series, experiment):
+    """SPHERIC test 2's measures of one record (`series`: gauge name -> array over `t`), beside
+    the experiment's (taichisph/data/kleefsman2005_spheric2.csv, the same dict layout): the first
+    time each of SPHERIC2_ARRIVALS reaches its level, and at H2, H3 and H4 the largest difference
+    from the measured height over SPHERIC2_WINDOW (the experiment interpolated to the run's gauge
+    times), over the column's depth."""
+    out = {f"{name} arrival": first_time(t, series[name], level) for name, level in SPHERIC2_ARRIVALS}
+    w = (t >= SPHERIC2_WINDOW[0]) & (t <= SPHERIC2_WINDOW[1])
+    for name in ("H2", "H3", "H4"):
+        measured = np.interp(t[w], experiment["t"], experiment[name])
+        out[f"{name} height"] = float(np.abs(series[name][w] - measured).max()) / SPHERIC2_DEPTH
+    return out
+
+
+def spheric2_experiment():
+    data = ref.read_csv("kleefsman2005_spheric2.csv")
+    t = data["t"]
+    arrivals = {f"{name} arrival": first_time(t, data[name], level) for name, level in SPHERIC2_ARRIVALS}
+    return data, arrivals
+
+
+SPHERIC2_DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_spheric2.csv, MARIN's record as "
+                       "SPHERIC distributes it, in 5 ms means). arrival: first t where H exceeds 0.02 m; impact: "
+                       "first t where P exceeds 2 kPa; height: the largest |H - H_measured| over t = 0.3-1.0 s, "
+                       "over the column's depth 0.55 m (the issue's criterion: 10 %). The gauges are in "
+                       "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
+
+
 def spheric2(quick, out):
-    r = Result("spheric2", "SPHERIC test 2: 3D dam break with a box (Kleefsman et al. 2005)",
-               "The measurements are not shipped: the model's own figures. arrival: first t where H "
-               "exceeds 0.02 m; impact: first t where P exceeds 2 kPa. The gauges are in "
-               "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
+    r = Result("spheric2", "SPHERIC test 2: 3D dam break with a box (Kleefsman et al. 2005)", SPHERIC2_DEFINITION)
+    experiment, measured = spheric2_experiment()
     case, sim = run_case(os.path.join(CASES, "validation", "spheric2_kleefsman.yaml"), out,
                          {"dp": 0.05, "time.end": 2.0} if quick else {})
     r.ran(case, sim)
@@ -313,25 +354,66 @@ def spheric2(quick, out):
     t = data["time"]
     report_dir = os.path.dirname(os.path.dirname(out))
     shutil.copyfile(os.path.join(case.output.dir, "gauges.csv"), os.path.join(report_dir, "spheric2_gauges.csv"))
+    m = spheric2_measures(t, data, experiment)
+    for name, level in SPHERIC2_ARRIVALS:
+        key = f"{name} arrival"
+        error = None if m[key] is None else abs(m[key] / measured[key] - 1)
+        r.row(f"{name}: {'arrival' if name[0] == 'H' else 'impact'} [s]", m[key], measured[key], error)
+    for name in ("H2", "H3", "H4"):
+        r.row(f"{name}: height, largest difference over 0.3-1.0 s / 0.55 m", m[f"{name} height"])
     force = data["F_box_x"]  # the water comes from +x: the force on the box points to -x
     strongest = int(np.argmax(np.abs(force)))
     r.row(f"strongest force on the box F_x [N] (at t = {t[strongest]:.2f} s)", float(force[strongest]))
-    r.panel("t [s]", "H [m]", f"water height, dp = {case.dp:g} m")
-    for gauge in (g for g in case.gauges if g.type == "height"):
-        h = data[gauge.name]
-        if h[0] < 0.02:
-            arrival = first_time(t, h, 0.02)
-            r.row(f"{gauge.name} (x = {gauge.at[0]:g} m): arrival [s]" +
-                  ("" if arrival is not None else f" (dry to t = {t[-1]:.2f} s)"), arrival)
-        r.row(f"{gauge.name}: largest H [m] (at t = {t[np.argmax(h)]:.2f} s)", float(h.max()))
-        r.curve(gauge.name, t, h)
-    r.panel("t [s]", "P [kPa]", "pressure on the box")
-    for gauge in (g for g in case.gauges if g.type == "pressure"):
-        p = data[gauge.name]
-        impact = first_time(t, p, 2000.0)
-        r.row(f"{gauge.name}: impact [s]" + ("" if impact is not None else " (below 2 kPa throughout)"), impact)
-        r.row(f"{gauge.name}: peak P [kPa] (at t = {t[np.argmax(p)]:.2f} s)", float(p.max()) / 1000)
-        r.curve(gauge.name, t, p / 1000)
+    for name in ("P1", "P3"):
+        p, q = data[name], experiment[name]
+        when = f"at t = {t[np.argmax(p)]:.2f} s; measured at {experiment['t'][np.argmax(q)]:.2f} s"
+        r.row(f"{name}: peak P [kPa] ({when})", float(p.max()) / 1000, float(q.max()) / 1000,
+              abs(p.max() / q.max() - 1))
+    for name in ("H1", "H2", "H3", "H4"):
+        r.panel("t [s]", "H [m]", f"water height at {name}, dp = {case.dp:g} m")
+        r.curve("experiment", experiment["t"], experiment[name], "k-")
+        r.curve("taichisph", t, data[name])
+    for name in ("P1", "P3"):
+        r.panel("t [s]", "P [kPa]", f"pressure at {name} on the box")
+        r.curve("experiment", experiment["t"], experiment[name] / 1000, "k-")
+        r.curve("taichisph", t, data[name] / 1000)
+    return r
+
+
+def spheric2_study(quick, out):
+    """`spheric2 --study`: each of SPHERIC2_STUDY's settings at each of SPHERIC2_DPS (without the
+    finest under --quick), to t = SPHERIC2_END."""
+    r = Result("spheric2_study", "SPHERIC test 2: convergence of the front and the heights with dp",
+               SPHERIC2_DEFINITION.replace(" The gauges are in spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], "
+                                           "force on the box [N]).", "") +
+               " lag: the arrival's delay after the experiment's.")
+    experiment, measured = spheric2_experiment()
+    dps = SPHERIC2_DPS[:-1] if quick else SPHERIC2_DPS
+    r.panel("dp [m]", "lag [s]", "arrival after the experiment's")
+    heights = [r.panel("t [s]", "H [m]", f"water height at {name}, finest dp") for name in ("H3", "H2", "H4")]
+    for name, panel in zip(("H3", "H2", "H4"), heights):
+        r.curve("experiment", experiment["t"], experiment[name], "k-", panel=panel)
+    for (label, (folder, overrides)), style in zip(SPHERIC2_STUDY.items(), ("o-", "s--")):
+        lags = {name: [] for name, _ in SPHERIC2_ARRIVALS}
+        for dp in dps:
+            case, sim = run_case(os.path.join(CASES, "validation", "spheric2_kleefsman.yaml"),
+                                 os.path.join(out, f"{folder}_dp{dp:g}"),
+                                 {**overrides, "dp": dp, "time.end": SPHERIC2_END})
+            r.ran(case, sim)
+            sim.run()
+            data = gauges(case)
+            m = spheric2_measures(data["time"], data, experiment)
+            for name, _ in SPHERIC2_ARRIVALS:
+                key = f"{name} arrival"
+                lags[name].append(np.nan if m[key] is None else m[key] - measured[key])
+                r.row(f"{name} {'arrival' if name[0] == 'H' else 'impact'} [s], {label}, dp {dp:g}", m[key],
+                      measured[key], None if m[key] is None else abs(m[key] / measured[key] - 1))
+            for name in ("H2", "H3", "H4"):
+                r.row(f"{name} height, largest difference / 0.55 m, {label}, dp {dp:g}", m[f"{name} height"])
+        for name in ("H3", "H2", "P1"):
+            r.curve(f"{name}, {label}", np.array(dps), np.array(lags[name]), style, panel=0)
+        for name, panel in zip(("H3", "H2", "H4"), heights):
+            r.curve(f"{label}, dp {dps[-1]:g}", data["time"], data[name], panel=panel)
     return r
 
 
@@ -675,6 +757,12 @@ VALIDATIONS = {"hydrostatic": hydrostatic, "poiseuille": poiseuille, "taylor_gre
                "spheric2": spheric2, "wave_flume2d": wave_flume2d, "irregular_flume2d": irregular_flume2d,
                "floating_still2d": floating_still2d, "heave_decay2d": heave_decay2d,
                "floating_box2d": floating_box2d, "standing_wave": standing_wave}
+STUDIES = {"spheric2": spheric2_study}  # --study: a longer study in place of the case's run
+SECTIONS = [s for name in VALIDATIONS for s in (name, f"{name}_study" if name in STUDIES else None) if s]
+
+
+def result_name(name, study):
+    return f"{name}_study" if study and name in STUDIES else name
 
 
 def plot(result, path):
@@ -711,7 +799,8 @@ def plot(result, path):
 def markdown(result, image, quick, seconds):
     fmt = lambda v: "" if v is None else f"{v:.5g}"  # noqa: E731
     pct = lambda e: "" if e is None else f"{100 * e:.2f} %"  # noqa: E731
-    command = f"python tools/validate.py {'--quick ' if quick else ''}{'--resume ' if RESUME else ''}{result.name}"
+    name = result.name.replace("_study", " --study")
+    command = f"python tools/validate.py {'--quick ' if quick else ''}{'--resume ' if RESUME else ''}{name}"
     took = f"{seconds:.0f} s on {os.cpu_count()} cores" + (" for what was left of its runs" if RESUME else "")
     lines = [f"## {result.title}", "",
              f"`{command}`, {time.strftime('%Y-%m-%d')}, {'; '.join(dict.fromkeys(result.resolutions))}; "
@@ -732,8 +821,8 @@ defined under its heading) and a plot per case, and gathers them into one report
 
 Every section names the command that produced it, the date, the resolution (dp and particle count)
 and the time it took. The measurements come with the package (`taichisph/data/`, each file with
-its source); for the two 3D cases no measurements are shipped, so their tables give the model's own
-figures. `--quick` runs coarse resolutions (some hours on 2 cores, most of them the wave flumes); without it the
+its source); for the 3D dam break on a column (Yeh & Petroff) none are shipped, so its table gives
+the model's own figures. `--quick` runs coarse resolutions (some hours on 2 cores, most of them the wave flumes); without it the
 resolutions are those of the published comparisons (hours; SPHERIC test 2 about half a day).
 `python tools/validate.py --quick --docs` rewrites this page and its figures in `docs/validation/`.
 `--resume` continues runs that were stopped, from their checkpoints.
@@ -749,6 +838,9 @@ def main(argv=None):
                         help="the runs' outputs, and the report unless --docs")
     parser.add_argument("--docs", action="store_true",
                         help="write the report to docs/validation.md and its figures to docs/validation/")
+    parser.add_argument("--study", action="store_true",
+                        help="spheric2: the convergence study (its settings at dp 0.05-0.02; about a day on 2 cores) "
+                             "instead of the single run")
     parser.add_argument("--no-plots", action="store_true")
     parser.add_argument("--resume", action="store_true",
                         help="continue each run from the newest checkpoint in its folder (a finished run is "
@@ -762,14 +854,15 @@ def main(argv=None):
     os.makedirs(figures, exist_ok=True)
     for name in names:
         start = time.perf_counter()
-        result = VALIDATIONS[name](args.quick, os.path.join(args.out, "runs", name))
+        run = STUDIES[name] if args.study and name in STUDIES else VALIDATIONS[name]
+        result = run(args.quick, os.path.join(args.out, "runs", result_name(name, args.study)))
         image = None if args.no_plots else plot(result, os.path.join(figures, f"{name}.png"))
         link = image and os.path.relpath(image, os.path.dirname(report))
         section = markdown(result, link, args.quick, time.perf_counter() - start)
         with open(os.path.join(figures, f"{name}.md"), "w") as f:
             f.write(section)
         print(section, flush=True)
-    sections = [open(os.path.join(figures, f"{n}.md")).read() for n in VALIDATIONS
+    sections = [open(os.path.join(figures, f"{n}.md")).read() for n in SECTIONS
                 if os.path.exists(os.path.join(figures, f"{n}.md"))]
     with open(report, "w") as f:  # every case run so far, the newest run of each
         f.write(REPORT_INTRO + "\n" + "\n".join(sections))
