@@ -31,15 +31,16 @@ def test_particles_leaving_the_domain_or_going_nan_are_excluded(quiet, precision
     pos[0] = [0.75, 1.05]           # above the domain
     pos[1], vel[1] = [0.75, 0.90], [np.nan, 0.0]     # not finite
     pos[2], vel[2] = [0.75, 0.70], [2000.0, 0.0]     # 0.2 m in one step: more than 0.9 of a cell
+    pos[3] = [1.01, 0.9]  # outside the domain by less than dp/2, before the right wall's first row: kept
     sim.state.pos.from_numpy(pos.astype(sim.state.np_real))
     sim.state.vel.from_numpy(vel.astype(sim.state.np_real))
-    ids = sim.state.pid.to_numpy()[:3]
+    ids = sim.state.pid.to_numpy()[:4]
     n_fluid = sim.state.counts()[1]
     sim.step()
     sim.step()
     p = sim.particles()
     assert sim.excluded == 3
-    assert not np.isin(ids, p["id"]).any()
+    assert not np.isin(ids[:3], p["id"]).any() and ids[3] in p["id"]
     assert np.count_nonzero(p["kind"] == 0) == n_fluid - 3
     assert np.all(np.isfinite(p["pos"]))
 

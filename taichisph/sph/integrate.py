@@ -20,7 +20,10 @@
   their mirror nodes (sph/mdbc.py, before the step's first PI).
 - Ghosts (copies of another rank's particles, parallel/domain.py) are left to their owner.
 - Along a periodic axis a particle that leaves through one face comes back through the other.
-- A fluid particle is excluded when it leaves the domain, is not finite, leaves the density window
+- A fluid particle is excluded when it leaves the domain by more than half a particle spacing (past
+  the first row of the walls a tank puts dp/2 outside its faces: under mDBC the water comes to
+  the face itself, and an outermost particle may cross it by a little while the wall pushes it
+  back), is not finite, leaves the density window
   (0.7-1.3 rho0) or moves more than 0.9 of a cell in one step; a boundary particle whose density
   is not finite or above the window is counted as failed (the run stops).
 """
@@ -53,6 +56,8 @@ class Integrator:
         self.dim = params.dim
         self.gravity = list(params.gravity)
         self.lo, self.hi = [float(v) for v in domain_lo], [float(v) for v in domain_hi]
+        self.keep_lo = [v - 0.5 * params.dp for v in self.lo]  # where a fluid particle is out
+        self.keep_hi = [v + 0.5 * params.dp for v in self.hi]
         self.rho0, self.rho_min, self.rho_max = params.rho0, params.rho_min, params.rho_max
         self.max_move2 = (0.9 * params.cell_size) ** 2
         self.periodic = list(params.periodic)
@@ -62,7 +67,7 @@ class Integrator:
         self.n_boundary_failed = ti.field(ti.i32, ())
         self.failed_id = ti.field(ti.i32, ())  # id of one failed boundary particle (for the message)
         self.fixed_dt = params.dt_fixed is not None
-        self.viscous_limit = params.viscosity == "laminar" and params.nu > 0
+        self.viscous_limit = params.viscosity in ("laminar", "laminar_sps") and params.nu > 0
         self.dt = ti.field(state.real, ())      # this step's dt, set on the device
         self.clock = ti.field(ti.f64, ())       # simulated time, summed on the device
         self.failure = ti.field(ti.i32, ())     # 0, or what froze the run (FAIL_*)
@@ -157,7 +162,7 @@ class Integrator:
         s.pos[i] = p
         bad = not (self.finite(rho) and self.rho_min <= rho <= self.rho_max)
         for a in ti.static(range(self.dim)):
-            bad = bad or not (self.finite(p[a]) and self.lo[a] <= p[a] <= self.hi[a])
+            bad = bad or not (self.finite(p[a]) and self.keep_lo[a] <= p[a] <= self.keep_hi[a])
         bad = bad or not (moved.norm_sqr() <= self.max_move2)
         if bad:
             s.excluded[i] = 1
