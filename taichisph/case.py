@@ -108,10 +108,15 @@ SCHEMA = Section({
         "kernel": Choice(["wendland", "cubic"], "wendland",
                          doc="Wendland C2 (1995) or the cubic B-spline with Monaghan's (2000) tensile correction"),
         "viscosity": Section({
-            "type": Choice(["artificial", "laminar"], "artificial",
-                           doc="Monaghan (1992) artificial viscosity, or Morris et al. (1997) laminar"),
+            "type": Choice(["artificial", "laminar", "laminar_sps"], "artificial",
+                           doc="Monaghan (1992) artificial viscosity, Morris et al. (1997) laminar, or laminar "
+                               "with the sub-particle scale turbulence of Dalrymple & Rogers (2006)"),
             "alpha": Number(0.1, low=0, doc="artificial viscosity coefficient"),
-            "nu": Number(1e-6, low=0, doc="kinematic viscosity [m^2/s] (laminar)"),
+            "nu": Number(1e-6, low=0, doc="kinematic viscosity [m^2/s] (laminar, laminar_sps)"),
+            "smagorinsky": Number(0.12, low=0, doc="Smagorinsky constant C_s: eddy viscosity (C_s dp)^2 |S| "
+                                                   "(laminar_sps)"),
+            "blin": Number(0.0066, low=0, doc="Blin et al.'s constant C_I of the isotropic stress "
+                                              "(2/3) C_I dp^2 |S|^2 (laminar_sps)"),
             "boundary_factor": Number(1.0, low=0, doc="viscosity on fluid-wall pairs, x this"),
         }, default={}, doc="the viscous term of the momentum equation"),
         "density_diffusion": Section({

@@ -33,14 +33,17 @@ SEND = SEND_LOWER | SEND_UPPER
 @ti.data_oriented
 class ParticleState:
     def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False,
-                 layout="packed", reference=False, slip=False):
+                 layout="packed", reference=False, slip=False, sps=False):
         """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
         ids (default 0..N-1); `roles`: allocate the role field (a multi-process run); `layout`:
         'packed' interleaves (position, density) and (velocity, mass) per particle, the
         4-vectors of Domínguez et al. 2015 (section 4; pressure and sound speed are derived from
         the density, not stored), 'separate' gives each its own array. `reference`: keep every
         particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; motion.py).
-        `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/mdbc.py)."""
+        `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/mdbc.py).
+        `sps`: keep each fluid particle's sub-particle stress over rho^2 (`sps_tau`, carried: the
+        next PI reads it) and the strain rate PI measures (`strain`); both are symmetric tensors,
+        stored as their SYM_COMPONENTS (sph/sps.py)."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real
@@ -86,12 +89,20 @@ class ParticleState:
         if self.has_slip:  # carried: a gauge between steps reads the velocity the last PI saw
             self.wall_vel = ti.Vector.field(dim, real, cap)
             self.carried["wall_vel"] = self.wall_vel
+        self.has_sps = sps
+        if sps:
+            from .sph.sps import sym_size
+            self.sps_tau = ti.Vector.field(sym_size(dim), real, cap)
+            self.strain = ti.Vector.field(sym_size(dim), real, cap)
+            self.carried["sps_tau"] = self.sps_tau
         order = np.argsort(particles.kind, kind="stable")  # fluid (0) before boundary (1)
         self.np_real = np.float64 if real == ti.f64 else np.float32
         ids = np.arange(n) if ids is None else np.asarray(ids)
         initial = {"pos": particles.pos, "vel": particles.vel, "rho": particles.rho,
                    "mass": particles.mass, "pid": ids, "body": particles.body, "pos_ref": particles.pos,
                    "wall": particles.wall, "wall_ref": particles.wall, "wall_vel": particles.vel}
+        if sps:
+            initial["sps_tau"] = np.zeros((n, self.sps_tau.n))
         if roles:
             initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
         for name, field in self.carried.items():

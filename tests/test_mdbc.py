@@ -196,8 +196,11 @@ def run_cli(*args):
 def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
     """0 -> 0.4 s against 0 -> 0.2 s and a resume to 0.4 s, with no-slip walls: the wall densities
     and the velocity each wall shows the fluid (part of the checkpoint: a gauge between steps
-    reads it)."""
+    reads it); with laminar + SPS viscosity, whose stresses the next PI reads (sph/sps.py), so
+    they are in the checkpoint too. C_s = 1 (not 0.12) makes the stresses move the water by more
+    than f32 rounding in one step, so that a resume that lost them would show."""
     sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",
+            "--set", "physics.viscosity.type=laminar_sps", "--set", "physics.viscosity.smagorinsky=1.0",
             "--set", "time.output_every=0.1",
             "--set", "output.frames=false", "--set", "output.vtk=false", "--set", "output.progress_every=0",
             "--arch", "cpu", "--threads", "1"]

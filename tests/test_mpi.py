@@ -154,15 +154,18 @@ def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
     assert "rank 0 of 2: error: IsADirectoryError" in result.stderr, result.stderr[-2000:]
 
 
-@pytest.mark.parametrize("boundary,wall_velocity", [("dbc", "body"), ("mdbc", "no_slip")])
-def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary, wall_velocity):
+@pytest.mark.parametrize("boundary,wall_velocity,viscosity", [("dbc", "body", "artificial"),
+                                                          ("mdbc", "no_slip", "laminar_sps")])
+def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary, wall_velocity, viscosity):
     """The wave flume's piston on 1 and 2 ranks (slabs along x, the paddle moving on rank 0): the
     same particles to the bit, the same paddle motion in bodies.csv and its
     force to rounding (partial sums over ranks). With mDBC the walls' copies near the face take
     their densities (and with no-slip walls, the velocities they show) from their mirror nodes'
-    fluid, within the wider halo."""
+    fluid, within the wider halo; the sub-particle stresses of laminar + SPS viscosity come to
+    the ghosts with every halo refresh (sph/sps.py)."""
     flume = case_path("wave_flume2d.yaml")
     sets = ["--set", f"physics.boundary={boundary}", "--set", f"physics.wall_velocity={wall_velocity}",
+            "--set", f"physics.viscosity.type={viscosity}",
             "--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.2",
             "--set", "time.gauge_every=0.05", "--set", "output.frames=false", "--set", "output.vtk=false",
             "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1", "--end", "0.6"]

@@ -3,7 +3,7 @@ the sums: `solver.pairs: symmetric` (each pair once, the partner's share by atom
 `solver.neighbour_list: verlet` (lists kept over steps). In f64 within 1e-9 of the largest value
 (seen: 1e-11; a missing or mis-signed pair term, or a missed neighbour, is off by percent), for
 every term the physics has: cubic and Wendland kernels, Molteni and Fourtakas diffusion, laminar
-viscosity, shifting sums, periodic neighbours."""
+viscosity with and without the sub-particle stress, shifting sums, periodic neighbours."""
 import numpy as np
 import pytest
 
@@ -38,7 +38,8 @@ VARIANTS = {"symmetric": {"solver.pairs": "symmetric"},
 @pytest.mark.parametrize("variant", VARIANTS)
 @pytest.mark.parametrize("path, overrides, setup, steps", [
     ("dambreak2d.yaml", {"dp": 0.04, "physics.kernel": "cubic"}, None, 100),
-    ("dambreak2d.yaml", {"dp": 0.04, "physics.density_diffusion.type": "fourtakas"}, None, 100),
+    ("dambreak2d.yaml", {"dp": 0.04, "physics.density_diffusion.type": "fourtakas",
+                         "physics.viscosity.type": "laminar_sps"}, None, 100),
     ("validation/poiseuille.yaml", {}, None, 100),
     # strong shifting (A = -50) amplifies rounding differences: 1e-13 at step 10 grew to 1e-6 by
     # step 70 (Verlet lists against cells, measured): compare at step 20

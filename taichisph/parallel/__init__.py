@@ -21,16 +21,17 @@ def partition(comm, case, params, particles, real, grid):
     shifting = params.shift_coef != 0
     reference = any(moves(b) for b in case.geometry)
     slip = params.wall_velocity != "body"
+    sps = params.viscosity == "laminar_sps"
     if comm is None:
         return ParticleState(particles, real, shifting, layout=case.solver.layout, reference=reference,
-                             slip=slip), None
+                             slip=slip, sps=sps), None
     mirrors = 0.0 if particles.wall is None else float(np.linalg.norm(particles.wall, axis=1).max(initial=0.0))
     plan = plan_slabs(case, params.h, comm.Get_size(), particles.pos, particles.kind == FLUID, *grid,
                       mirror_reach=mirrors)
     mine = plan.owns(particles.pos, comm.Get_rank())
     state = ParticleState(particles.subset(mine), real, shifting, capacity=plan.capacity,
                           ids=np.nonzero(mine)[0], roles=True, layout=case.solver.layout, reference=reference,
-                          slip=slip)
+                          slip=slip, sps=sps)
     return state, plan
 
 

@@ -11,7 +11,8 @@ role bits).
   one sort of the step puts owned particles and ghosts into the cells. Both sides list a halo in particle-id order,
   so a refresh sends only the moving fields, slot to slot, with no ids.
 - PI (`interact`): the first PI after NL sees fresh ghosts; any later one in the step (the
-  symplectic corrector's) refreshes positions, velocities and densities first, overlapped with
+  symplectic corrector's) refreshes positions, velocities and densities (and sub-particle
+  stresses, sph/sps.py) first, overlapped with
   the interior particles' PI: post the exchange, evaluate the particles with no ghost in reach,
   wait, evaluate the particles next to the faces.
 - The time step is the global minimum (the PI maxima are reduced over ranks), exclusions and
@@ -63,7 +64,8 @@ class SlabDomain:
         self.real_columns, self.int_columns = self._columns(state)
         self.coord_column = next(first for f, first, _ in self.real_columns if f is state.pos) + self.axis
         self.pid_column = next(first for f, first, _ in self.int_columns if f is state.pid)
-        self.motion_columns = 2 * self.dim + 1  # pos, vel, rho
+        self.stress_columns = state.sps_tau.n if state.has_sps else 0  # the sub-particle stress PI reads
+        self.motion_columns = 2 * self.dim + 1 + self.stress_columns  # pos, vel, rho (, sps_tau)
         self.send_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
         self.ghost_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
         self.fresh = False           # ghosts current for the next PI (set by NL, used by PI)
@@ -154,6 +156,8 @@ class SlabDomain:
                 buf[k, c] = s.pos[i][c]
                 buf[k, self.dim + c] = s.vel[i][c]
             buf[k, 2 * self.dim] = s.rho[i]
+            for c in ti.static(range(self.stress_columns)):
+                buf[k, 2 * self.dim + 1 + c] = s.sps_tau[i][c]
 
     @ti.kernel
     def _unpack_motion(self, slots: ti.types.ndarray(), buf: ti.types.ndarray()):
@@ -164,6 +168,8 @@ class SlabDomain:
                 s.pos[i][c] = buf[k, c]
                 s.vel[i][c] = buf[k, self.dim + c]
             s.rho[i] = buf[k, 2 * self.dim]
+            for c in ti.static(range(self.stress_columns)):
+                s.sps_tau[i][c] = buf[k, 2 * self.dim + 1 + c]
 
     # ------------------------------------------------------------------ host side
     def layout(self):

@@ -5,16 +5,19 @@ kernel over fluid and boundary neighbours (momentum, continuity, density diffusi
 particles a separate, simpler one (continuity from fluid neighbours only: DBC, Crespo et al.
 2007; under mDBC the walls' densities come from sph/mdbc.py instead, and the velocity a wall
 shows the viscous terms may too: `physics.wall_velocity`). Both gather (no atomics on
-pair terms), so a step does not depend on thread timing: `solver.pairs: gather`, the default. `solver.pairs: symmetric` evaluates each fluid-fluid pair
-once, from its lower slot, and adds the partner's share with atomics (their symmetric CPU
-evaluation, section 3; the fluid's share on a boundary particle, its continuity term, likewise):
-half the pair work, but sums in thread-timing order, so not bit-reproducible.
+pair terms), so a step does not depend on thread timing: `solver.pairs: gather`, the default.
+`solver.pairs: symmetric` evaluates each fluid-fluid pair once, from its lower slot, and adds the
+partner's share with atomics (their symmetric CPU evaluation, section 3; the fluid's share on a
+boundary particle, its continuity term, likewise): half the pair work, but sums in thread-timing
+order, so not bit-reproducible.
 
 - Momentum: dv_a/dt = -sum_b m_b ((P_a + P_b)/(rho_a rho_b) + Pi_ab) grad_a W_ab
   (+ the tensile correction of Monaghan 2000 for the cubic spline)
 - Artificial viscosity (Monaghan 1992): Pi_ab = -alpha cbar mu_ab / rhobar for v_ab.r_ab < 0,
   mu_ab = h v_ab.r_ab / (r^2 + eta^2); or laminar viscosity (Morris et al. 1997):
-  + sum_b m_b 4 nu (r_ab . grad_a W_ab) v_ab / ((rho_a + rho_b)(r^2 + eta^2))
+  + sum_b m_b 4 nu (r_ab . grad_a W_ab) v_ab / ((rho_a + rho_b)(r^2 + eta^2)),
+  and with `laminar_sps` the sub-particle stress + sum_b m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . grad_a W_ab
+  (sph/sps.py, which also says what the strain rate each PI measures is)
 - Continuity: drho_a/dt = rho_a sum_b (m_b/rho_b) v_ab . grad_a W_ab
   + 2 delta h c0 sum_b (rho_a - rho_b) (r_ab . grad_a W_ab)/(r^2 + eta^2) m_b/rho_b (Molteni &
   Colagrossi 2009; fluid-fluid pairs only), optionally less its hydrostatic part (Fourtakas et al. 2019)
@@ -29,6 +32,7 @@ import taichi as ti
 from ..state import GHOST, SEND
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .kernels import make_kernel
+from .sps import SubParticleStress, sym_dot, sym_outer, sym_size
 
 ACC2, MU, VEL2 = 0, 1, 2  # slots of Interaction.stats
 ALL, INTERIOR, FACE = 0, 1, 2  # which owned particles `compute` evaluates (parallel/domain.py)
@@ -52,7 +56,10 @@ class Interaction:
         self.rho0, self.inv_rho0, self.gamma = params.rho0, 1.0 / params.rho0, params.gamma
         self.c0, self.eos_b = params.c0, params.eos_b
         self.alpha = params.alpha if params.viscosity == "artificial" else 0.0
-        self.laminar_4nu = 4.0 * params.nu if params.viscosity == "laminar" else 0.0
+        self.laminar_4nu = 4.0 * params.nu if params.viscosity in ("laminar", "laminar_sps") else 0.0
+        self.sps = params.viscosity == "laminar_sps"
+        self.stress = SubParticleStress(state, params) if self.sps else None
+        self.n_sym = sym_size(params.dim)
         self.visc_boundary = params.visc_boundary
         self.shifting = params.shift_coef != 0
         self.diffusion = 2.0 * params.delta * params.h * params.c0
@@ -168,6 +175,12 @@ class Interaction:
             drho += self.diffusion * self.density_jump(rho_a, rho_b, r) * fac * r2 / (r2 + self.eta2) * volume_b
         return drho
 
+    @ti.func
+    def stress_term(self, tau, j, fac, r):
+        """dv_a/dt from neighbour j's side of the sub-particle stress: m_b tau . grad_a W_ab, with
+        tau the pair's sum of tau/rho^2 (sph/sps.py)."""
+        return self.state.mass[j] * sym_dot(tau, fac * r, self.dim)
+
     def compute(self, part=ALL):
         """Evaluate dv/dt and drho/dt for the live particles (ghosts aside): all of them, or in a
         multi-process run the INTERIOR ones (no ghost within reach) while the halo is in flight,
@@ -178,6 +191,8 @@ class Interaction:
                 self._floating_particles()
         else:
             self._compute(part)
+        if self.sps and part != INTERIOR:  # after every part: the stresses this PI read stay as they were
+            self.stress.update()
 
     @ti.func
     def takes(self, i, part):
@@ -223,6 +238,7 @@ class Interaction:
         cell = grid.cell_coord(pos_i)
         acc = ti.Vector.zero(s.real, self.dim)
         grad_c = ti.Vector.zero(s.real, self.dim)
+        strain = ti.Vector.zero(s.real, self.n_sym)
         drho, mu_max, div_r = 0.0, 0.0, 0.0
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
             for row in range(self.n_rows):
@@ -242,11 +258,17 @@ class Interaction:
                         volume_b = s.mass[j] * (1.0 / s.rho[j])  # the 1/rho_b of momentum_pair
                         drho += self.continuity_pair(rho_i, s.rho[j], volume_b, fac, v_ab, r, r2,
                                                      group == FLUID_GROUP)
+                        if ti.static(self.sps):
+                            tau = s.sps_tau[i] + (s.sps_tau[j] if ti.static(group == FLUID_GROUP) else 0.0)
+                            acc += self.stress_term(tau, j, fac, r)
+                            strain -= volume_b * sym_outer(shown, fac * r, self.dim)
                         if ti.static(self.shifting):
                             grad_c += volume_b * fac * r
                             div_r -= volume_b * fac * r2
         s.acc[i] = acc
         s.drho[i] = drho
+        if ti.static(self.sps):
+            s.strain[i] = strain
         if ti.static(self.shifting):
             s.grad_c[i] = grad_c
             s.div_r[i] = div_r
@@ -305,6 +327,8 @@ class Interaction:
                         shown = (s.viscous_velocity(i) if ti.static(group == FLUID_GROUP) else vel_i) - s.vel[j]
                         dv, _ = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, self.visc_boundary)
                         acc += dv
+                        if ti.static(self.sps and group == FLUID_GROUP):  # the water's stress, in balance
+                            acc += self.stress_term(s.sps_tau[j], j, fac, r)
                         drho += self.continuity_pair(rho_i, s.rho[j], s.mass[j] / s.rho[j], fac, v_ab, r, r2,
                                                      group == FLUID_GROUP)
         s.acc[i] = acc
@@ -332,6 +356,8 @@ class Interaction:
         for i in range(s.n_live[None]):
             s.acc[i] = ti.Vector.zero(s.real, self.dim)
             s.drho[i] = 0.0
+            if ti.static(self.sps):
+                s.strain[i] = ti.Vector.zero(s.real, self.n_sym)
             if ti.static(self.shifting):
                 s.grad_c[i] = ti.Vector.zero(s.real, self.dim)
                 s.div_r[i] = 0.0
@@ -367,10 +393,15 @@ class Interaction:
                         visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
                         shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.viscous_velocity(j)
                         dv, mu = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, visc_scale)
-                        acc += dv
-                        mu_max = ti.max(mu_max, ti.abs(mu))
                         volume_j = s.mass[j] / rho_j
                         fluid_pair = ti.static(group == FLUID_GROUP)
+                        if ti.static(self.sps):  # in dv, so that the partner's share balances it
+                            dv += self.stress_term(s.sps_tau[i] + (s.sps_tau[j] if fluid_pair else 0.0), j, fac, r)
+                            ti.atomic_add(s.strain[i], -volume_j * sym_outer(shown, fac * r, self.dim))
+                            if ti.static(fluid_pair):
+                                ti.atomic_add(s.strain[j], -volume_i * sym_outer(v_ab, fac * r, self.dim))
+                        acc += dv
+                        mu_max = ti.max(mu_max, ti.abs(mu))
                         drho += self.continuity_pair(rho_i, rho_j, volume_j, fac, v_ab, r, r2, fluid_pair)
                         ti.atomic_add(s.drho[j], self.continuity_pair(rho_j, rho_i, volume_i, fac, -v_ab, -r, r2,
                                                                       fluid_pair))
@@ -410,4 +441,6 @@ class Interaction:
                         dv, _ = self.momentum_pair(r, r2, fac, vel_i - s.vel[j], rho_i, press_i, c_i, j,
                                                    self.visc_boundary)
                         acc += dv
+                        if ti.static(self.sps):  # the water's stress on the wall (none on the water from it)
+                            acc += self.stress_term(s.sps_tau[j], j, fac, r)
             s.acc[i] = acc

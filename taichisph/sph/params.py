@@ -18,9 +18,11 @@ class SPHParams:
     eos_b: float            # Tait B = c0^2 rho0 / gamma
     gravity: tuple
     kernel: str
-    viscosity: str          # 'artificial' | 'laminar'
+    viscosity: str          # 'artificial' | 'laminar' | 'laminar_sps'
     alpha: float
     nu: float
+    smagorinsky: float      # C_s of the SPS eddy viscosity (laminar_sps)
+    blin: float             # C_I of the SPS isotropic stress (laminar_sps)
     visc_boundary: float    # viscosity factor on fluid-boundary pairs (ViscoBoundFactor)
     delta: float            # delta-SPH coefficient (0: off)
     diffusion: str          # 'molteni' | 'fourtakas' | 'none'
@@ -50,7 +52,7 @@ class SPHParams:
         """Below this time step the run is unstable (docs/formulation.md: 0.05 h / c0; with laminar
         viscosity, at most 0.05 of the viscous limit 0.125 h^2/nu too)."""
         dt = 0.05 * self.h / self.c0
-        if self.viscosity == "laminar" and self.nu > 0:
+        if self.viscosity in ("laminar", "laminar_sps") and self.nu > 0:
             dt = min(dt, 0.05 * 0.125 * self.h * self.h / self.nu)
         return dt
 
@@ -69,6 +71,7 @@ def params_from_case(case):
         c0=geometry.sound_speed(case), eos_b=geometry.eos_stiffness(case),
         gravity=tuple(phys.gravity), kernel=phys.kernel,
         viscosity=phys.viscosity.type, alpha=phys.viscosity.alpha, nu=phys.viscosity.nu,
+        smagorinsky=phys.viscosity.smagorinsky, blin=phys.viscosity.blin,
         visc_boundary=phys.viscosity.boundary_factor,
         delta=delta, diffusion=phys.density_diffusion.type, boundary=phys.boundary,
         wall_velocity=phys.wall_velocity,
