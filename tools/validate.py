@@ -13,7 +13,7 @@ Plots need matplotlib (`pip install -e ".[validate]"`); without it the tables ar
 Cases: hydrostatic, poiseuille, taylor_green, dambreak2d (front and residual height at three
 resolutions), lobovsky2d (wall pressure), yeh_petroff3d (force on a column, velocity; no data
 shipped), spheric2 (Kleefsman et al. 2005: arrivals, heights and box pressures against the
-experiment; `spheric2 --study`: the same at dp 0.05-0.02 for two boundary settings),
+experiment; `spheric2 --study`: the same at dp 0.05-0.02 for three settings),
 wave_flume2d (a piston's and a flap's waves: period, height at one and two wavelengths, reflection),
 irregular_flume2d (a JONSWAP sea from a piston against linear theory at the gauges),
 floating_still2d (a floating box's draft, placed and after a drop; a neutral box stays put),
@@ -308,6 +308,9 @@ SPHERIC2_STUDY = {  # label -> (the settings the convergence study compares, as 
     "mDBC free-slip, alpha 0.01": ("mdbc_free_slip_alpha0.01",
                                    {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip",
                                     "physics.viscosity.alpha": 0.01}),
+    "mDBC free-slip, laminar + SPS": ("mdbc_free_slip_sps",
+                                      {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip",
+                                       "physics.viscosity.type": "laminar_sps"}),
 }
 SPHERIC2_DPS = (0.05, 0.04, 0.03, 0.02)
 SPHERIC2_END = 1.0  # s: the front has reached every gauge, and the heights' window 0.3-1.0 s is whole
@@ -393,7 +396,7 @@ def spheric2_study(quick, out):
     heights = [r.panel("t [s]", "H [m]", f"water height at {name}, finest dp") for name in ("H3", "H2", "H4")]
     for name, panel in zip(("H3", "H2", "H4"), heights):
         r.curve("experiment", experiment["t"], experiment[name], "k-", panel=panel)
-    for (label, (folder, overrides)), style in zip(SPHERIC2_STUDY.items(), ("o-", "s--")):
+    for (label, (folder, overrides)), style in zip(SPHERIC2_STUDY.items(), ("o-", "s--", "^:")):
         lags = {name: [] for name, _ in SPHERIC2_ARRIVALS}
         for dp in dps:
             case, sim = run_case(os.path.join(CASES, "validation", "spheric2_kleefsman.yaml"),
