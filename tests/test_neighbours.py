@@ -43,6 +43,28 @@ def test_cell_list_matches_brute_force(dim, cell, quiet):
     assert near.sum(1).mean() > 10  # the test sees real neighbourhoods
 
 
+@pytest.mark.parametrize("block", [7, 100])
+def test_the_blocked_prefix_sum_gives_every_bin_its_first_slot(quiet, monkeypatch, block):
+    """NL's scan (cells.py): whatever the block size, start[b] is the number of particles in the
+    bins before b (numpy's cumulative sum of the counts), so the sort, and every sum after it, is
+    the same; 7 or 100 bins a block cut this grid's 801 bins into many blocks, the last one short."""
+    from taichisph.sph import cells
+
+    monkeypatch.setattr(cells, "SCAN_BLOCK", block)
+    sim = ts.Simulation(random_cloud_case(2, "h", quiet), outputs=False)
+    state, grid = sim.state, sim.grid
+    rng = np.random.default_rng(3)
+    n_live, n_fluid = state.counts()
+    pos = state.pos.to_numpy()
+    pos[:n_fluid] = rng.uniform(0.0, 1.0, size=(n_fluid, 2))
+    state.pos.from_numpy(pos)
+    grid.update()
+    count, start = grid.count.to_numpy(), grid.start.to_numpy()
+    assert grid.n_bins % block != 0 and grid.n_blocks > 1
+    np.testing.assert_array_equal(start, np.concatenate([[0], np.cumsum(count)]))
+    assert start[-1] == n_live and count.max() > 1
+
+
 @pytest.mark.parametrize("cell_order", ["x", "id"])
 def test_sorted_order_is_by_group_cell_then_x_and_id(quiet, cell_order):
     """NL's order: group, cell, then (solver.cell_order) x and id, or id alone; x ties (the

@@ -3,7 +3,9 @@
 
 Every step: each live particle gets a bin key = group * n_cells + cell, group 0 for fluid and 1 for
 boundary (an excluded particle gets the last bin); bins are counted with atomics, an exclusive prefix
-sum gives each bin's first slot, particles are scattered to their bin and, inside a bin, put in
+sum gives each bin's first slot (blocked: each block of SCAN_BLOCK bins sums its counts in parallel
+with the others, one thread scans the block sums, then each block writes its bins' starts from
+its own offset, so no thread walks all the bins; integer sums, so the same starts in any order), particles are scattered to their bin and, inside a bin, put in
 (x, particle id) order: spatial, and independent of thread timing; then every carried field is
 gathered into that order. Fluid thus occupies [0, n_fluid) and boundary [n_fluid, n_live), and the
 cells of one grid row along x are contiguous, so the neighbours of a particle are found in
@@ -16,6 +18,7 @@ import math
 import taichi as ti
 
 FLUID_GROUP, BOUNDARY_GROUP = 0, 1
+SCAN_BLOCK = 1024  # bins per block of the prefix sum: the serial pass covers n_bins / SCAN_BLOCK sums
 
 
 @ti.data_oriented
@@ -40,6 +43,8 @@ class CellGrid:
         cap = state.capacity
         self.count = ti.field(ti.i32, self.n_bins)
         self.start = ti.field(ti.i32, self.n_bins + 1)
+        self.n_blocks = -(-(self.n_bins + 1) // SCAN_BLOCK)
+        self.block_start = ti.field(ti.i32, self.n_blocks)  # the sum of the counts before each block
         self.cursor = ti.field(ti.i32, self.n_bins)
         self.key = ti.field(ti.i32, cap)
         self.perm = ti.field(ti.i32, cap)
@@ -148,14 +153,7 @@ class CellGrid:
                 key = group * self.n_cells + self.cell_index(self.cell_coord(s.pos[i]))
             self.key[i] = key
             ti.atomic_add(self.count[key], 1)
-        ti.loop_config(serialize=True)
-        for b in range(self.n_bins + 1):  # exclusive prefix sum (serial: as fast as blocked here)
-            total = 0
-            if b > 0:
-                total = self.start[b - 1] + self.count[b - 1]
-            self.start[b] = total
-            if b < self.n_bins:
-                self.cursor[b] = total
+        self._scan()
         for i in range(n_live):  # scatter into bins (slot order inside a bin: thread timing)
             slot = ti.atomic_add(self.cursor[self.key[i]], 1)
             self.perm[slot] = i
@@ -179,6 +177,30 @@ class CellGrid:
         s.n_live[None] = self.start[self.excluded_bin]
         for k in range(s.capacity):
             s.excluded[k] = 0
+
+    @ti.func
+    def _scan(self):
+        """start[b] = the sum of count[0 .. b-1] for b in [0, n_bins], blocked (module docstring);
+        cursor[b] = start[b]."""
+        for k in range(self.n_blocks):  # each block's sum
+            total = 0
+            for b in range(k * SCAN_BLOCK, ti.min((k + 1) * SCAN_BLOCK, self.n_bins)):
+                total += self.count[b]
+            self.block_start[k] = total
+        ti.loop_config(serialize=True)
+        for k in range(1):  # the block sums, scanned by one thread
+            total = 0
+            for m in range(self.n_blocks):
+                block = self.block_start[m]
+                self.block_start[m] = total
+                total += block
+        for k in range(self.n_blocks):  # each block's starts from its offset
+            total = self.block_start[k]
+            for b in range(k * SCAN_BLOCK, ti.min((k + 1) * SCAN_BLOCK, self.n_bins + 1)):
+                self.start[b] = total
+                if b < self.n_bins:
+                    self.cursor[b] = total
+                    total += self.count[b]
 
     # ------------------------------------------------------------------ diagnostics
     @ti.kernel
