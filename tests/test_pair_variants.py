@@ -73,3 +73,15 @@ def test_verlet_lists_with_symmetric_pairs_are_refused():
     from taichisph.case import CaseError, load_case
     with pytest.raises(CaseError, match="solver.pairs"):
         load_case(case_path("dambreak2d.yaml"), {"solver.neighbour_list": "verlet", "solver.pairs": "symmetric"})
+
+
+def test_verlet_lists_past_32_bit_indices_are_refused_with_the_limit():
+    """A 3D list of 479 slots a particle (h = sqrt(3) dp, skin 0.1 of 2h) for 4.5 million particles
+    indexes past 2^31: refused before anything is allocated, naming the key and the most particles
+    it can take; 4 million fit."""
+    from taichisph.case import CaseError
+    from taichisph.sph.verlet import check_list_size
+
+    with pytest.raises(CaseError, match=r"solver.neighbour_list.*at most 4,483,\d{3} particles"):
+        check_list_size(4_500_000, 479)
+    check_list_size(4_000_000, 479)

@@ -12,15 +12,20 @@ slots (no reorder) and PI walks the list instead of the cell rows, testing r < 2
   half the skin since the last build, so no pair is ever missed.
 Either is rebuilt when a particle was excluded, and when a checkpoint re-sorts the cells. Deciding
 reads the excluded count (and, improved, the largest displacement) back every step: a host round
-trip per step that the cell-list default does not make. The list costs K slots of 4 bytes per particle, K about (1 + skin)^dim times the
-neighbour count: the memory the paper weighs against a few per cent of speed.
+trip per step that the cell-list default does not make. The list costs K slots of 4 bytes per
+particle, K about (1 + skin)^dim times the neighbour count: the memory the paper weighs against a
+few per cent of speed. A list is indexed by 32-bit integers (i * K), so capacity x K must stay
+below 2^31: some 4.5 million particles in 3D, and 17 GB of list at that (`check_list_size`).
 """
 
 import math
 
 import taichi as ti
 
+from ..schema import CaseError
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
+
+INDEX_LIMIT = 2 ** 31 - 1  # the largest 32-bit index
 
 
 def list_capacity(params, skin):
@@ -29,6 +34,15 @@ def list_capacity(params, skin):
     reach = (2.0 * params.h + skin) / params.dp
     volume = math.pi * reach ** 2 if params.dim == 2 else 4.0 / 3.0 * math.pi * reach ** 3
     return int(2 * volume) + 16
+
+
+def check_list_size(capacity, slots):
+    """Refuse, naming the key, a list whose last index (capacity x slots) a 32-bit integer cannot hold."""
+    if capacity * slots > INDEX_LIMIT:
+        raise CaseError("solver.neighbour_list", "verlet",
+                        f"cells for {capacity:,} particle slots: a Verlet list of {slots} slots each indexes "
+                        f"{capacity * slots:,} entries, more than 32-bit indices reach ({INDEX_LIMIT:,}); "
+                        f"lists hold at most {INDEX_LIMIT // slots:,} particles here")
 
 
 @ti.data_oriented
@@ -43,6 +57,7 @@ class VerletList:
         self.n_excluded = n_excluded  # the integrator's count: a rise means a rebuild
         self.slots = list_capacity(params, skin)
         cap = state.capacity
+        check_list_size(cap, self.slots)
         self.nbr = ti.field(ti.i32, cap * self.slots)  # particle i's list starts at i * slots
         self.n_fluid_nbr = ti.field(ti.i32, cap)
         self.n_nbr = ti.field(ti.i32, cap)
