@@ -1,0 +1,42 @@
+"""Steps stay on the device: Simulation.advance(n) reads and writes the Taichi fields from the host
+the same number of times whatever n is (the clock once at the end, sph/integrate.py), so a GPU run
+is not held up by a round trip per step."""
+import pytest
+from taichi.lang.field import Field, ScalarField
+from taichi.lang.matrix import MatrixField
+
+import taichisph as ts
+from conftest import case_path
+
+TRANSFERS = ("to_numpy", "from_numpy", "__getitem__", "__setitem__")
+
+
+@pytest.fixture
+def transfers(monkeypatch):
+    """A counter of host reads and writes through Taichi's field API (numpy copies, element access)."""
+    count = {"calls": 0}
+    for cls in (Field, ScalarField, MatrixField):
+        for name in TRANSFERS:
+            if name in cls.__dict__:
+                original = cls.__dict__[name]
+
+                def counted(*args, _original=original, **kwargs):
+                    count["calls"] += 1
+                    return _original(*args, **kwargs)
+
+                monkeypatch.setattr(cls, name, counted)
+    return count
+
+
+@pytest.mark.parametrize("boundary", ["dbc", "mdbc"])
+def test_advance_makes_as_many_host_transfers_for_100_steps_as_for_10(quiet, transfers, boundary):
+    case = ts.load_case(case_path("dambreak2d.yaml"), {**quiet, "dp": 0.04, "physics.boundary": boundary})
+    sim = ts.Simulation(case, outputs=False)
+    sim.advance(2)  # the kernels compile (their first launches may read constants)
+    calls = {}
+    for steps in (10, 100):
+        transfers["calls"] = 0
+        sim.advance(steps)
+        calls[steps] = transfers["calls"]
+    assert calls[10] == calls[100]
+    assert 0 < calls[10] <= 5  # the clock, the time step and the failure flag
