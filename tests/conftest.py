@@ -20,6 +20,45 @@ def quiet(tmp_path):
 
 sys.path.insert(0, ROOT)
 
+# pressure sensors on the walls of cases/still_water.yaml (the floor, a corner, both sides)
+WALL_SENSORS = [{"type": "pressure", "name": "floor", "at": [0.5, 0.0], "wall_normal": [0, 1]},
+                {"type": "pressure", "name": "corner", "at": [0.04, 0.0], "wall_normal": [0, 1]},
+                {"type": "pressure", "name": "left", "at": [0.0, 0.1], "wall_normal": [1, 0]},
+                {"type": "pressure", "name": "right", "at": [1.0, 0.25], "wall_normal": [-1, 0]},
+                {"type": "pressure", "name": "high", "at": [0.0, 0.4], "wall_normal": [1, 0]}]
+
+
+@pytest.fixture(scope="session")
+def still_water(tmp_path_factory):
+    """run(kernel, integrator, boundary) -> (case, sim, gauges for t >= 0.5 s): cases/still_water.yaml
+    to t = 1 s, each variant run once for the whole session (test_hydrostatic.py and test_mdbc.py
+    read the same runs). Under mDBC with Fourtakas' diffusion and WALL_SENSORS besides the probes."""
+    import numpy as np
+    import yaml
+
+    import taichisph as ts
+
+    runs = {}
+
+    def run(kernel, integrator, boundary):
+        if (kernel, integrator, boundary) not in runs:
+            overrides = {"solver.arch": "cpu", "solver.threads": 2, "output.progress_every": 0,
+                         "output.dir": str(tmp_path_factory.mktemp("still")), "time.end": 1.0,
+                         "output.vtk": False, "output.hdf5": False, "output.frames": False,
+                         "physics.kernel": kernel, "solver.integrator": integrator, "physics.boundary": boundary}
+            if boundary == "mdbc":
+                with open(case_path("still_water.yaml")) as f:
+                    probes = yaml.safe_load(f)["gauges"]
+                overrides.update({"physics.density_diffusion.type": "fourtakas", "gauges": probes + WALL_SENSORS})
+            case = ts.load_case(case_path("still_water.yaml"), overrides=overrides)
+            sim = ts.Simulation(case)
+            sim.run()
+            data = np.genfromtxt(f"{case.output.dir}/gauges.csv", delimiter=",", names=True)
+            runs[kernel, integrator, boundary] = (case, sim, data[data["time"] >= 0.5])  # after the start-up
+        return runs[kernel, integrator, boundary]
+
+    return run
+
 
 def fluid_block(quiet, box_min=(0.0, 0.0), box_max=(1.0, 1.0), physics=None, solver=None, **extra):
     """A 2D block of fluid at rest in the unit domain, no gravity, f64, dp = 0.02, no outputs:

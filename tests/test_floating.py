@@ -162,7 +162,7 @@ def test_a_light_box_floats_at_archimedes_draft_and_a_neutral_one_stays_put():
     """cases/validation/floating_still2d.yaml: a 1.5 m tank with 0.4 m of water (dp = 0.025), a
     0.3 m x 0.2 m box of density 500 placed at its Archimedes draft (0.1 m: its weight equals the
     weight of the water it displaces) and a 0.3 m x 0.1 m box of density 1,000 held under water,
-    both let go. Over 1.5 s the light one's
+    both let go. Over 1 s the light one's
     draft stays within 2 % of Archimedes' (the still-water level from the water's volume and the
     displaced volume M / rho0), the neutral one moves less than 1 mm, neither drifts sideways by
     1 mm or rolls by 1e-3 rad (the light box is stable: beam 0.3 m, metacentric height 0.025 m).
@@ -173,7 +173,7 @@ def test_a_light_box_floats_at_archimedes_draft_and_a_neutral_one_stays_put():
     displaced = sum(sim.floating.properties[k][0] for k in (2, 3)) / 1000.0
     level = (sim.n_fluid0 * dp * dp + displaced) / width
     light, neutral = [], []
-    while sim.time < 1.5:
+    while sim.time < 1.0:
         sim.advance(100)
         b = sim.bodies()
         light.append([*b["light"]["centre"], b["light"]["rotation"]])

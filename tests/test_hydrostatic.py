@@ -3,32 +3,22 @@ the free surface stays at its height, and the net force of the water on the tank
 import numpy as np
 import pytest
 
-import taichisph as ts
-from conftest import case_path
-
 RHO0, G, DEPTH, WIDTH = 1000.0, 9.81, 0.5, 1.0
 
 
 @pytest.fixture(scope="module", params=[("wendland", "symplectic", "dbc"), ("cubic", "verlet", "dbc"),
                                         ("wendland", "symplectic", "mdbc")],
                 ids=lambda p: "-".join(p))
-def still_water(request, tmp_path_factory):
-    kernel, integrator, boundary = request.param
-    quiet = {"solver.arch": "cpu", "solver.threads": 2, "output.progress_every": 0,
-             "output.dir": str(tmp_path_factory.mktemp("still")), "time.end": 1.0,
-             "output.vtk": False, "output.hdf5": False, "output.frames": False,
-             "physics.kernel": kernel, "solver.integrator": integrator, "physics.boundary": boundary}
-    case = ts.load_case(case_path("still_water.yaml"), overrides=quiet)
-    sim = ts.Simulation(case)
-    sim.run()
-    data = np.genfromtxt(f"{case.output.dir}/gauges.csv", delimiter=",", names=True)
-    return case, sim, data[data["time"] >= 0.5]  # after the start-up transient
+def tank(request, still_water):
+    """The tank to t = 1 s (conftest.still_water: under mDBC with Fourtakas' diffusion and the
+    wall sensors too, which test_mdbc.py reads); gauges after the start-up transient."""
+    return still_water(*request.param)
 
 
-def test_pressure_is_rho_g_depth(still_water):
+def test_pressure_is_rho_g_depth(tank):
     """Tolerance rho0 g dp/2: a probe's kernel sum cannot place the water column better than half a
-    particle spacing (98 Pa here, 2 % of the bottom pressure)."""
-    case, _, data = still_water
+    particle spacing (98 Pa here, 2 % of the bottom pressure); under mDBC the wall sensors too."""
+    case, _, data = tank
     for gauge in case.gauges:
         if gauge.type != "pressure":
             continue
@@ -37,13 +27,13 @@ def test_pressure_is_rho_g_depth(still_water):
         assert np.all(np.abs(measured - RHO0 * G * depth) < RHO0 * G * case.dp / 2), gauge.name
 
 
-def test_free_surface_stays_put(still_water):
-    case, _, data = still_water
+def test_free_surface_stays_put(tank):
+    case, _, data = tank
     assert np.all(np.abs(data["H"] - DEPTH) < case.dp / 2)
 
 
-def test_net_force_on_the_tank_is_the_weight_of_the_water(still_water):
-    _, sim, data = still_water
+def test_net_force_on_the_tank_is_the_weight_of_the_water(tank):
+    _, sim, data = tank
     weight = RHO0 * G * DEPTH * WIDTH  # per metre of tank (2D)
     # on average the weight to 0.3 %; each sample to 1 %: the column still rings acoustically
     # (period 4H/c0 = 0.045 s), more so with Verlet, whose scheme damps less

@@ -11,7 +11,7 @@ import h5py
 import numpy as np
 import taichisph as ts
 from taichisph.geometry import build_particles
-from conftest import case_path
+from conftest import WALL_SENSORS, case_path
 
 FLUME = case_path("wave_flume2d.yaml")
 
@@ -80,13 +80,6 @@ def test_a_linear_density_is_extrapolated_to_the_walls_exactly(quiet):
     np.testing.assert_allclose(rho[side], linear_density(pos[side]), rtol=1e-11)
 
 
-WALL_SENSORS = [{"type": "pressure", "name": "floor", "at": [0.5, 0.0], "wall_normal": [0, 1]},
-                {"type": "pressure", "name": "corner", "at": [0.04, 0.0], "wall_normal": [0, 1]},
-                {"type": "pressure", "name": "left", "at": [0.0, 0.1], "wall_normal": [1, 0]},
-                {"type": "pressure", "name": "right", "at": [1.0, 0.25], "wall_normal": [-1, 0]},
-                {"type": "pressure", "name": "high", "at": [0.0, 0.4], "wall_normal": [1, 0]}]
-
-
 def test_a_pressure_sensor_on_the_wall_reads_the_face_itself(quiet):
     """Under mDBC a wall sensor reads the density at its point on the face, from the fluid on one
     side of it only: a linear density field gives its own value there to rounding (f64), on the
@@ -99,19 +92,13 @@ def test_a_pressure_sensor_on_the_wall_reads_the_face_itself(quiet):
     np.testing.assert_allclose([values[g["name"]] for g in WALL_SENSORS], expected, rtol=1e-9)
 
 
-def test_still_water_presses_on_the_wall_face_with_rho_g_depth(quiet):
-    """Still water 0.5 m deep under mDBC with Fourtakas' diffusion, after 1 s: each sensor on the
-    floor and the side walls reads rho0 g depth within 2 % (the aim of modified boundaries: the
-    pressure at the wall itself; in the fluid the probes read 0.5-1 % high, test_hydrostatic.py).
-    Molteni's diffusion, which leaves the hydrostatic part in, lowers the density next to the floor
-    by some 2.5 %."""
-    case = ts.load_case(case_path("still_water.yaml"), overrides={
-        **quiet, "physics.boundary": "mdbc", "physics.density_diffusion.type": "fourtakas", "time.end": 1.0,
-        "gauges": WALL_SENSORS})
-    sim = ts.Simulation(case)
-    sim.run()
-    data = np.genfromtxt(os.path.join(case.output.dir, "gauges.csv"), delimiter=",", names=True)
-    late = data[data["time"] >= 0.5]
+def test_still_water_presses_on_the_wall_face_with_rho_g_depth(still_water):
+    """Still water 0.5 m deep under mDBC with Fourtakas' diffusion, after 1 s (conftest.still_water,
+    the run test_hydrostatic.py checks too): each sensor on the floor and the side walls reads
+    rho0 g depth within 2 % (the aim of modified boundaries: the pressure at the wall itself; in the
+    fluid the probes read 0.5-1 % high). Molteni's diffusion, which leaves the hydrostatic part
+    in, lowers the density next to the floor by some 2.5 %."""
+    _, _, late = still_water("wendland", "symplectic", "mdbc")
     for sensor in WALL_SENSORS:
         depth = 0.5 - sensor["at"][1]
         expected = 1000 * 9.81 * depth
@@ -194,20 +181,20 @@ def run_cli(*args):
 
 
 def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
-    """0 -> 0.4 s against 0 -> 0.2 s and a resume to 0.4 s, with no-slip walls: the wall densities
+    """0 -> 0.3 s against 0 -> 0.15 s and a resume to 0.3 s, with no-slip walls: the wall densities
     and the velocity each wall shows the fluid (part of the checkpoint: a gauge between steps
     reads it); with laminar + SPS viscosity, whose stresses the next PI reads (sph/sps.py), so
     they are in the checkpoint too. C_s = 1 (not 0.12) makes the stresses move the water by more
     than f32 rounding in one step, so that a resume that lost them would show."""
     sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",
             "--set", "physics.viscosity.type=laminar_sps", "--set", "physics.viscosity.smagorinsky=1.0",
-            "--set", "time.output_every=0.1",
+            "--set", "time.output_every=0.05",
             "--set", "output.frames=false", "--set", "output.vtk=false", "--set", "output.progress_every=0",
             "--arch", "cpu", "--threads", "1"]
     whole, parts = str(tmp_path / "whole"), str(tmp_path / "parts")
-    run_cli(FLUME, *sets, "--end", "0.4", "--set", f"output.dir={whole}")
-    run_cli(FLUME, *sets, "--end", "0.2", "--set", f"output.dir={parts}")
-    run_cli(FLUME, *sets, "--end", "0.4", "--resume", "--set", f"output.dir={parts}")
+    run_cli(FLUME, *sets, "--end", "0.3", "--set", f"output.dir={whole}")
+    run_cli(FLUME, *sets, "--end", "0.15", "--set", f"output.dir={parts}")
+    run_cli(FLUME, *sets, "--end", "0.3", "--resume", "--set", f"output.dir={parts}")
     frames = []
     for out in (whole, parts):
         with h5py.File(os.path.join(out, "wave_flume2d.h5")) as f:

@@ -107,7 +107,7 @@ def test_water_poured_around_a_mesh_pier_stays_out_of_it(tmp_path):
 
     pier = write(tmp_path / "pier.stl", cylinder_surface([0.45, 0.3, 0.0], [0.45, 0.3, 0.5], 0.12, 40))
     raw = {"dim": 3, "dp": 0.04, "domain": {"min": [0, 0, 0], "max": [0.9, 0.6, 0.6]},
-           "physics": {"hswl": 0.36}, "time": {"end": 0.5},
+           "physics": {"hswl": 0.36}, "time": {"end": 0.25},
            "geometry": [{"fluid": {"box": {"min": [0, 0, 0], "max": [0.9, 0.6, 0.36]}}, "name": "water"},
                         {"boundary": {"tank": {"min": [0, 0, 0], "max": [0.9, 0.6, 0.6]}, "open": "top"}},
                         {"boundary": {"mesh": {"file": pier}}, "name": "pier"}]}

@@ -154,18 +154,16 @@ def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
     assert "rank 0 of 2: error: IsADirectoryError" in result.stderr, result.stderr[-2000:]
 
 
-@pytest.mark.parametrize("boundary,wall_velocity,viscosity", [("dbc", "body", "artificial"),
-                                                          ("mdbc", "no_slip", "laminar_sps")])
-def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary, wall_velocity, viscosity):
+def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
     """The wave flume's piston on 1 and 2 ranks (slabs along x, the paddle moving on rank 0): the
     same particles to the bit, the same paddle motion in bodies.csv and its
-    force to rounding (partial sums over ranks). With mDBC the walls' copies near the face take
-    their densities (and with no-slip walls, the velocities they show) from their mirror nodes'
+    force to rounding (partial sums over ranks). Under mDBC the walls' copies near the face take
+    their densities and, with no-slip walls, the velocities they show from their mirror nodes'
     fluid, within the wider halo; the sub-particle stresses of laminar + SPS viscosity come to
-    the ghosts with every halo refresh (sph/sps.py)."""
+    the ghosts with every halo refresh (sph/sps.py). (The dam break above has DBC walls.)"""
     flume = case_path("wave_flume2d.yaml")
-    sets = ["--set", f"physics.boundary={boundary}", "--set", f"physics.wall_velocity={wall_velocity}",
-            "--set", f"physics.viscosity.type={viscosity}",
+    sets = ["--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",
+            "--set", "physics.viscosity.type=laminar_sps",
             "--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.2",
             "--set", "time.gauge_every=0.05", "--set", "output.frames=false", "--set", "output.vtk=false",
             "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1", "--end", "0.6"]
@@ -187,12 +185,11 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary, 
     np.testing.assert_allclose(bodies_two["paddle_Fx"], bodies_one["paddle_Fx"], rtol=0, atol=1e-11 * scale)
 
 
-@pytest.mark.parametrize("boundary", ["dbc", "mdbc"])
-def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary):
+def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
     """A box dropped into a tank (test_floating.dropped_box) on 1 and 2 ranks, the slab face
     through the box: its loads are sums of whole quanta (floating.py), so the two ranks' partial
     sums add up to one rank's exactly, and the box and every particle move to the same bits; under
-    mDBC too (the box's mirror nodes turn with it on both ranks)."""
+    mDBC, so the box's mirror nodes turn with it on both ranks."""
     import yaml
 
     from test_floating import dropped_box
@@ -202,7 +199,7 @@ def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path, boundary):
         out = tmp_path / f"r{ranks}"
         raw = dropped_box(out)
         raw["parallel"] = {"axis": "x", "balance": "none"}
-        raw["physics"] = {"boundary": boundary}
+        raw["physics"] = {"boundary": "mdbc"}
         raw["output"]["hdf5"] = True
         path = tmp_path / f"box{ranks}.yaml"
         path.write_text(yaml.safe_dump(raw))
