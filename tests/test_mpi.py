@@ -1,4 +1,4 @@
-"""Multi-process runs (parallel/): 2 MPI ranks against 1 on a 2D dam break (the slab arithmetic,
+"""Multi-process runs (parallel/): 2 and 3 MPI ranks against 1 on a 2D dam break (the slab arithmetic,
 which needs no MPI, is in test_slabs.py).
 
 Ghosts give every rank the same neighbours in the same order as a single process, so in f64 (and
@@ -47,8 +47,8 @@ def gauges(out_dir):
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     """One rank to t = 0.36 s; two ranks (count balancing every 50 steps) to 0.28 s; then one
-    rank resumed from the two ranks' last checkpoint to 0.36 s; and two ranks with time
-    balancing to 0.12 s."""
+    rank resumed from the two ranks' last checkpoint to 0.36 s; and three ranks with time
+    balancing to 0.12 s (the middle one has halos and migrants on both sides)."""
     base = tmp_path_factory.mktemp("mpi")
     one, two = str(base / "one"), str(base / "two")
     single = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--set", f"output.dir={one}")
@@ -58,7 +58,7 @@ def runs(tmp_path_factory):
     assert double.returncode == 0, double.stderr
     two_frames, two_gauges = frames(two), gauges(two)
     timed = str(base / "timed")  # the default, time balancing
-    by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.12", "--ranks", "2", "--set", f"output.dir={timed}",
+    by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.12", "--ranks", "3", "--set", f"output.dir={timed}",
                         "--set", "parallel.balance_every=50")
     assert by_time.returncode == 0, by_time.stderr
     resumed = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--resume", "--set", f"output.dir={two}")
@@ -122,11 +122,12 @@ def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
     assert np.all(np.abs(share - 0.5) < 0.1), share
 
 
-def test_time_balancing_moves_the_faces_and_keeps_the_bits(runs):
-    """parallel.balance: time (the default): faces follow the measured PI times (they moved), and
-    the particles stay those of one rank."""
-    faces = runs["timed_balance"]["face_1"]
-    assert len(np.unique(faces)) > 1, faces
+def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
+    """parallel.balance: time (the default), on three ranks: faces follow the measured PI times
+    (they moved), and the particles stay those of one rank."""
+    balance = runs["timed_balance"]
+    assert all(len(np.unique(balance[f"face_{k}"])) > 1 for k in (1, 2)), balance
+    assert balance["fluid_1"].min() > 0  # the middle slab holds water
     assert len(runs["timed"]) == 4  # t = 0, 0.04, 0.08, 0.12
     for a, b in zip(runs["one"], runs["timed"]):
         assert a["time"] == b["time"]
