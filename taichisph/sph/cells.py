@@ -2,12 +2,13 @@
 "Optimisation and SPH tricks", section 2.2).
 
 Every step: each live particle gets a bin key = group * n_cells + cell, group 0 for fluid and 1 for
-boundary (an excluded particle gets the last bin); bins are counted with atomics, an exclusive prefix
-sum gives each bin's first slot (blocked: each block of SCAN_BLOCK bins sums its counts in parallel
-with the others, one thread scans the block sums, then each block writes its bins' starts from
-its own offset, so no thread walks all the bins; integer sums, so the same starts in any order), particles are scattered to their bin and, inside a bin, put in
-(x, particle id) order: spatial, and independent of thread timing; then every carried field is
-gathered into that order. Fluid thus occupies [0, n_fluid) and boundary [n_fluid, n_live), and the
+boundary (an excluded particle gets the last bin); bins are counted with atomics, an exclusive
+prefix sum gives each bin's first slot (blocked: each block of SCAN_BLOCK bins sums its counts in
+parallel with the others, one thread scans the block sums, then each block writes its bins'
+starts from its own offset, so no thread walks all the bins; integer sums, so the same starts in
+any order), particles are scattered to their bin and, inside a bin, put in (x, particle id)
+order: spatial, and independent of thread timing; then every carried field is gathered into that
+order. Fluid thus occupies [0, n_fluid) and boundary [n_fluid, n_live), and the
 cells of one grid row along x are contiguous, so the neighbours of a particle are found in
 (2R+1)^(dim-1) contiguous slot ranges per group ("ranges instead of cells"), R = 1 for 2h cells
 and R = 2 for h cells.
