@@ -170,9 +170,7 @@ class Solver:
 
     def front(self):
         """The largest x of the fluid particles (NaN without fluid)."""
-        n_fluid = self.state.counts()[1]
-        x = self.state.pos.to_numpy()[:n_fluid][self.state.owned()[:n_fluid], 0]
-        front = self.domain.max(float(x.max()) if len(x) else -np.inf)
+        front = self.domain.max(self.state.largest_fluid_x())
         return front if np.isfinite(front) else float("nan")
 
     def gauge_values(self, bodies=None):

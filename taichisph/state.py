@@ -71,6 +71,7 @@ class ParticleState:
             self.role = ti.field(ti.i32, cap)
         self.n_live = ti.field(ti.i32, ())
         self.n_fluid = ti.field(ti.i32, ())
+        self.extent = ti.field(real, ())  # largest_fluid_x's reduction, on the device
         self.carried = {"pos": self.pos, "vel": self.vel, "rho": self.rho, "mass": self.mass,
                         "pid": self.pid, "body": self.body}
         if roles:
@@ -164,6 +165,19 @@ class ParticleState:
         return boundary
 
     # ------------------------------------------------------------------ on the host
+    def largest_fluid_x(self):
+        """The largest x of this process's own fluid particles (-inf without any), reduced on the
+        device: one number comes back, not the positions."""
+        self._largest_fluid_x()
+        return float(self.extent[None])
+
+    @ti.kernel
+    def _largest_fluid_x(self):
+        self.extent[None] = -ti.math.inf
+        for i in range(self.n_fluid[None]):
+            if not self.is_ghost(i):
+                ti.atomic_max(self.extent[None], self.pos[i][0])
+
     def owned(self):
         """Slots [0, n_live) that this process integrates (all but the ghosts), as a mask."""
         n_live = int(self.n_live[None])
