@@ -5,7 +5,7 @@ now; a floating body's centre of mass), the velocity of that point, its rotation
 a 3x3 matrix in 3D), its angular velocity (a number in 2D, a vector in 3D), and the fluid's force
 on it and torque about its centre (the momentum equation's pressure and viscous terms on each of
 its particles, sph/forces.py, times the particle's mass; the torque sums (x - centre) x f over the
-particles).
+particles; both summed on the device, sph/body_loads.py).
 """
 import numpy as np
 
@@ -27,26 +27,6 @@ def centroids(case, particles):
     """{geometry index: centroid at t = 0} of the boundary bodies, from all initial particles."""
     return {k: particles.pos[particles.body == k].mean(axis=0) if np.any(particles.body == k)
             else np.zeros(case.dim) for k in names(case)}
-
-
-def cross(r, f):
-    """r x f row by row: (N,) in 2D (the z component), (N, 3) in 3D."""
-    if r.shape[1] == 2:
-        return r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
-    return np.cross(r, f)
-
-
-def loads(indices, centres, pos, force, body):
-    """(force (B, dim), torque (B,) or (B, 3)) on each body of `indices` from its particles'
-    forces, the torque about `centres` (B, dim)."""
-    dim = pos.shape[1]
-    total = np.zeros((len(indices), dim))
-    torque = np.zeros((len(indices),) if dim == 2 else (len(indices), 3))
-    for k, index in enumerate(indices):
-        mine = body == index
-        total[k] = force[mine].sum(axis=0)
-        torque[k] = cross(pos[mine] - centres[k], force[mine]).sum(axis=0)
-    return total, torque
 
 
 def columns(case):

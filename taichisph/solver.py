@@ -22,6 +22,7 @@ from .motion import Motions
 from .geometry import build_particles
 from .parallel import comm as mpi
 from .parallel import make_domain, partition
+from .sph.body_loads import BodyLoads
 from .sph.cells import CellGrid
 from .sph.forces import Interaction
 from .sph.integrate import UnstableRun, make_integrator
@@ -66,6 +67,7 @@ class Solver:
         self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
                        if self.params.verlet_skin > 0 else None)
         self.forces = Interaction(self.state, self.grid, self.params, self.verlet, self.floating)
+        self.body_loads = BodyLoads(self.state, list(self.body_names), len(case.geometry))
         self.walls = WallDensity(self.state, self.grid, self.forces, self.integrator) if self.state.has_walls else None
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
                                   self.integrator)
@@ -133,7 +135,7 @@ class Solver:
         """{body index: net force (dim,)} that the fluid exerts on each boundary body now
         (summed over ranks: every rank must call it)."""
         indices = list(self.body_names)
-        force, _ = self._body_loads(indices, np.array([self.centroids[k] for k in indices]))
+        force, _ = self._body_loads(np.array([self.centroids[k] for k in indices]))
         return dict(zip(indices, force))
 
     def bodies(self):
@@ -143,7 +145,7 @@ class Solver:
         moving = {**self.motions.states(self.time), **self.floating.states()}
         still = (np.zeros(dim), 0.0, 0.0) if dim == 2 else (np.zeros(3), np.eye(3), np.zeros(3))
         states = {k: moving.get(k, (np.asarray(self.centroids[k], dtype=float), *still)) for k in indices}
-        force, torque = self._body_loads(indices, np.array([states[k][0] for k in indices]))
+        force, torque = self._body_loads(np.array([states[k][0] for k in indices]))
         report = {}
         for n, k in enumerate(indices):
             centre, velocity, rotation, omega = states[k]
@@ -151,15 +153,11 @@ class Solver:
                                           "omega": omega, "force": force[n], "torque": torque[n]}
         return report
 
-    def _body_loads(self, indices, centres):
-        """(force, torque about `centres`) of the fluid on the bodies `indices`, summed over ranks."""
+    def _body_loads(self, centres):
+        """(force, torque about `centres`) of the fluid on every boundary and floating body, in
+        body_names' order, summed on the device (sph/body_loads.py), then over ranks."""
         self.forces.boundary_forces()
-        n_live, n_fluid = self.state.counts()
-        owned = self.state.owned()[n_fluid:n_live]
-        part = lambda field: field.to_numpy()[n_fluid:n_live][owned]  # noqa: E731
-        mass = part(self.state.mass)
-        force, torque = body_report.loads(indices, centres, part(self.state.pos).astype(np.float64),
-                                          part(self.state.acc) * mass[:, None], part(self.state.body))
+        force, torque = self.body_loads.loads(centres)
         return self.domain.sum_array(force), self.domain.sum_array(torque)
 
     def probe_sums(self):

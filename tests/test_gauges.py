@@ -74,3 +74,37 @@ def test_force_gauges_and_bodies_csv_read_one_pass_over_the_boundary(tmp_path, m
     np.testing.assert_array_equal(gauges["F_x"], bodies["block_Fx"])
     np.testing.assert_array_equal(gauges["F_y"], bodies["block_Fy"])
     assert np.abs(gauges["F_y"][1:]).min() > 0       # a real load: the water's weight beside the block
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_body_loads_are_the_sums_of_their_particles_forces(quiet, monkeypatch, dim):
+    """sph/body_loads.py: the force and torque on each body, summed on the device in blocks (7
+    boundary slots a block here, so many blocks and a short last one), are numpy's f64 sums of
+    m a over the body's particles and of (x - c) x (m a) about the centre given."""
+    from taichisph.sph import body_loads
+
+    monkeypatch.setattr(body_loads, "LOAD_BLOCK", 7)
+    lo, hi = [0.0] * dim, [0.6] + [0.4] * (dim - 1)
+    raw = {"dim": dim, "dp": 0.05, "domain": {"min": lo, "max": hi}, "time": {"end": 1.0},
+           "geometry": [{"fluid": {"box": {"min": lo, "max": [0.6] + [0.4] * (dim - 2) + [0.35]}}},
+                        {"boundary": {"tank": {"min": lo, "max": hi}, "open": "top"}, "name": "tank"},
+                        {"boundary": {"box": {"min": [0.25] + [0.1] * (dim - 2) + [0.0],
+                                              "max": [0.35] + [0.2] * (dim - 2) + [0.15]}}, "name": "block"}]}
+    sim = ts.Simulation(case_from_dict(raw, {**quiet, "solver.precision": "f64"}), outputs=False)
+    sim.advance(30)
+    indices = list(sim.body_names)
+    centres = np.array([[0.3] + [0.2] * (dim - 1), [0.1] * dim])
+    force, torque = sim._body_loads(centres)
+    state = sim.state
+    n_live, n_fluid = state.counts()
+    pos, body = state.pos.to_numpy()[n_fluid:n_live], state.body.to_numpy()[n_fluid:n_live]
+    load = state.acc.to_numpy()[n_fluid:n_live] * state.mass.to_numpy()[n_fluid:n_live, None]
+    for k, index in enumerate(indices):
+        mine = body == index
+        arm = pos[mine] - centres[k]
+        moment = (arm[:, 0] * load[mine, 1] - arm[:, 1] * load[mine, 0] if dim == 2
+                  else np.cross(arm, load[mine]))
+        scale = np.abs(load[mine]).sum()
+        assert scale > 0
+        np.testing.assert_allclose(force[k], load[mine].sum(axis=0), rtol=0, atol=1e-12 * scale)
+        np.testing.assert_allclose(torque[k], moment.sum(axis=0), rtol=0, atol=1e-12 * scale)
