@@ -47,7 +47,7 @@ class Solver:
         if self.rank:
             log.setLevel(logging.WARNING)  # rank 0 speaks for the run
         self.arch, self.real, self.threads = backend.init(case.solver.arch, mpi.threads_for(self.comm, case),
-                                                          case.solver.precision)
+                                                          case.solver.precision, mpi.rank_on_this_node(self.comm))
         self.params = params_from_case(case)
         particles = build_particles(case)
         self.n_initial, self.n_fluid0 = particles.n, particles.n_fluid

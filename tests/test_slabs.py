@@ -114,3 +114,20 @@ def test_a_single_process_never_starts_mpi():
             "assert comm.world() is None; assert 'mpi4py' not in sys.modules")
     result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
     assert result.returncode == 0, result.stderr
+
+
+def test_each_rank_on_a_machine_takes_its_own_gpu(monkeypatch):
+    """backend.gpu_for_rank: the ranks on one machine take its GPUs in turn; with one GPU (or
+    none), or CUDA_VISIBLE_DEVICES already set by the user or the launcher, the choice is left
+    alone; here (no GPU) choose_gpu sets nothing."""
+    import os
+
+    from taichisph import backend
+
+    assert [backend.gpu_for_rank(k, 4, {}) for k in range(6)] == ["0", "1", "2", "3", "0", "1"]
+    assert backend.gpu_for_rank(1, 1, {}) is None and backend.gpu_for_rank(0, 0, {}) is None
+    assert backend.gpu_for_rank(1, 2, {"CUDA_VISIBLE_DEVICES": "0"}) is None
+    monkeypatch.delenv("CUDA_VISIBLE_DEVICES", raising=False)
+    if backend.cuda_device_count() <= 1:
+        backend.choose_gpu(1)
+        assert "CUDA_VISIBLE_DEVICES" not in os.environ

@@ -33,6 +33,13 @@ def ranks_on_this_node(comm):
     return comm.Split_type(MPI.COMM_TYPE_SHARED).Get_size()
 
 
+def rank_on_this_node(comm):
+    """This rank's place among the ranks on its machine (0 ..); None in a single process."""
+    if comm is None:
+        return None
+    from mpi4py import MPI
+
+    return comm.Split_type(MPI.COMM_TYPE_SHARED).Get_rank()
 
 
 def threads_for(comm, case):
