@@ -363,7 +363,7 @@ def spheric2(quick, out):
         error = None if m[key] is None else abs(m[key] / measured[key] - 1)
         r.row(f"{name}: {'arrival' if name[0] == 'H' else 'impact'} [s]", m[key], measured[key], error)
     for name in ("H2", "H3", "H4"):
-        r.row(f"{name}: height, largest difference over 0.3-1.0 s / 0.55 m", m[f"{name} height"])
+        r.row(f"{name}: height, largest difference over 0.3-1.0 s / 0.55 m", None, None, m[f"{name} height"])
     force = data["F_box_x"]  # the water comes from +x: the force on the box points to -x
     strongest = int(np.argmax(np.abs(force)))
     r.row(f"strongest force on the box F_x [N] (at t = {t[strongest]:.2f} s)", float(force[strongest]))
@@ -372,13 +372,14 @@ def spheric2(quick, out):
         when = f"at t = {t[np.argmax(p)]:.2f} s; measured at {experiment['t'][np.argmax(q)]:.2f} s"
         r.row(f"{name}: peak P [kPa] ({when})", float(p.max()) / 1000, float(q.max()) / 1000,
               abs(p.max() / q.max() - 1))
+    span = experiment["t"] <= t[-1]  # the record over the run's time
     for name in ("H1", "H2", "H3", "H4"):
         r.panel("t [s]", "H [m]", f"water height at {name}, dp = {case.dp:g} m")
-        r.curve("experiment", experiment["t"], experiment[name], "k-")
+        r.curve("experiment", experiment["t"][span], experiment[name][span], "k-")
         r.curve("taichisph", t, data[name])
     for name in ("P1", "P3"):
         r.panel("t [s]", "P [kPa]", f"pressure at {name} on the box")
-        r.curve("experiment", experiment["t"], experiment[name] / 1000, "k-")
+        r.curve("experiment", experiment["t"][span], experiment[name][span] / 1000, "k-")
         r.curve("taichisph", t, data[name] / 1000)
     return r
 
@@ -394,8 +395,9 @@ def spheric2_study(quick, out):
     dps = SPHERIC2_DPS[:-1] if quick else SPHERIC2_DPS
     r.panel("dp [m]", "lag [s]", "arrival after the experiment's")
     heights = [r.panel("t [s]", "H [m]", f"water height at {name}, finest dp") for name in ("H3", "H2", "H4")]
+    span = experiment["t"] <= SPHERIC2_END
     for name, panel in zip(("H3", "H2", "H4"), heights):
-        r.curve("experiment", experiment["t"], experiment[name], "k-", panel=panel)
+        r.curve("experiment", experiment["t"][span], experiment[name][span], "k-", panel=panel)
     for (label, (folder, overrides)), style in zip(SPHERIC2_STUDY.items(), ("o-", "s--", "^:")):
         lags = {name: [] for name, _ in SPHERIC2_ARRIVALS}
         for dp in dps:
@@ -412,7 +414,8 @@ def spheric2_study(quick, out):
                 r.row(f"{name} {'arrival' if name[0] == 'H' else 'impact'} [s], {label}, dp {dp:g}", m[key],
                       measured[key], None if m[key] is None else abs(m[key] / measured[key] - 1))
             for name in ("H2", "H3", "H4"):
-                r.row(f"{name} height, largest difference / 0.55 m, {label}, dp {dp:g}", m[f"{name} height"])
+                r.row(f"{name} height, largest difference / 0.55 m, {label}, dp {dp:g}", None, None,
+                      m[f"{name} height"])
         for name in ("H3", "H2", "P1"):
             r.curve(f"{name}, {label}", np.array(dps), np.array(lags[name]), style, panel=0)
         for name, panel in zip(("H3", "H2", "H4"), heights):
