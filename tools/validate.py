@@ -324,7 +324,7 @@ def spheric2_measures(t, series, experiment):
     time each of SPHERIC2_ARRIVALS reaches its level, and at H2, H3 and H4 the largest difference
     from the measured height over SPHERIC2_WINDOW (the experiment interpolated to the run's gauge
     times), over the column's depth."""
-    out = {f"{name} arrival": first_time(t, series[name], level) for name, level in SPHERIC2_ARRIVALS}
+    out = spheric2_arrivals(t, series)
     w = (t >= SPHERIC2_WINDOW[0]) & (t <= SPHERIC2_WINDOW[1])
     for name in ("H2", "H3", "H4"):
         measured = np.interp(t[w], experiment["t"], experiment[name])
@@ -332,11 +332,14 @@ def spheric2_measures(t, series, experiment):
     return out
 
 
+def spheric2_arrivals(t, series):
+    """{"<gauge> arrival": the first time it reaches its level} for SPHERIC2_ARRIVALS."""
+    return {f"{name} arrival": first_time(t, series[name], level) for name, level in SPHERIC2_ARRIVALS}
+
+
 def spheric2_experiment():
     data = ref.read_csv("kleefsman2005_spheric2.csv")
-    t = data["t"]
-    arrivals = {f"{name} arrival": first_time(t, data[name], level) for name, level in SPHERIC2_ARRIVALS}
-    return data, arrivals
+    return data, spheric2_arrivals(data["t"], data)
 
 
 SPHERIC2_DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_spheric2.csv, MARIN's record as "
