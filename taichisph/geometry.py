@@ -77,8 +77,7 @@ def build_particles(case):
             for _, solid in boundaries:
                 pts = pts[~solid.shape.covers(pts, dp)]
             rho = hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1])
-            vel = np.tile(np.asarray(body.velocity or [0.0] * dim), (len(pts), 1))
-            parts.append((pts, vel, rho, FLUID, index))
+            parts.append([pts, rho, FLUID, index, body.velocity])
     reach = 2 * smoothing_length(case)
     for index, body in boundaries:
         pts = body.shape.boundary_points(dp)
@@ -87,21 +86,34 @@ def build_particles(case):
             lo, hi = np.asarray(fluid.shape.min[:-1]), np.asarray(fluid.shape.max[:-1])
             near = np.all((pts[:, :-1] > lo - reach) & (pts[:, :-1] < hi + reach), axis=1)
             depth = np.where(near, np.maximum(depth, fluid.shape.max[-1] - pts[:, -1]), depth)
-        parts.append((pts, np.zeros_like(pts), hydrostatic(depth), BOUNDARY, index))
-    parts.sort(key=lambda p: p[3])  # fluid first
-    pos = np.concatenate([p[0] for p in parts])
-    n = len(pos)
+        parts.append([pts, hydrostatic(depth), BOUNDARY, index, None])
+    parts.sort(key=lambda p: p[2])  # fluid first
+    sizes = [len(p[0]) for p in parts]
+    n = sum(sizes)
+    vel = np.zeros((n, dim))
+    for (_, _, _, _, velocity), start, size in zip(parts, np.cumsum([0] + sizes), sizes):
+        if velocity:
+            vel[start:start + size] = velocity
     particles = Particles(
-        pos=pos,
-        vel=np.concatenate([p[1] for p in parts]),
-        rho=np.concatenate([p[2] for p in parts]),
+        pos=_joined(parts, 0),
+        vel=vel,
+        rho=_joined(parts, 1),
         mass=np.full(n, phys.rho0 * dp ** dim),
-        kind=np.concatenate([np.full(len(p[0]), p[3], np.int32) for p in parts]),
-        body=np.concatenate([np.full(len(p[0]), p[4], np.int32) for p in parts]),
+        kind=np.repeat(np.array([p[2] for p in parts], np.int32), sizes),
+        body=np.repeat(np.array([p[3] for p in parts], np.int32), sizes),
     )
     if phys.boundary == "mdbc":
         particles.wall = mirror_offsets(case, particles, reach)
     return particles
+
+
+def _joined(parts, column):
+    """One column of every part, end to end; each part's copy is let go on the way, so that a
+    build of millions of particles holds one copy of them, not two."""
+    joined = np.concatenate([p[column] for p in parts])
+    for p in parts:
+        p[column] = None
+    return joined
 
 
 def still_water_height(case):

@@ -30,8 +30,19 @@ def lattice(lo, hi, dp):
     for a, b in zip(lo, hi):
         n = max(1, int(math.floor((b - a) / dp + 1e-6)))
         axes.append(a + (np.arange(n) + 0.5) * dp)
-    grids = np.meshgrid(*axes, indexing="ij")
-    return np.stack([g.transpose().ravel() for g in grids], axis=1)
+    return lattice_of(axes)
+
+
+def lattice_of(axes):
+    """Every combination of the coordinates in `axes` (one array per axis), x varying fastest, as
+    an (N, dim) array written in place: a build of millions of points holds no copy besides it."""
+    shape = tuple(len(values) for values in reversed(axes))  # the last axis slowest
+    points = np.empty(shape + (len(axes),))
+    for a, values in enumerate(axes):
+        view = [1] * len(axes)
+        view[len(axes) - 1 - a] = len(values)
+        points[..., a] = values.reshape(view)
+    return points.reshape(-1, len(axes))
 
 
 def ball_offsets(radius, dim):
@@ -107,11 +118,15 @@ class TankShape:
             inner = lo[a] + (np.arange(n) + 0.5) * dp
             axes.append(np.concatenate([lower[::-1], inner, upper]))
             outside.append(np.concatenate([np.ones(len(lower), bool), np.zeros(n, bool), np.ones(len(upper), bool)]))
-        grids = np.meshgrid(*axes, indexing="ij")
-        flags = np.meshgrid(*outside, indexing="ij")
-        pts = np.stack([g.transpose().ravel() for g in grids], axis=1)
-        wall = np.any(np.stack([f.transpose().ravel() for f in flags], axis=1), axis=1)
-        return pts[wall]
+        # One plane of the last (slowest) axis at a time: the box around the walls holds many times
+        # their points (twenty at a 3D tank's 400 dp), and only the walls are ever held.
+        plane = lattice_of(axes[:-1])
+        plane_wall = np.any(lattice_of(outside[:-1]), axis=1)
+        rows = []
+        for value, out in zip(axes[-1], outside[-1]):
+            chosen = plane if out else plane[plane_wall]
+            rows.append(np.column_stack([chosen, np.full(len(chosen), value)]))
+        return np.concatenate(rows)
 
     def covers(self, points, dp):
         """None: the walls are outside the interior, where the fluid goes."""

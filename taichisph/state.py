@@ -28,6 +28,18 @@ GHOST_LOWER, GHOST_UPPER = 2, 4         # a ghost received from the lower / uppe
 SEND_LOWER, SEND_UPPER = 8, 16          # an owned particle within the halo width of that face
 GHOST = GHOST_LOWER | GHOST_UPPER
 SEND = SEND_LOWER | SEND_UPPER
+FILL_ROWS = 1 << 16  # particles per host-to-device copy when a field is filled (see _fill)
+
+
+@ti.kernel
+def _copy_rows(field: ti.template(), rows: ti.types.ndarray(), first: ti.i32, components: ti.template()):
+    """field[first + k] = rows[k] (components > 0: a vector field, rows (k, components))."""
+    for k in range(rows.shape[0]):
+        if ti.static(components == 0):
+            field[first + k] = rows[k]
+        else:
+            for c in ti.static(range(components)):
+                field[first + k][c] = rows[k, c]
 
 
 @ti.data_oriented
@@ -107,22 +119,27 @@ class ParticleState:
         if roles:
             initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
         for name, field in self.carried.items():
-            self._fill(field, initial[name][order], n)
+            self._fill(field, initial[name], n, order)
         self.excluded.fill(0)
         self.n_live[None] = n
         self.n_fluid[None] = particles.n_fluid
 
     @staticmethod
-    def _fill(field, values, n):
-        """Slots [0, n) of `field` from `values`, in the field's own dtype; a cast that would change
-        the kind of number (fractions into an integer field) is an error, not a truncation."""
+    def _fill(field, values, n, order=None):
+        """Slots [0, n) of `field` from `values` (taken in `order` if given), in the field's own
+        dtype, and zero beyond; a cast that would change the kind of number (fractions into an
+        integer field) is an error, not a truncation. The copy goes FILL_ROWS particles at a
+        time: no full-size host copy is made, and Taichi, which keeps the arguments of the call
+        that compiled a kernel, keeps one block, not the field's contents."""
         dtype = to_numpy_type(field.dtype)
         values = np.asarray(values)
         if not np.can_cast(values.dtype, dtype, casting="same_kind"):
             raise TypeError(f"cannot fill a {np.dtype(dtype).name} field from {values.dtype.name} values")
-        full = np.zeros(field.shape + ((field.n,) if getattr(field, "n", None) else ()), dtype=dtype)
-        full[:n] = values
-        field.from_numpy(full)
+        field.fill(0)
+        for first in range(0, n, FILL_ROWS):
+            rows = slice(first, min(first + FILL_ROWS, n))
+            block = values[rows] if order is None else values[order[rows]]
+            _copy_rows(field, np.ascontiguousarray(block, dtype=dtype), first, getattr(field, "n", None) or 0)
 
     def add_carried(self, **fields):
         self.carried.update(fields)
