@@ -11,7 +11,9 @@ per stage (NL, PI, SU). Speed is measured here, never asserted in tests.
 Columns: particles (all, fluid and boundary), particle-steps per second (all particles over the
 wall time of the steps), neighbours per fluid particle within 2h, pairs/s (fluid neighbour pairs
 per second of PI, each ordered pair counted, so symmetric and gather compare as work done),
-the time per stage, and the bytes per particle of every stage's fields; `steal`, the share of the
+the time per stage, the bytes per particle of every stage's fields, the process's peak resident
+memory so far over the particles (`peak B/p`: give --sizes in ascending order) and the seconds
+the case took to build (`build s`: particles, fields, first neighbour list); `steal`, the share of the
 machine's CPU time that its hypervisor gave to other guests during the steps (Linux /proc/stat; on
 these shared machines 0-50 %, and what moves the wall figures by up to 2x within an hour), and
 `cpu p-s/s`, particle-steps per second of this process's CPU time times the thread count: the rate
@@ -52,6 +54,17 @@ def spacing_for(target, overrides, path=CASE):
         n = build_particles(ts.load_case(path, {**overrides, "dp": dp})).n
         dp *= (n / target) ** (1 / 3)
     return dp
+
+
+def peak_memory():
+    """The process's peak resident memory so far, in bytes (Linux and macOS report it in
+    different units), or NaN where the resource module is missing."""
+    try:
+        import resource
+    except ImportError:
+        return float("nan")
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak if sys.platform == "darwin" else peak * 1024
 
 
 def neighbours_per_particle(sim):
@@ -109,8 +122,10 @@ def steal_share(before, after):
 
 
 def measure(dp, threads, steps, overrides, path=CASE):
+    start = time.perf_counter()
     case = ts.load_case(path, {**overrides, "dp": dp, "solver.threads": threads})
     sim = ts.Simulation(case, outputs=False)
+    build = time.perf_counter() - start
     g = float(np.linalg.norm(case.physics.gravity))
     flow = np.zeros(case.dim)
     flow[0] = np.sqrt(2 * g * still_water_height(case))
@@ -135,20 +150,24 @@ def measure(dp, threads, steps, overrides, path=CASE):
         "neighbours": nbrs,
         "pairs_per_s": n_fluid * nbrs * evaluations * steps / (seconds["PI"] or 1e-12),
         "bytes_per_particle": bytes_per_particle(sim),
+        "peak_bytes_per_particle": peak_memory() / n_live,
+        "build_s": build,
         "verlet_builds_per_step": (sim.verlet.builds - builds) / steps if sim.verlet else 1.0,
         "ms_per_step": 1e3 * wall / steps, **{f"{k}_ms": v for k, v in per_step.items()},
     }
 
 
 HEADER = (f"{'particles':>10} {'fluid':>8} {'thr':>3} {'p-steps/s':>11} {'steal':>5} {'cpu p-s/s':>11} "
-          f"{'nbrs':>6} {'pairs/s':>9} {'ms/step':>8} {'NL ms':>7} {'PI ms':>8} {'SU ms':>7} {'B/part':>6}")
+          f"{'nbrs':>6} {'pairs/s':>9} {'ms/step':>8} {'NL ms':>7} {'PI ms':>8} {'SU ms':>7} {'B/part':>6} "
+          f"{'peak B/p':>8} {'build s':>7}")
 
 
 def row_text(r):
     return (f"{r['particles']:>10} {r['fluid']:>8} {r['threads']:>3} {r['particle_steps_per_s']:>11,.0f} "
             f"{100 * r['steal']:>4.0f}% {r['cpu_particle_steps_per_s']:>11,.0f} "
             f"{r['neighbours']:>6.1f} {r['pairs_per_s'] / 1e6:>8.1f}M {r['ms_per_step']:>8.1f} "
-            f"{r['NL_ms']:>7.1f} {r['PI_ms']:>8.1f} {r['SU_ms']:>7.1f} {r['bytes_per_particle']:>6.0f}")
+            f"{r['NL_ms']:>7.1f} {r['PI_ms']:>8.1f} {r['SU_ms']:>7.1f} {r['bytes_per_particle']:>6.0f} "
+            f"{r['peak_bytes_per_particle']:>8.0f} {r['build_s']:>7.1f}")
 
 
 # The study's variants (Domínguez et al. 2015, "Optimisation and SPH tricks", sections 2-3), each
