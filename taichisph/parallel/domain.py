@@ -8,8 +8,10 @@ role bits).
 - NL, once a step (`redistribute`): owned particles that left the slab migrate to their new owner
   (all carried fields, so a Verlet integrator's v^{n-1} goes with them), the old ghosts go, the
   particles within the halo width of a face are sent to that neighbour as its new ghosts, and the
-  one sort of the step puts owned particles and ghosts into the cells. Both sides list a halo in particle-id order,
-  so a refresh sends only the moving fields, slot to slot, with no ids.
+  one sort of the step puts owned particles and ghosts into the cells. Every message is a typed
+  buffer of the packed particles (mpi4py's buffer calls: no pickles); a receive learns its size
+  from an all-to-all of the counts (migration) or by probing (halos). Both sides list a halo in
+  particle-id order, so a refresh sends only the moving fields, slot to slot, with no ids.
 - PI (`interact`): the first PI after NL sees fresh ghosts; any later one in the step (the
   symplectic corrector's) refreshes positions, velocities and densities (and sub-particle
   stresses, sph/sps.py) first, overlapped with the interior particles' PI: post the exchange,
@@ -42,14 +44,21 @@ LOWER, UPPER = 0, 1
 RELAXATION = 0.5  # share of the way a face moves towards its balanced place at a rebalance
 TAG = {LOWER: 11, UPPER: 12}  # a message sent to the lower neighbour carries TAG[LOWER]
 FROM_TAG = {LOWER: TAG[UPPER], UPPER: TAG[LOWER]}  # ... so what the lower one sends us, TAG[UPPER]
+SWAP_TAG = 100  # the NL halo's messages: tags from here, apart from the refresh's
+
+
+def offsets(counts):
+    """Where each of consecutive blocks of `counts` begins."""
+    return np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
 
 
 @ti.data_oriented
 class SlabDomain:
     def __init__(self, comm, state, grid, forces, plan, balance, balance_every, integrator):
         from mpi4py import MPI
+        from mpi4py.util.dtlib import from_numpy_dtype
 
-        self.MPI, self.comm = MPI, comm
+        self.MPI, self.comm, self.mpi_type = MPI, comm, from_numpy_dtype
         self.rank, self.size = comm.Get_rank(), comm.Get_size()
         self.state, self.grid, self.forces = state, grid, forces
         self.plan, self.axis, self.dim = plan, plan.axis, state.dim
@@ -227,21 +236,20 @@ class SlabDomain:
         ghost = (role & GHOST) != 0
         owner = slabs.owners(coord, self.faces)
         leaving = ~ghost & (excluded == 0) & (owner != self.rank)
-        outgoing = [None] * self.size
-        for dest in np.unique(owner[leaving]):
-            outgoing[dest] = self.pack(np.nonzero(leaving & (owner == dest))[0])
+        emigrants = np.nonzero(leaving)[0]
+        emigrants = emigrants[np.argsort(owner[emigrants], kind="stable")]  # by destination, slot order within
+        outgoing = self.pack(emigrants), np.bincount(owner[emigrants], minlength=self.size)
         self._clear_sent()
         gone = np.nonzero(ghost | leaving)[0].astype(np.int32)
         if len(gone):  # the sort below removes them (and the excluded)
             self._drop(gone)
         staying = ~ghost & ~leaving & (excluded == 0)
         owned = [(np.nonzero(staying)[0], coord[staying], pid[staying])]  # (slot, coordinate, id)
-        for message in self.comm.alltoall(outgoing):
-            if message is not None and len(message[0]):
-                first = int(self.state.n_live[None])
-                self.append(message, 0)
-                owned.append((first + np.arange(len(message[0])), message[0][:, self.coord_column],
-                               message[1][:, self.pid_column]))
+        reals, ints = self._migrate(*outgoing)
+        if len(reals):  # from every other rank, in rank order
+            first = int(self.state.n_live[None])
+            self.append((reals, ints), 0)
+            owned.append((first + np.arange(len(reals)), reals[:, self.coord_column], ints[:, self.pid_column]))
         middle = wallclock.perf_counter()
         self._exchange_ghosts(*(np.concatenate(parts) for parts in zip(*owned)))
         sort = wallclock.perf_counter()
@@ -252,14 +260,28 @@ class SlabDomain:
         self.seconds["migration"] += middle - start
         self.seconds["halo"] += (sort - middle) + (wallclock.perf_counter() - indexing)
 
+    def _migrate(self, message, counts):
+        """All-to-all of the emigrants: `message` (reals, ints) holds counts[r] particles for
+        each rank r, in rank order; returns what the others send here, in rank order. Only the
+        counts and the two typed buffers cross (MPI's v-variant, no pickles)."""
+        incoming = np.zeros(self.size, np.int64)
+        self.comm.Alltoall(np.asarray(counts, np.int64), incoming)
+        received = []
+        for sent in message:
+            width = sent.shape[1]
+            got = np.empty((int(incoming.sum()), width), sent.dtype)
+            self.comm.Alltoallv([sent, (counts * width, offsets(counts) * width)],
+                                [got, (incoming * width, offsets(incoming) * width)])
+            received.append(got)
+        return tuple(received)
+
     def _exchange_ghosts(self, slots, coord, pid):
         """Send each neighbour the owned particles (`slots`, with their axis coordinate and id)
         within the halo width of the face between them, in id order; append what they send as
         ghosts."""
-        requests = []
+        outgoing = {}
         for side, bit in ((LOWER, SEND_LOWER), (UPPER, SEND_UPPER)):
-            other = self.neighbours[side]
-            if other is None:
+            if self.neighbours[side] is None:
                 continue
             if side == LOWER:
                 near = coord < self.faces[self.rank - 1] + self.halo_width
@@ -268,13 +290,33 @@ class SlabDomain:
             chosen = slots[near][np.argsort(pid[near], kind="stable")].astype(np.int32)
             if len(chosen):
                 self._mark_sent(chosen, bit)
-            requests.append(self.comm.isend(self.pack(chosen), dest=other, tag=TAG[side]))
+            outgoing[side] = self.pack(chosen)
+        received = self._swap(outgoing)
         for side, origin in ((LOWER, GHOST_LOWER), (UPPER, GHOST_UPPER)):
-            other = self.neighbours[side]
-            if other is not None:
-                self.append(self.comm.recv(source=other, tag=FROM_TAG[side]), origin)
-        for request in requests:
-            request.wait()
+            if side in received:
+                self.append(received[side], origin)
+
+    def _swap(self, outgoing):
+        """Each neighbour side's message (reals, ints) sent, the neighbour's to us received, as typed
+        buffers (tags from SWAP_TAG, two per side: reals, ints); each receive is sized by probing
+        the message that came, so no count goes first."""
+        requests = []
+        for side, message in outgoing.items():
+            for k, sent in enumerate(message):
+                requests.append(self.comm.Isend(sent, dest=self.neighbours[side], tag=SWAP_TAG + 2 * TAG[side] + k))
+        received, status = {}, self.MPI.Status()
+        for side, message in outgoing.items():
+            got = []
+            for k, sent in enumerate(message):
+                source, tag = self.neighbours[side], SWAP_TAG + 2 * FROM_TAG[side] + k
+                self.comm.Probe(source=source, tag=tag, status=status)
+                width = sent.shape[1]
+                buf = np.empty((status.Get_count(self.mpi_type(sent.dtype)) // width, width), sent.dtype)
+                self.comm.Recv(buf, source=source, tag=tag)
+                got.append(buf)
+            received[side] = tuple(got)
+        self.MPI.Request.Waitall(requests)
+        return received
 
     def _index_halo(self):
         """After the sort: the slots to send on a refresh, and to receive into, in id order."""
