@@ -73,6 +73,11 @@ GAUGE = Section({
                            "fluid (pressure and velocity gauges). Under DBC the probe sits 1.5 h along it; "
                            "under mDBC a pressure sensor reads the face itself"),
     "body": Text(default=None, doc="the name of the boundary body a force gauge measures"),
+    "measure": Choice(["surface", "volume"], default="surface",
+                      doc="what a height gauge reads: surface, the highest point where the fluid fraction "
+                          "passes 0.5 (as DualSPHysics' swl gauges: a film one particle thick reads as dry); volume, the water's volume per unit area above the line's foot, "
+                          "the fluid fraction integrated along the line (a film of any thickness reads its "
+                          "thickness)"),
 }, doc="measurements written to gauges.csv every time.gauge_every")
 
 SCHEMA = Section({
@@ -325,6 +330,8 @@ def _check_gauges(case, ctx):
             raise CaseError(_join(path, "at"), gauge.at, f"no 'at' for a {gauge.type} gauge")
         if gauge.wall_normal is not None:
             _check_wall_normal(gauge, _join(path, "wall_normal"), ctx)
+        if gauge.measure != "surface" and gauge.type != "height":
+            raise CaseError(_join(path, "measure"), gauge.measure, f"no 'measure' for a {gauge.type} gauge")
         if gauge.type == "force":
             bodies = sorted(g.name for g in case.geometry if g.name and g.role != "fluid")
             if gauge.body is None or gauge.body not in bodies:

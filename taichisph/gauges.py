@@ -11,6 +11,11 @@
   rule, exact for a linear field on a half-full kernel), through the equation of state.
 - height along a vertical line: the highest point where the fluid fraction sum_b V_b W passes 0.5,
   sampled every dp/4 and interpolated linearly between samples (the bottom of the line if none).
+  A film one particle thick never passes 0.5 (in 3D with Wendland at h = sqrt(3) dp it peaks at
+  0.43), so this reads a thin tongue of water as dry until it is two particles thick. With
+  `measure: volume`, the line starts 2h below the domain's floor and the gauge reads the fraction
+  integrated along it (trapezoids): sum_b V_b times W integrated over the line, the volume of water
+  per unit area over the line's foot, which for a film of n layers is n dp whatever n.
 - force on a named boundary body: the sum over its particles of the force the fluid exerts on
   them (pressure and viscous terms of the momentum equation, sph/forces.py).
 """
@@ -149,11 +154,15 @@ class HeightGauge(Gauge):
     def __init__(self, spec, case):
         super().__init__(spec, [spec.name])
         v = case.dim - 1
-        self.z = np.arange(case.domain.min[v], case.domain.max[v] + 0.125 * case.dp, 0.25 * case.dp)
+        self.by_volume = spec.measure == "volume"
+        foot = case.domain.min[v] - (2 * smoothing_length(case) if self.by_volume else 0.0)
+        self.z = np.arange(foot, case.domain.max[v] + 0.125 * case.dp, 0.25 * case.dp)
         self.points = np.column_stack([np.tile(spec.at, (len(self.z), 1)), self.z])
 
     def values(self, readings):
         frac = readings.probe[0][self.first:self.first + len(self.z)]
+        if self.by_volume:
+            return [float(np.sum(0.5 * (frac[1:] + frac[:-1]) * np.diff(self.z)))]
         return [surface_height(self.z, frac)]
 
 

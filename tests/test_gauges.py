@@ -108,3 +108,33 @@ def test_body_loads_are_the_sums_of_their_particles_forces(quiet, monkeypatch, d
         assert scale > 0
         np.testing.assert_allclose(force[k], load[mine].sum(axis=0), rtol=0, atol=1e-12 * scale)
         np.testing.assert_allclose(torque[k], moment.sum(axis=0), rtol=0, atol=1e-12 * scale)
+
+
+def test_a_height_gauge_by_volume_reads_a_thin_film_the_surface_rule_misses(quiet):
+    """3D, Wendland, dp = 0.05 (h = sqrt(3) dp): films of one, two and three particle layers on
+    the floor, each 8 dp wide, a gauge at each centre. By volume each reads its thickness n dp
+    (the lattice sum of the kernel projected on the floor is 1 to a fraction of a percent; 1 %
+    allowed). By the surface rule (fluid fraction 0.5) one layer reads as dry (its fraction peaks
+    at 0.43), two and three read their thickness to a quarter dp."""
+    dp = 0.05
+    films = [(0.0, 1), (0.5, 2), (1.0, 3)]  # (x of the film's start, layers)
+    raw = {"dim": 3, "dp": dp, "domain": {"min": [0, 0, 0], "max": [1.4, 0.4, 0.5]}, "time": {"end": 0.1},
+           "physics": {"gravity": [0.0, 0.0, 0.0], "speed_of_sound": 10.0}, "solver": {"precision": "f64"},
+           "geometry": [{"fluid": {"box": {"min": [x, 0, 0], "max": [x + 8 * dp, 0.4, n * dp]}}} for x, n in films],
+           "gauges": [g for x, n in films for g in (
+               {"type": "height", "name": f"S{n}", "at": [x + 4 * dp, 0.2]},
+               {"type": "height", "name": f"V{n}", "at": [x + 4 * dp, 0.2], "measure": "volume"})]}
+    values = ts.Simulation(case_from_dict(raw, quiet), outputs=False).gauge_values()
+    for _, n in films:
+        assert values[f"V{n}"] == pytest.approx(n * dp, rel=0.01), n
+    assert values["S1"] == 0.0  # the foot of the line: the domain's floor
+    assert values["S2"] == pytest.approx(2 * dp, abs=0.25 * dp)
+    assert values["S3"] == pytest.approx(3 * dp, abs=0.25 * dp)
+
+
+def test_measure_is_for_height_gauges_only(quiet):
+    raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.1},
+           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [1, 0.5]}}}],
+           "gauges": [{"type": "pressure", "name": "P", "at": [0.5, 0.2], "measure": "volume"}]}
+    with pytest.raises(ts.CaseError, match=r"gauges\[0\]\.measure.*'volume'.*no 'measure' for a pressure gauge"):
+        case_from_dict(raw, quiet)
