@@ -303,14 +303,13 @@ def yeh_petroff3d(quick, out):
     return r
 
 
+# mDBC's fluid comes to the wall face, and with 2h = 3.5 dp two wall rows leave a truncated kernel that lets
+# water through at the impacts (some 3-5 % by t = 1 s); four rows hold it (none lost by 0.6 s at dp 0.05).
+SPHERIC2_MDBC = {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip", "geometry.1.boundary.layers": 4}
 SPHERIC2_STUDY = {  # label -> (the settings the convergence study compares, as overrides of the case)
     "DBC, alpha 0.1 (the case)": ("dbc_alpha0.1", {}),
-    "mDBC free-slip, alpha 0.01": ("mdbc_free_slip_alpha0.01",
-                                   {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip",
-                                    "physics.viscosity.alpha": 0.01}),
-    "mDBC free-slip, laminar + SPS": ("mdbc_free_slip_sps",
-                                      {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip",
-                                       "physics.viscosity.type": "laminar_sps"}),
+    "mDBC free-slip, alpha 0.01": ("mdbc4_free_slip_alpha0.01", {**SPHERIC2_MDBC, "physics.viscosity.alpha": 0.01}),
+    "mDBC free-slip, laminar + SPS": ("mdbc4_free_slip_sps", {**SPHERIC2_MDBC, "physics.viscosity.type": "laminar_sps"}),
 }
 SPHERIC2_DPS = (0.05, 0.04, 0.03, 0.02)
 SPHERIC2_END = 1.0  # s: the front has reached every gauge, and the heights' window 0.3-1.0 s is whole
@@ -333,8 +332,19 @@ def spheric2_measures(t, series, experiment):
 
 
 def spheric2_arrivals(t, series):
-    """{"<gauge> arrival": the first time it reaches its level} for SPHERIC2_ARRIVALS."""
-    return {f"{name} arrival": first_time(t, series[name], level) for name, level in SPHERIC2_ARRIVALS}
+    """{"<gauge> arrival": the first time it reaches its level} for SPHERIC2_ARRIVALS; for a run
+    with the case's volume gauges (H1_volume, ...), also "<gauge> arrival (volume)": the first time
+    the water's volume per unit area there exceeds the same level (gauges.py)."""
+    out = {f"{name} arrival": first_time(t, series[name], level) for name, level in SPHERIC2_ARRIVALS}
+    for name, level in SPHERIC2_ARRIVALS:
+        if f"{name}_volume" in series_names(series):
+            out[f"{name} arrival (volume)"] = first_time(t, series[f"{name}_volume"], level)
+    return out
+
+
+def series_names(series):
+    """The column names of a gauge record: a dict's keys or a structured array's fields."""
+    return series.dtype.names if hasattr(series, "dtype") else series.keys()
 
 
 def spheric2_experiment():
@@ -344,7 +354,8 @@ def spheric2_experiment():
 
 SPHERIC2_DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_spheric2.csv, MARIN's record as "
                        "SPHERIC distributes it, in 5 ms means). arrival: first t where H exceeds 0.02 m; impact: "
-                       "first t where P exceeds 2 kPa; height: the largest |H - H_measured| over t = 0.3-1.0 s, "
+                       "first t where P exceeds 2 kPa; by volume: the same from the water's volume per unit area over the "
+                       "gauge's line (H1_volume-H4_volume, which see a film one particle thick); height: the largest |H - H_measured| over t = 0.3-1.0 s, "
                        "over the column's depth 0.55 m (the issue's criterion: 10 %). The gauges are in "
                        "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
 
@@ -362,9 +373,11 @@ def spheric2(quick, out):
     shutil.copyfile(os.path.join(case.output.dir, "gauges.csv"), os.path.join(report_dir, "spheric2_gauges.csv"))
     m = spheric2_measures(t, data, experiment)
     for name, level in SPHERIC2_ARRIVALS:
-        key = f"{name} arrival"
-        error = None if m[key] is None else abs(m[key] / measured[key] - 1)
-        r.row(f"{name}: {'arrival' if name[0] == 'H' else 'impact'} [s]", m[key], measured[key], error)
+        for key, how in ((f"{name} arrival", ""), (f"{name} arrival (volume)", ", by volume")):
+            if key in m:
+                error = None if m[key] is None else abs(m[key] / measured[f"{name} arrival"] - 1)
+                r.row(f"{name}: {'arrival' if name[0] == 'H' else 'impact'}{how} [s]", m[key],
+                      measured[f"{name} arrival"], error)
     for name in ("H2", "H3", "H4"):
         r.row(f"{name}: height, largest difference over 0.3-1.0 s / 0.55 m", None, None, m[f"{name} height"])
     force = data["F_box_x"]  # the water comes from +x: the force on the box points to -x
@@ -402,7 +415,7 @@ def spheric2_study(quick, out):
     for name, panel in zip(("H3", "H2", "H4"), heights):
         r.curve("experiment", experiment["t"][span], experiment[name][span], "k-", panel=panel)
     for (label, (folder, overrides)), style in zip(SPHERIC2_STUDY.items(), ("o-", "s--", "^:")):
-        lags = {name: [] for name, _ in SPHERIC2_ARRIVALS}
+        lags = {}
         for dp in dps:
             case, sim = run_case(os.path.join(CASES, "validation", "spheric2_kleefsman.yaml"),
                                  os.path.join(out, f"{folder}_dp{dp:g}"),
@@ -412,15 +425,19 @@ def spheric2_study(quick, out):
             data = gauges(case)
             m = spheric2_measures(data["time"], data, experiment)
             for name, _ in SPHERIC2_ARRIVALS:
-                key = f"{name} arrival"
-                lags[name].append(np.nan if m[key] is None else m[key] - measured[key])
-                r.row(f"{name} {'arrival' if name[0] == 'H' else 'impact'} [s], {label}, dp {dp:g}", m[key],
-                      measured[key], None if m[key] is None else abs(m[key] / measured[key] - 1))
+                for key, how in ((f"{name} arrival", ""), (f"{name} arrival (volume)", " by volume")):
+                    if key not in m:
+                        continue
+                    expected = measured[f"{name} arrival"]
+                    lags.setdefault(name + how, []).append(np.nan if m[key] is None else m[key] - expected)
+                    r.row(f"{name} {'arrival' if name[0] == 'H' else 'impact'}{how} [s], {label}, dp {dp:g}",
+                          m[key], expected, None if m[key] is None else abs(m[key] / expected - 1))
             for name in ("H2", "H3", "H4"):
                 r.row(f"{name} height, largest difference / 0.55 m, {label}, dp {dp:g}", None, None,
                       m[f"{name} height"])
-        for name in ("H3", "H2", "P1"):
-            r.curve(f"{name}, {label}", np.array(dps), np.array(lags[name]), style, panel=0)
+        for name in ("H3", "H2", "P1", "H3 by volume"):
+            if len(lags.get(name, ())) == len(dps):
+                r.curve(f"{name}, {label}", np.array(dps), np.array(lags[name]), style, panel=0)
         for name, panel in zip(("H3", "H2", "H4"), heights):
             r.curve(f"{label}, dp {dps[-1]:g}", data["time"], data[name], panel=panel)
     return r

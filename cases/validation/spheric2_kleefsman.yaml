@@ -22,6 +22,13 @@ gauges:
   - {type: height, name: H2, at: [0.992, 0.5]}
   - {type: height, name: H3, at: [1.488, 0.5]}
   - {type: height, name: H4, at: [2.638, 0.5]}
+  # The same lines by volume: the water's volume per unit area, which reads a thin tongue of water
+  # as its thickness, where H1-H4 (the fraction-0.5 surface, as DualSPHysics' swl gauges) read a
+  # film one particle thick as dry, so their "water above 2 cm" waits for two particle layers.
+  - {type: height, name: H1_volume, at: [0.496, 0.5], measure: volume}
+  - {type: height, name: H2_volume, at: [0.992, 0.5], measure: volume}
+  - {type: height, name: H3_volume, at: [1.488, 0.5], measure: volume}
+  - {type: height, name: H4_volume, at: [2.638, 0.5], measure: volume}
   - {type: pressure, name: P1, at: [0.8245, 0.471, 0.021], wall_normal: [1, 0, 0]}
   - {type: pressure, name: P2, at: [0.8245, 0.471, 0.061], wall_normal: [1, 0, 0]}
   - {type: pressure, name: P3, at: [0.8245, 0.471, 0.101], wall_normal: [1, 0, 0]}
