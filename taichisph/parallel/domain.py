@@ -39,6 +39,7 @@ from ..output import atomic_path
 from ..sph.forces import ALL, FACE, INTERIOR
 from ..state import GHOST, GHOST_LOWER, GHOST_UPPER, ROLE_BOUNDARY, SEND, SEND_LOWER, SEND_UPPER
 from . import slabs
+from .compact import Compactor
 
 LOWER, UPPER = 0, 1
 RELAXATION = 0.5  # share of the way a face moves towards its balanced place at a rebalance
@@ -62,16 +63,18 @@ class SlabDomain:
         self.rank, self.size = comm.Get_rank(), comm.Get_size()
         self.state, self.grid, self.forces = state, grid, forces
         self.plan, self.axis, self.dim = plan, plan.axis, state.dim
-        self.faces = np.asarray(plan.faces, dtype=np.float64)
         self.halo_width = plan.halo_width
+        self.face_values = ti.field(ti.f64, max(self.size - 1, 1))  # the faces, on the device
+        self.halo_edges = ti.field(ti.f64, 2)  # where this rank's lower and upper halos begin
+        self.owner = ti.field(ti.i32, state.capacity)  # each slot's owner at the last NL
+        self.compactor = Compactor(state.capacity)
+        self.set_faces(np.asarray(plan.faces, dtype=np.float64))
         self.balance, self.balance_every = balance, balance_every
         self.integrator = integrator
         self.excluded_total = 0      # over all ranks, as of the last count (health checks)
         self.neighbours = {LOWER: self.rank - 1 if self.rank > 0 else None,
                            UPPER: self.rank + 1 if self.rank < self.size - 1 else None}
         self.real_columns, self.int_columns = self._columns(state)
-        self.coord_column = next(first for f, first, _ in self.real_columns if f is state.pos) + self.axis
-        self.pid_column = next(first for f, first, _ in self.int_columns if f is state.pid)
         self.stress_columns = state.sps_tau.n if state.has_sps else 0  # the sub-particle stress PI reads
         self.motion_columns = 2 * self.dim + 1 + self.stress_columns  # pos, vel, rho (, sps_tau)
         self.send_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
@@ -138,22 +141,49 @@ class SlabDomain:
             s.excluded[i] = 0
         s.n_live[None] = first + reals.shape[0]
 
+    @ti.func
+    def _coord(self, i):
+        return ti.cast(self.state.pos[i][self.axis], ti.f64)
+
     @ti.kernel
-    def _drop(self, slots: ti.types.ndarray()):
-        """Mark for the next sort to remove (emigrants, old ghosts): not counted as excluded."""
-        for k in range(slots.shape[0]):
-            self.state.excluded[slots[k]] = 1
+    def _classify(self):
+        """Each live slot's owner by the faces (a coordinate on a face belongs to the slab above
+        it); the owned particles that left the slab flagged for the compactor; those and the
+        ghosts marked for the next sort to remove (not counted as excluded); the SEND bits cleared."""
+        s = self.state
+        for i in range(s.n_live[None]):
+            x, owner = self._coord(i), 0
+            for f in range(self.size - 1):
+                if self.face_values[f] <= x:
+                    owner += 1
+            ghost = (s.role[i] & GHOST) != 0
+            leaving = (not ghost) and s.excluded[i] == 0 and owner != self.rank
+            self.owner[i] = owner
+            self.compactor.flag[i] = ti.cast(leaving, ti.i32)
+            if ghost or leaving:
+                s.excluded[i] = 1
+            s.role[i] &= ~SEND
+
+    @ti.kernel
+    def _flag_near(self, side: ti.template()):
+        """Flag the owned particles within the halo width of the face on `side`."""
+        s = self.state
+        for i in range(s.n_live[None]):
+            near = self._coord(i) >= self.halo_edges[UPPER]
+            if ti.static(side == LOWER):
+                near = self._coord(i) < self.halo_edges[LOWER]
+            self.compactor.flag[i] = ti.cast(near and s.excluded[i] == 0 and (s.role[i] & GHOST) == 0, ti.i32)
+
+    @ti.kernel
+    def _flag_role(self, bit: ti.i32):
+        s = self.state
+        for i in range(s.n_live[None]):
+            self.compactor.flag[i] = ti.cast((s.role[i] & bit) != 0, ti.i32)
 
     @ti.kernel
     def _mark_sent(self, slots: ti.types.ndarray(), bit: ti.i32):
         for k in range(slots.shape[0]):
             self.state.role[slots[k]] |= bit
-
-    @ti.kernel
-    def _clear_sent(self):
-        s = self.state
-        for i in range(s.n_live[None]):
-            s.role[i] &= ~SEND
 
     @ti.kernel
     def _pack_motion(self, slots: ti.types.ndarray(), buf: ti.types.ndarray()):
@@ -230,28 +260,18 @@ class SlabDomain:
 
     def redistribute(self):
         """NL's multi-process part and the sort: migrate, replace the ghosts, sort once, index
-        the halo."""
+        the halo. The particles to send are chosen on the device (compact.py): what comes to the
+        host is their slots and ids, O(halo), never the whole layout."""
         start = wallclock.perf_counter()
-        coord, role, pid, excluded = self.layout()
-        ghost = (role & GHOST) != 0
-        owner = slabs.owners(coord, self.faces)
-        leaving = ~ghost & (excluded == 0) & (owner != self.rank)
-        emigrants = np.nonzero(leaving)[0]
-        emigrants = emigrants[np.argsort(owner[emigrants], kind="stable")]  # by destination, slot order within
-        outgoing = self.pack(emigrants), np.bincount(owner[emigrants], minlength=self.size)
-        self._clear_sent()
-        gone = np.nonzero(ghost | leaving)[0].astype(np.int32)
-        if len(gone):  # the sort below removes them (and the excluded)
-            self._drop(gone)
-        staying = ~ghost & ~leaving & (excluded == 0)
-        owned = [(np.nonzero(staying)[0], coord[staying], pid[staying])]  # (slot, coordinate, id)
-        reals, ints = self._migrate(*outgoing)
+        self._classify()
+        emigrants, owner = self.compactor.selected(self.n_live(), self.owner)
+        by_destination = np.argsort(owner, kind="stable")  # slot order within each destination
+        emigrants, owner = emigrants[by_destination], owner[by_destination]
+        reals, ints = self._migrate(self.pack(emigrants), np.bincount(owner, minlength=self.size))
         if len(reals):  # from every other rank, in rank order
-            first = int(self.state.n_live[None])
             self.append((reals, ints), 0)
-            owned.append((first + np.arange(len(reals)), reals[:, self.coord_column], ints[:, self.pid_column]))
         middle = wallclock.perf_counter()
-        self._exchange_ghosts(*(np.concatenate(parts) for parts in zip(*owned)))
+        self._exchange_ghosts()
         sort = wallclock.perf_counter()
         self.grid.update()  # NL's own work, as in a single process: not booked here
         indexing = wallclock.perf_counter()
@@ -259,6 +279,19 @@ class SlabDomain:
         self.fresh = True
         self.seconds["migration"] += middle - start
         self.seconds["halo"] += (sort - middle) + (wallclock.perf_counter() - indexing)
+
+    def n_live(self):
+        return int(self.state.n_live[None])
+
+    def set_faces(self, faces):
+        """The slab faces, on the host and the device, with this rank's halo edges."""
+        self.faces = faces
+        padded = np.zeros(self.face_values.shape[0])
+        padded[:len(faces)] = faces
+        self.face_values.from_numpy(padded)
+        lower = faces[self.rank - 1] + self.halo_width if self.rank > 0 else -np.inf
+        upper = faces[self.rank] - self.halo_width if self.rank < self.size - 1 else np.inf
+        self.halo_edges.from_numpy(np.array([lower, upper]))
 
     def _migrate(self, message, counts):
         """All-to-all of the emigrants: `message` (reals, ints) holds counts[r] particles for
@@ -275,19 +308,16 @@ class SlabDomain:
             received.append(got)
         return tuple(received)
 
-    def _exchange_ghosts(self, slots, coord, pid):
-        """Send each neighbour the owned particles (`slots`, with their axis coordinate and id)
-        within the halo width of the face between them, in id order; append what they send as
-        ghosts."""
+    def _exchange_ghosts(self):
+        """Send each neighbour the owned particles within the halo width of the face between
+        them, in id order; append what they send as ghosts."""
         outgoing = {}
         for side, bit in ((LOWER, SEND_LOWER), (UPPER, SEND_UPPER)):
             if self.neighbours[side] is None:
                 continue
-            if side == LOWER:
-                near = coord < self.faces[self.rank - 1] + self.halo_width
-            else:
-                near = coord >= self.faces[self.rank] - self.halo_width
-            chosen = slots[near][np.argsort(pid[near], kind="stable")].astype(np.int32)
+            self._flag_near(side)
+            chosen, pid = self.compactor.selected(self.n_live(), self.state.pid)
+            chosen = chosen[np.argsort(pid, kind="stable")]
             if len(chosen):
                 self._mark_sent(chosen, bit)
             outgoing[side] = self.pack(chosen)
@@ -320,11 +350,13 @@ class SlabDomain:
 
     def _index_halo(self):
         """After the sort: the slots to send on a refresh, and to receive into, in id order."""
-        _, role, pid, _ = self.layout()
         for side, send_bit, ghost_bit in ((LOWER, SEND_LOWER, GHOST_LOWER), (UPPER, SEND_UPPER, GHOST_UPPER)):
             for table, bit in ((self.send_slots, send_bit), (self.ghost_slots, ghost_bit)):
-                slots = np.nonzero(role & bit)[0]
-                table[side] = slots[np.argsort(pid[slots], kind="stable")].astype(np.int32)
+                if self.neighbours[side] is None:
+                    continue
+                self._flag_role(bit)
+                slots, pid = self.compactor.selected(self.n_live(), self.state.pid)
+                table[side] = slots[np.argsort(pid, kind="stable")]
 
     def interact(self):
         """PI with current ghosts; the global time-step maxima into forces.stats."""
@@ -393,7 +425,7 @@ class SlabDomain:
         self.comm.Allreduce(self.MPI.IN_PLACE, hist, op=self.MPI.SUM)
         counts = self.comm.allgather((int(owned.sum()), int(fluid.sum())))
         target = slabs.faces_from_histogram(edges, hist, self.size, self.halo_width)
-        self.faces = slabs.relax_faces(self.faces, target, RELAXATION, edges, self.halo_width)
+        self.set_faces(slabs.relax_faces(self.faces, target, RELAXATION, edges, self.halo_width))
         self.history.append((step, self.faces.copy(), counts, times))
         self.compute_seconds = 0.0
         self.seconds["balance"] += wallclock.perf_counter() - start
