@@ -881,11 +881,12 @@ def main(argv=None):
     for name in names:
         start = time.perf_counter()
         run = STUDIES[name] if args.study and name in STUDIES else VALIDATIONS[name]
-        result = run(args.quick, os.path.join(args.out, "runs", result_name(name, args.study)))
-        image = None if args.no_plots else plot(result, os.path.join(figures, f"{name}.png"))
+        section_name = result_name(name, args.study)  # a study's section sits beside the case's
+        result = run(args.quick, os.path.join(args.out, "runs", section_name))
+        image = None if args.no_plots else plot(result, os.path.join(figures, f"{section_name}.png"))
         link = image and os.path.relpath(image, os.path.dirname(report))
         section = markdown(result, link, args.quick, time.perf_counter() - start)
-        with open(os.path.join(figures, f"{name}.md"), "w") as f:
+        with open(os.path.join(figures, f"{section_name}.md"), "w") as f:
             f.write(section)
         print(section, flush=True)
     sections = [open(os.path.join(figures, f"{n}.md")).read() for n in SECTIONS
