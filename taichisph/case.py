@@ -206,7 +206,7 @@ SCHEMA = Section({
     }, default={}, doc="what a run writes"),
 })
 
-MAX_PARTICLES = 200_000_000
+MAX_PARTICLES = 2 ** 31 - 1  # lattice nodes over the domain: particle slots are 32-bit (sph/verlet.py)
 
 
 # ---------------------------------------------------------------------------- loading
