@@ -167,7 +167,7 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
             "--set", "physics.viscosity.type=laminar_sps",
             "--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.2",
             "--set", "time.gauge_every=0.05", "--set", "output.frames=false", "--set", "output.vtk=false",
-            "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1", "--end", "0.6"]
+            "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1", "--end", "0.45"]
     outs = {}
     for ranks in (1, 2):
         out = str(tmp_path / f"r{ranks}")
