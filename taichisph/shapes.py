@@ -235,8 +235,8 @@ class TerrainShape:
         self.min = [a[0] for a in self.axes] + [float(self.heights.min())]
         self.max = [a[-1] for a in self.axes] + [float(self.heights.max())]
         slopes = np.gradient(self.heights, *self.axes)
-        slopes = slopes if isinstance(slopes, (list, tuple)) else [slopes]
-        self.stretch = np.sqrt(1.0 + sum(g * g for g in slopes))   # 1 / cos(slope) at the nodes
+        self.slopes = slopes if isinstance(slopes, (list, tuple)) else [slopes]   # grad h at the nodes
+        self.stretch = np.sqrt(1.0 + sum(g * g for g in self.slopes))   # 1 / cos(slope) at the nodes
 
     def _at(self, values, horizontal):
         """`values` (given at the grid's nodes) at the points' horizontal coordinates, (bi)linear;
@@ -289,8 +289,15 @@ class TerrainShape:
         return over & (points[:, -1] < surface)
 
     def wall_mirrors(self, points):
-        """Unknown (terrain keeps dynamic boundaries)."""
-        return None
+        """Across the surface, one face (N, 1, dim): twice the way from each point along the normal
+        n = (-grad h, 1) to the surface's tangent plane over it, 2 (h - z) n / |n|^2, with h and
+        grad h (from the nodes, like the heights) at the point's own column."""
+        points = np.asarray(points, dtype=np.float64)
+        horizontal = points[:, :-1]
+        surface, _ = self._at(self.heights, horizontal)
+        normal = np.column_stack([-self._at(g, horizontal)[0] for g in self.slopes] + [np.ones(len(points))])
+        depth = (surface - points[:, -1]) / (normal ** 2).sum(axis=1)
+        return (2.0 * depth[:, None] * normal)[:, None, :]
 
 
 def make_shape(body, origin, default_layers):

@@ -8,9 +8,10 @@ from taichisph.case import CaseError, case_from_dict
 from taichisph.geometry import FLUID, build_particles
 
 
-def case2d(terrain, fluid_top=0.3, dp=0.02, layers=3, **entry):
+def case2d(terrain, fluid_top=0.3, dp=0.02, layers=3, physics=None, **entry):
     return case_from_dict({
         "dim": 2, "dp": dp, "domain": {"min": [0, 0], "max": [2.0, 0.6]}, "time": {"end": 1},
+        **({"physics": physics} if physics else {}),
         "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2.0, fluid_top]}}},
                      {"boundary": {"terrain": terrain, "layers": layers, **entry}, "name": "beach"}]})
 
@@ -103,3 +104,52 @@ def test_bad_terrain_input_names_the_key(tmp_path):
     fails({"file": far}, r"terrain\.file'.*reaches into the domain")
     fails({"file": write_csv(tmp_path / "ok.csv", [[0, 2], [0.1, 0.1]])}, r"boundary\.layers'.*no layers on a solid terrain",
           solid=True)
+
+
+def test_under_mdbc_the_ground_mirrors_across_its_surface(tmp_path):
+    """A plane slope z = 0.05 + 0.2 x: each particle within the kernel's reach of the surface has
+    its mirror node across it, the midpoint on the surface and the offset along its normal
+    (-0.2, 1); those deeper keep dynamic boundaries (no mirror)."""
+    ground = write_csv(tmp_path / "plane.csv", [np.array([0.0, 2.0]), np.array([0.05, 0.45])])
+    p = build_particles(case2d({"file": ground}, fluid_top=0.55, layers=4, physics={"boundary": "mdbc"}))
+    beach = p.body == 1
+    pos, wall = p.pos[beach], p.wall[beach]
+    reach = 2 * np.sqrt(2) * 0.02
+    depth = (0.05 + 0.2 * pos[:, 0] - pos[:, 1]) / np.sqrt(1 + 0.2 ** 2)
+    near = depth < reach - 1e-9
+    assert near.sum() > 100 and np.all(np.linalg.norm(wall[~near], axis=1) == 0)
+    middle = pos[near] + 0.5 * wall[near]
+    np.testing.assert_allclose(middle[:, 1], 0.05 + 0.2 * middle[:, 0], atol=1e-12)
+    np.testing.assert_allclose(wall[near, 0] / wall[near, 1], -0.2, rtol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(wall[near], axis=1), 2 * depth[near], rtol=1e-9)
+
+
+
+@pytest.mark.parametrize("wall_velocity", ["free_slip", "body"])
+def test_water_slides_over_free_slip_ground(tmp_path, wall_velocity):
+    """A layer of water 0.2 m deep set sliding at 1 m/s over flat ground under mDBC (artificial
+    viscosity alpha 0.1, whose effective viscosity alpha h c0 / 8 spreads a boundary layer some
+    2 dp thick in 0.15 s): free-slip ground shows the water its own velocity along the surface,
+    through the ground's mirror nodes, so the bottom two rows move with the water above them
+    (within 2 %; the layer as a whole slows by 2 % as its ends spread); ground that shows its own
+    velocity (0) holds them back by some 40 %. (A box floor in its place gives the same to 6
+    digits.)"""
+    import taichisph as ts
+
+    ground = write_csv(tmp_path / "flat.csv", [np.array([0.0, 2.0]), np.array([0.1, 0.1])])
+    raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [2.0, 0.6]}, "time": {"end": 0.15},
+           "physics": {"boundary": "mdbc", "wall_velocity": wall_velocity},
+           "solver": {"threads": 2},
+           "geometry": [{"fluid": {"box": {"min": [0.2, 0.1], "max": [1.2, 0.3]}, "velocity": [1.0, 0.0]}},
+                        {"boundary": {"terrain": {"file": ground}, "layers": 4}, "name": "ground"}],
+           "output": {"dir": str(tmp_path / "out"), "vtk": False, "hdf5": False, "frames": False, "progress_every": 0}}
+    sim = ts.Simulation(case_from_dict(raw))
+    sim.run()
+    p = sim.particles()
+    x, z = p["pos"][:, 0], p["pos"][:, 1]
+    middle = (p["kind"] == 0) & (x > 0.6) & (x < 1.0)  # away from the layer's spreading ends
+    bottom, above = p["vel"][middle & (z < 0.14), 0].mean(), p["vel"][middle & (z > 0.18), 0].mean()
+    if wall_velocity == "free_slip":
+        assert bottom == pytest.approx(above, rel=0.02)
+    else:
+        assert bottom < 0.8 * above
