@@ -46,8 +46,10 @@ def test_cell_list_matches_brute_force(dim, cell, quiet):
 @pytest.mark.parametrize("block", [7, 100])
 def test_the_blocked_prefix_sum_gives_every_bin_its_first_slot(quiet, monkeypatch, block):
     """NL's scan (cells.py): whatever the block size, start[b] is the number of particles in the
-    bins before b (numpy's cumulative sum of the counts), so the sort, and every sum after it, is
-    the same; 7 or 100 bins a block cut this grid's 801 bins into many blocks, the last one short."""
+    bins before b (numpy's cumulative sum of the counts of the particles' bin keys), so the sort,
+    and every sum after it, is the same; 7 or 100 bins a block cut this grid's 801 bins into many
+    blocks, the last one short. The scatter's cursors (the count field, reused) end where the next
+    bin starts."""
     from taichisph.sph import cells
 
     monkeypatch.setattr(cells, "SCAN_BLOCK", block)
@@ -59,9 +61,11 @@ def test_the_blocked_prefix_sum_gives_every_bin_its_first_slot(quiet, monkeypatc
     pos[:n_fluid] = rng.uniform(0.0, 1.0, size=(n_fluid, 2))
     state.pos.from_numpy(pos)
     grid.update()
-    count, start = grid.count.to_numpy(), grid.start.to_numpy()
+    count = np.bincount(grid.key.to_numpy()[:n_live], minlength=grid.n_bins)
+    start = grid.start.to_numpy()
     assert grid.n_bins % block != 0 and grid.n_blocks > 1
     np.testing.assert_array_equal(start, np.concatenate([[0], np.cumsum(count)]))
+    np.testing.assert_array_equal(grid.count.to_numpy(), start[1:])
     assert start[-1] == n_live and count.max() > 1
 
 

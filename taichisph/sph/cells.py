@@ -42,11 +42,10 @@ class CellGrid:
         self.n_bins = 2 * self.n_cells + 1
         self.excluded_bin = 2 * self.n_cells
         cap = state.capacity
-        self.count = ti.field(ti.i32, self.n_bins)
+        self.count = ti.field(ti.i32, self.n_bins)  # particles per bin; after the scan, its next free slot
         self.start = ti.field(ti.i32, self.n_bins + 1)
         self.n_blocks = -(-(self.n_bins + 1) // SCAN_BLOCK)
         self.block_start = ti.field(ti.i32, self.n_blocks)  # the sum of the counts before each block
-        self.cursor = ti.field(ti.i32, self.n_bins)
         self.key = ti.field(ti.i32, cap)
         self.perm = ti.field(ti.i32, cap)
         self.scratch = {}  # one scratch field per (components, dtype) of the carried fields
@@ -156,7 +155,7 @@ class CellGrid:
             ti.atomic_add(self.count[key], 1)
         self._scan()
         for i in range(n_live):  # scatter into bins (slot order inside a bin: thread timing)
-            slot = ti.atomic_add(self.cursor[self.key[i]], 1)
+            slot = ti.atomic_add(self.count[self.key[i]], 1)
             self.perm[slot] = i
         for b in range(self.excluded_bin):  # insertion sort by (x, id) inside each bin (tens of items)
             first, last = self.start[b], self.start[b + 1]
@@ -182,7 +181,7 @@ class CellGrid:
     @ti.func
     def _scan(self):
         """start[b] = the sum of count[0 .. b-1] for b in [0, n_bins], blocked (module docstring);
-        cursor[b] = start[b]."""
+        count[b] = start[b] (the bins' next free slots for the scatter)."""
         for k in range(self.n_blocks):  # each block's sum
             total = 0
             for b in range(k * SCAN_BLOCK, ti.min((k + 1) * SCAN_BLOCK, self.n_bins)):
@@ -200,8 +199,9 @@ class CellGrid:
             for b in range(k * SCAN_BLOCK, ti.min((k + 1) * SCAN_BLOCK, self.n_bins + 1)):
                 self.start[b] = total
                 if b < self.n_bins:
-                    self.cursor[b] = total
-                    total += self.count[b]
+                    count = self.count[b]
+                    self.count[b] = total  # from here on the bin's next free slot
+                    total += count
 
     # ------------------------------------------------------------------ diagnostics
     @ti.kernel
