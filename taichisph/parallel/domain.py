@@ -46,6 +46,8 @@ RELAXATION = 0.5  # share of the way a face moves towards its balanced place at 
 TAG = {LOWER: 11, UPPER: 12}  # a message sent to the lower neighbour carries TAG[LOWER]
 FROM_TAG = {LOWER: TAG[UPPER], UPPER: TAG[LOWER]}  # ... so what the lower one sends us, TAG[UPPER]
 SWAP_TAG = 100  # the NL halo's messages: tags from here, apart from the refresh's
+LEAVING, NEAR_LOWER, NEAR_UPPER = -1, -2, -3  # what SlabDomain.wanted picks (role bits are positive)
+NEAR = {LOWER: NEAR_LOWER, UPPER: NEAR_UPPER}
 
 
 def offsets(counts):
@@ -66,7 +68,7 @@ class SlabDomain:
         self.halo_width = plan.halo_width
         self.face_values = ti.field(ti.f64, max(self.size - 1, 1))  # the faces, on the device
         self.halo_edges = ti.field(ti.f64, 2)  # where this rank's lower and upper halos begin
-        self.owner = ti.field(ti.i32, state.capacity)  # each slot's owner at the last NL
+        self.owner = ti.field(ti.i32, state.capacity)  # an emigrant's new owner at the last NL, else -1
         self.compactor = Compactor(state.capacity)
         self.set_faces(np.asarray(plan.faces, dtype=np.float64))
         self.balance, self.balance_every = balance, balance_every
@@ -147,9 +149,9 @@ class SlabDomain:
 
     @ti.kernel
     def _classify(self):
-        """Each live slot's owner by the faces (a coordinate on a face belongs to the slab above
-        it); the owned particles that left the slab flagged for the compactor; those and the
-        ghosts marked for the next sort to remove (not counted as excluded); the SEND bits cleared."""
+        """Each owned live particle that left the slab gets its new owner in `owner` (-1 for the
+        rest: a coordinate on a face belongs to the slab above it); those and the ghosts are marked
+        for the next sort to remove (not counted as excluded); the SEND bits are cleared."""
         s = self.state
         for i in range(s.n_live[None]):
             x, owner = self._coord(i), 0
@@ -158,27 +160,29 @@ class SlabDomain:
                     owner += 1
             ghost = (s.role[i] & GHOST) != 0
             leaving = (not ghost) and s.excluded[i] == 0 and owner != self.rank
-            self.owner[i] = owner
-            self.compactor.flag[i] = ti.cast(leaving, ti.i32)
+            self.owner[i] = owner if leaving else -1
             if ghost or leaving:
                 s.excluded[i] = 1
             s.role[i] &= ~SEND
 
-    @ti.kernel
-    def _flag_near(self, side: ti.template()):
-        """Flag the owned particles within the halo width of the face on `side`."""
+    @ti.func
+    def wanted(self, i, mode: ti.template()):
+        """Whether the compactor takes slot i (compact.py): an emigrant (mode LEAVING, after
+        _classify), an owned particle within the halo width of the face below or above (NEAR_LOWER,
+        NEAR_UPPER), or one whose role has a given SEND or GHOST bit (the bit itself)."""
         s = self.state
-        for i in range(s.n_live[None]):
-            near = self._coord(i) >= self.halo_edges[UPPER]
-            if ti.static(side == LOWER):
-                near = self._coord(i) < self.halo_edges[LOWER]
-            self.compactor.flag[i] = ti.cast(near and s.excluded[i] == 0 and (s.role[i] & GHOST) == 0, ti.i32)
-
-    @ti.kernel
-    def _flag_role(self, bit: ti.i32):
-        s = self.state
-        for i in range(s.n_live[None]):
-            self.compactor.flag[i] = ti.cast((s.role[i] & bit) != 0, ti.i32)
+        take = False
+        if ti.static(mode == LEAVING):
+            take = self.owner[i] >= 0
+        elif ti.static(mode == NEAR_LOWER or mode == NEAR_UPPER):
+            x = self._coord(i)
+            near = x >= self.halo_edges[UPPER]
+            if ti.static(mode == NEAR_LOWER):
+                near = x < self.halo_edges[LOWER]
+            take = near and s.excluded[i] == 0 and (s.role[i] & GHOST) == 0
+        else:
+            take = (s.role[i] & mode) != 0
+        return take
 
     @ti.kernel
     def _mark_sent(self, slots: ti.types.ndarray(), bit: ti.i32):
@@ -264,7 +268,7 @@ class SlabDomain:
         host is their slots and ids, O(halo), never the whole layout."""
         start = wallclock.perf_counter()
         self._classify()
-        emigrants, owner = self.compactor.selected(self.n_live(), self.owner)
+        emigrants, owner = self.compactor.selected(self.n_live(), self, LEAVING, self.owner)
         by_destination = np.argsort(owner, kind="stable")  # slot order within each destination
         emigrants, owner = emigrants[by_destination], owner[by_destination]
         reals, ints = self._migrate(self.pack(emigrants), np.bincount(owner, minlength=self.size))
@@ -315,8 +319,7 @@ class SlabDomain:
         for side, bit in ((LOWER, SEND_LOWER), (UPPER, SEND_UPPER)):
             if self.neighbours[side] is None:
                 continue
-            self._flag_near(side)
-            chosen, pid = self.compactor.selected(self.n_live(), self.state.pid)
+            chosen, pid = self.compactor.selected(self.n_live(), self, NEAR[side], self.state.pid)
             chosen = chosen[np.argsort(pid, kind="stable")]
             if len(chosen):
                 self._mark_sent(chosen, bit)
@@ -354,8 +357,7 @@ class SlabDomain:
             for table, bit in ((self.send_slots, send_bit), (self.ghost_slots, ghost_bit)):
                 if self.neighbours[side] is None:
                     continue
-                self._flag_role(bit)
-                slots, pid = self.compactor.selected(self.n_live(), self.state.pid)
+                slots, pid = self.compactor.selected(self.n_live(), self, bit, self.state.pid)
                 table[side] = slots[np.argsort(pid, kind="stable")]
 
     def interact(self):
