@@ -303,12 +303,12 @@ def yeh_petroff3d(quick, out):
     return r
 
 
-# mDBC's fluid comes to the wall face, and with 2h = 3.5 dp two wall rows leave a truncated kernel that lets
-# water through at the impacts (some 3-5 % by t = 1 s); four rows hold it (none lost by 0.6 s at dp 0.05).
 SPHERIC2_MDBC = {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip", "geometry.1.boundary.layers": 4}
 SPHERIC2_STUDY = {  # label -> (the settings the convergence study compares, as overrides of the case)
-    "DBC, alpha 0.1 (the case)": ("dbc_alpha0.1", {}),
-    "mDBC free-slip, alpha 0.01": ("mdbc4_free_slip_alpha0.01", {**SPHERIC2_MDBC, "physics.viscosity.alpha": 0.01}),
+    "DBC, alpha 0.1": ("dbc_alpha0.1", {"physics.boundary": "dbc", "physics.wall_velocity": "body",
+                                        "physics.viscosity.alpha": 0.1, "geometry.1.boundary.layers": 2}),
+    "mDBC free-slip, alpha 0.01 (the case)": ("mdbc4_free_slip_alpha0.01",
+                                              {**SPHERIC2_MDBC, "physics.viscosity.alpha": 0.01}),
     "mDBC free-slip, laminar + SPS": ("mdbc4_free_slip_sps", {**SPHERIC2_MDBC, "physics.viscosity.type": "laminar_sps"}),
 }
 SPHERIC2_DPS = (0.05, 0.04, 0.03, 0.02)

@@ -8,14 +8,23 @@ name: spheric2_kleefsman
 dim: 3
 dp: 0.02                                  # 84k fluid particles
 domain: {min: [0, 0, 0], max: [3.22, 1.0, 1.5]}
+# Walls: modified dynamic boundaries with free slip, and artificial viscosity alpha 0.01. In the
+# convergence study (tools/validate.py spheric2 --study), DualSPHysics' usual settings (DBC, alpha
+# 0.1) bring the water late, 33-43 % at dp 0.05 (H2 at 0.49 s against 0.37), with the heights at
+# H2-H4 off by up to 29 % of the depth: dynamic walls drag a layer of water some h thick, and alpha
+# 0.1 is an effective viscosity thousands of times water's. With these settings H2 comes at 0.43 s
+# at dp 0.05, 0.42 at 0.04 and 0.385 at 0.02, and the heights differ by 11 % of the depth at most
+# (H2). Laminar + SPS viscosity in place of alpha does as well, at 1.4 times the cost and losing
+# more water through the walls. mDBC brings the water to the wall face, where two wall layers
+# (2h = 3.5 dp) let some 3 % of it through at the far wall's impact; four let under 1 % through.
 physics: {gravity: [0, 0, -9.81], rho0: 1000, coefsound: 20, coefh: 1.0,
-          kernel: wendland, viscosity: {type: artificial, alpha: 0.1},
-          density_diffusion: {type: fourtakas, delta: 0.1}}
+          kernel: wendland, viscosity: {type: artificial, alpha: 0.01},
+          density_diffusion: {type: fourtakas, delta: 0.1}, boundary: mdbc, wall_velocity: free_slip}
 solver:  {integrator: symplectic, cfl: 0.2, precision: f32}
 time:    {end: 6.0, output_every: 0.05, gauge_every: 0.005}
 geometry:
   - {fluid: {box: {min: [1.992, 0, 0], max: [3.22, 1.0, 0.55]}}, name: water}
-  - {boundary: {tank: {min: [0, 0, 0], max: [3.22, 1.0, 1.0]}, open: top, layers: 2}, name: tank}
+  - {boundary: {tank: {min: [0, 0, 0], max: [3.22, 1.0, 1.0]}, open: top, layers: 4}, name: tank}
   - {boundary: {box: {min: [0.6635, 0.295, 0], max: [0.8245, 0.698, 0.161]}}, name: box}
 gauges:
   - {type: height, name: H1, at: [0.496, 0.5]}
