@@ -2,7 +2,10 @@
 # Gomez-Gesteira & Dalrymple 2004, the DualSPHysics test and Domínguez et al., "Optimisation and
 # SPH tricks", DualSPHysics Users Workshop 2015): a tank of 1.6 x 0.61 x 0.75 m, a water column
 # 0.4 m long and 0.3 m high across the tank, and a square column of 0.12 x 0.12 m at
-# x = 0.90-1.02 m on the centre line.
+# x = 0.90-1.02 m on the centre line. Its walls stay dynamic (DBC, alpha 0.1, DualSPHysics'
+# usual settings): it is tools/bench.py's case, and the speeds in docs/performance.md are measured
+# on it. For the water's arrival, mDBC free-slip walls with alpha 0.01 do better at these
+# resolutions (cases/validation/spheric2_kleefsman.yaml, whose comment gives the figures).
 name: dambreak3d
 dim: 3
 dp: 0.01                                  # 173k particles (73k fluid, 100k boundary)
