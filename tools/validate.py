@@ -327,7 +327,8 @@ def spheric2_measures(t, series, experiment):
     w = (t >= SPHERIC2_WINDOW[0]) & (t <= SPHERIC2_WINDOW[1])
     for name in ("H2", "H3", "H4"):
         measured = np.interp(t[w], experiment["t"], experiment[name])
-        out[f"{name} height"] = float(np.abs(series[name][w] - measured).max()) / SPHERIC2_DEPTH
+        difference = np.abs(series[name][w] - measured).max() if w.any() else np.nan  # a run not there yet
+        out[f"{name} height"] = float(difference) / SPHERIC2_DEPTH
     return out
 
 
