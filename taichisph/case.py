@@ -75,9 +75,9 @@ GAUGE = Section({
     "body": Text(default=None, doc="the name of the boundary body a force gauge measures"),
     "measure": Choice(["surface", "volume"], default="surface",
                       doc="what a height gauge reads: surface, the highest point where the fluid fraction "
-                          "passes 0.5 (as DualSPHysics' swl gauges: a film one particle thick reads as dry); volume, the water's volume per unit area above the line's foot, "
-                          "the fluid fraction integrated along the line (a film of any thickness reads its "
-                          "thickness)"),
+                          "passes 0.5 (as DualSPHysics' swl gauges: a film one particle thick reads as dry); "
+                          "volume, the water's volume per unit area above the line's foot, the fluid fraction "
+                          "integrated along the line (a film of any thickness reads its thickness)"),
 }, doc="measurements written to gauges.csv every time.gauge_every")
 
 SCHEMA = Section({

@@ -262,8 +262,7 @@ class TerrainShape:
             lo = math.ceil((ax[0] - self.origin[a]) / dp - 0.5)
             hi = math.floor((ax[-1] - self.origin[a]) / dp - 0.5)
             axes.append(self.origin[a] + (np.arange(lo, hi + 1) + 0.5) * dp)
-        grids = np.meshgrid(*axes, indexing="ij")
-        return np.stack([g.transpose().ravel() for g in grids], axis=1)
+        return lattice_of(axes)
 
     def fill(self, dp):
         return self.boundary_points(dp, solid=True)

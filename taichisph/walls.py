@@ -8,8 +8,8 @@ ghost node, the particle's mirror image across the wall face, extrapolated back 
 (sph/mdbc.py); here it is the mirror node ("ghost" names a copy of another rank's particle).
 The wall face lies dp/2 beyond the outermost layer of particles, where a shape's faces are
 (shapes.py): a box's faces, a tank's interior box; a terrain's face is its surface itself, which
-lies within dp/2 of the midway between its top particles and the water's first row. A floating body's offsets turn with it
-(floating.py), as a rotating moving body's do (motion.py).
+lies within dp/2 of the midway between its top particles and the water's first row. A floating
+body's offsets turn with it (floating.py), as a rotating moving body's do (motion.py).
 
 A shape offers the mirrors across each of its faces (`wall_mirrors`), nearest first; a particle
 takes the nearest face that is free: one whose mirror image does not fall inside a solid (a paddle

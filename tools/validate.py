@@ -309,7 +309,8 @@ SPHERIC2_STUDY = {  # label -> (the settings the convergence study compares, as 
                                         "physics.viscosity.alpha": 0.1, "geometry.1.boundary.layers": 2}),
     "mDBC free-slip, alpha 0.01 (the case)": ("mdbc4_free_slip_alpha0.01",
                                               {**SPHERIC2_MDBC, "physics.viscosity.alpha": 0.01}),
-    "mDBC free-slip, laminar + SPS": ("mdbc4_free_slip_sps", {**SPHERIC2_MDBC, "physics.viscosity.type": "laminar_sps"}),
+    "mDBC free-slip, laminar + SPS": ("mdbc4_free_slip_sps",
+                                      {**SPHERIC2_MDBC, "physics.viscosity.type": "laminar_sps"}),
 }
 SPHERIC2_DPS = (0.05, 0.04, 0.03, 0.02)
 SPHERIC2_END = 1.0  # s: the front has reached every gauge, and the heights' window 0.3-1.0 s is whole
@@ -355,9 +356,10 @@ def spheric2_experiment():
 
 SPHERIC2_DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_spheric2.csv, MARIN's record as "
                        "SPHERIC distributes it, in 5 ms means). arrival: first t where H exceeds 0.02 m; impact: "
-                       "first t where P exceeds 2 kPa; by volume: the same from the water's volume per unit area over the "
-                       "gauge's line (H1_volume-H4_volume, which see a film one particle thick); height: the largest |H - H_measured| over t = 0.3-1.0 s, "
-                       "over the column's depth 0.55 m (the issue's criterion: 10 %). The gauges are in "
+                       "first t where P exceeds 2 kPa; by volume: the same from the water's volume per unit "
+                       "area over the gauge's line (H1_volume-H4_volume, which see a film one particle "
+                       "thick); height: the largest |H - H_measured| over t = 0.3-1.0 s, over the column's "
+                       "depth 0.55 m (the issue's criterion: 10 %). The gauges are in "
                        "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
 
 

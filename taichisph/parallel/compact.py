@@ -3,7 +3,7 @@ come back to the host (a rank's NL sends O(halo) particles; reading its whole la
 O(particles) every step).
 
 Blocked like the neighbour list's prefix sum (sph/cells.py): each block of COMPACT_BLOCK slots
-counts its flags in parallel with the others, one thread turns the block counts into offsets, and
+counts its chosen slots in parallel with the others, one thread turns the block counts into offsets, and
 each block writes its chosen slots from its offset in slot order. The order is fixed by the
 slots, not by thread timing, so the result is the same on every run and every backend. The
 predicate is the caller's: `chooser.wanted(i, mode)`, a Taichi function of a data-oriented object,

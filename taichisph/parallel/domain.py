@@ -319,8 +319,7 @@ class SlabDomain:
         for side, bit in ((LOWER, SEND_LOWER), (UPPER, SEND_UPPER)):
             if self.neighbours[side] is None:
                 continue
-            chosen, pid = self.compactor.selected(self.n_live(), self, NEAR[side], self.state.pid)
-            chosen = chosen[np.argsort(pid, kind="stable")]
+            chosen = self._chosen_by_id(NEAR[side])
             if len(chosen):
                 self._mark_sent(chosen, bit)
             outgoing[side] = self.pack(chosen)
@@ -357,8 +356,13 @@ class SlabDomain:
             for table, bit in ((self.send_slots, send_bit), (self.ghost_slots, ghost_bit)):
                 if self.neighbours[side] is None:
                     continue
-                slots, pid = self.compactor.selected(self.n_live(), self, bit, self.state.pid)
-                table[side] = slots[np.argsort(pid, kind="stable")]
+                table[side] = self._chosen_by_id(bit)
+
+    def _chosen_by_id(self, mode):
+        """The live slots that `wanted(i, mode)` picks, in particle-id order (how both sides of a
+        halo list it)."""
+        slots, pid = self.compactor.selected(self.n_live(), self, mode, self.state.pid)
+        return slots[np.argsort(pid, kind="stable")]
 
     def interact(self):
         """PI with current ghosts; the global time-step maxima into forces.stats."""
