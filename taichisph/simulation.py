@@ -4,7 +4,9 @@ checkpoints, signals) around the steps that solver.py makes.
 `Simulation.run` advances in batches of steps that end at the next event, reading nothing back
 from the device in between; at an output time the gauges are read and the writers (VTK, HDF5,
 frames, the gauge table) get one snapshot. On several ranks every rank runs the same loop; the
-reductions are global and rank 0 writes every file.
+reductions are global, each rank writes its own particles' parts of the VTK and HDF5 outputs and
+of the checkpoints, and rank 0 writes the files that join them, the gauge tables and the frames
+(an image of all particles, gathered).
 """
 from __future__ import annotations
 
@@ -44,11 +46,12 @@ class Simulation(Solver):
         write into an output folder that holds another case's results."""
         super().__init__(case)
         self.outputs = outputs
-        self.writes = outputs and self.rank == 0  # rank 0 writes every file of the run
+        self.writes = outputs and self.rank == 0  # rank 0 writes the run's tables, indices and frames
         self.frame_field = FrameField(case.output.frame_field, case.dim, case.physics.gravity,
                                       still_water_height(case), case.physics.rho0, case.output.frame_range)
-        self.writers = self._make_writers() if self.writes else []
-        self.gathers_outputs = self.domain.bcast(bool(self.writers))  # rank 0 writes: the others send
+        self.writers = self._make_writers() if outputs else []  # of this rank's particles
+        self.gathers_frames = outputs and case.output.frames  # on every rank: rank 0 draws them all
+        self.frame_writer = self._make_frame_writer() if self.writes and self.gathers_frames else None
         self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
                       if self.writes and self.gauges else None)
         wanted = (case.output.bodies if case.output.bodies is not None
@@ -140,41 +143,46 @@ class Simulation(Solver):
         return self
 
     def write_checkpoint(self):
-        """Save the full state (atomically; the newest two are kept); returns the file's path."""
+        """Save the full state (atomically; the newest two are kept); returns the file's path.
+        Each rank writes its own particles (output/checkpoint.py)."""
         self.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
-        arrays = self.domain.gather_state(self.state.save())
-        excluded = self.domain.sum(int(self.integrator.n_excluded[None]))
-        if arrays is None:  # not rank 0: rank 0 writes
-            return self.domain.bcast(None)
-        arrays.update(
+        bookkeeping = dict(
             time=np.float64(self.time), steps=np.int64(self.steps),
-            step_count=np.int64(self.integrator.step_count), excluded=np.int64(excluded),
+            step_count=np.int64(self.integrator.step_count),
+            excluded=np.int64(self.domain.sum(int(self.integrator.n_excluded[None]))),
             output_times=np.asarray(self.output_times, dtype=np.float64),
             next_output=np.float64(self.next_output), next_gauge=np.float64(self.next_gauge),
             **self.floating.save())
-        path = checkpoint.write(self.case.output.dir, self.fingerprint, arrays, self.steps)
+        path = checkpoint.write(self.case.output.dir, self.fingerprint, self.state.save(), bookkeeping,
+                                self.steps, self.domain)
         self.last_checkpoint = wallclock.perf_counter()
-        log.info("checkpoint at t = %.6g s, step %d: %s", self.time, self.steps, path)
-        return self.domain.bcast(path)
+        if self.rank == 0:
+            log.info("checkpoint at t = %.6g s, step %d: %s", self.time, self.steps, path)
+        return path
 
     def _make_writers(self):
+        """The writers to which each rank gives its own particles."""
         case, out = self.case, self.case.output
         os.makedirs(out.dir, exist_ok=True)
         writers = []
         if out.vtk:
-            writers.append(VTKWriter(out.dir, case.name))
+            writers.append(VTKWriter(out.dir, case.name, self.domain))
         if out.hdf5:
-            writers.append(HDF5Writer(out.dir, case.name, case.raw, __version__))
-        if out.frames:
-            writers.append(FrameWriter(out.dir, case.name, self.view_lo, self.view_hi, case.dim,
-                                       case.dp, self.frame_field, out.frame_width,
-                                       depth_range=(case.domain.min[1], case.domain.max[1]),
-                                       moving=[k for k, b in enumerate(case.geometry) if body_report.moves(b)]))
+            writers.append(HDF5Writer(out.dir, case.name, case.raw, __version__, self.domain))
         return writers
 
+    def _make_frame_writer(self):
+        case, out = self.case, self.case.output
+        return FrameWriter(out.dir, case.name, self.view_lo, self.view_hi, case.dim, case.dp, self.frame_field,
+                           out.frame_width, depth_range=(case.domain.min[1], case.domain.max[1]),
+                           moving=[k for k, b in enumerate(case.geometry) if body_report.moves(b)])
+
+    def _all_writers(self):
+        return self.writers + ([self.frame_writer] if self.frame_writer else [])
+
     def _resume(self):
-        path, arrays = checkpoint.newest_valid(self.case.output.dir, self.fingerprint)
-        arrays = self.domain.share_of(arrays)  # this rank's particles
+        path, arrays = checkpoint.newest_valid(self.case.output.dir, self.fingerprint, self.state.saved_keys,
+                                               chosen=None if self.domain.size == 1 else self.domain.owns)
         self.state.load(arrays)
         self.floating.load(arrays)
         self.time, self.steps = float(arrays["time"]), int(arrays["steps"])
@@ -183,9 +191,9 @@ class Simulation(Solver):
         self.integrator.n_excluded[None] = self.domain.resume_excluded(int(arrays["excluded"]))
         self.output_times = [float(t) for t in arrays["output_times"]]
         self.next_output, self.next_gauge = float(arrays["next_output"]), float(arrays["next_gauge"])
+        for w in self._all_writers():
+            w.resume(len(self.output_times), self.output_times)
         if self.writes:
-            for w in self.writers:
-                w.resume(len(self.output_times), self.output_times)
             for table in (self.table, self.body_table):
                 if table:
                     table.resume(self.time)
@@ -242,7 +250,7 @@ class Simulation(Solver):
     def _start_outputs(self):
         if self.writes:
             checkpoint.clear(self.case.output.dir)
-        for w in self.writers:
+        for w in self._all_writers():
             w.start()
         for table in (self.table, self.body_table):
             if table:
@@ -268,10 +276,14 @@ class Simulation(Solver):
             self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
             self.last_gauge_row = t  # a forced output at this time writes no second row
         if t >= self.next_output - 1e-12 or force_output:
-            if self.gathers_outputs:  # on every rank: a gather needs them all
-                snap = self.particles(vorticity=self.frame_field.needs_vorticity and self.case.output.frames)
+            if self.writers or self.gathers_frames:  # the same on every rank
+                own = self.own_particles(vorticity=self.gathers_frames and self.frame_field.needs_vorticity)
                 for w in self.writers:
-                    w.write(snap, t, len(self.output_times))
+                    w.write(own, t, len(self.output_times))
+                if self.gathers_frames:
+                    snap = self.domain.gather_snapshot(own)
+                    if self.frame_writer:
+                        self.frame_writer.write(snap, t, len(self.output_times))
             self.output_times.append(t)
             self.next_output = _next_multiple(t, self.case.time.output_every)
 

@@ -91,15 +91,18 @@ class Solver:
         the curl of the velocity ((N,) in 2D, (N, 3) in 3D; 0 on boundary particles;
         sph/vorticity.py).
         Over several ranks: gathered on rank 0 (every rank must call it), None on the others."""
+        return self.domain.gather_snapshot(self.own_particles(vorticity))
+
+    def own_particles(self, vorticity=False):
+        """This rank's particles as `particles` gives them (every rank must call it)."""
         extra = None
         if vorticity:
             self.update_neighbours(step=False)  # current cells (a no-op right after a step's NL)
             if self._vorticity is None:
                 self._vorticity = Vorticity(self.state, self.grid, self.forces)
             extra = {"vorticity": self._vorticity.compute()}
-        snap = self.domain.gather_snapshot(self.state.snapshot(extra))
-        if snap is not None:
-            snap["press"] = self.params.pressure(snap["rho"])
+        snap = self.state.snapshot(extra)
+        snap["press"] = self.params.pressure(snap["rho"])
         return snap
 
     def set_fluid(self, velocity=None, pressure=None):

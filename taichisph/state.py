@@ -207,10 +207,14 @@ class ParticleState:
         the role is left out (a run on any number of ranks can load it)."""
         n_live, n_fluid = self.counts()
         keep = self.owned()
-        arrays = {name: field.to_numpy()[:n_live][keep] for name, field in self.carried.items()
-                  if name != "role"}
+        arrays = {name: self.carried[name].to_numpy()[:n_live][keep] for name in self.saved_keys}
         arrays.update(n_live=np.int64(keep.sum()), n_fluid=np.int64(keep[:n_fluid].sum()))
         return arrays
+
+    @property
+    def saved_keys(self):
+        """The per-particle arrays `save` writes: every carried field but the role."""
+        return tuple(name for name in self.carried if name != "role")
 
     def load(self, arrays):
         """Inverse of `save` (the excluded flags are clear: `save` follows a neighbour-list update)."""

@@ -109,7 +109,7 @@ def test_truncated_corrupt_and_foreign_checkpoints_are_refused(tmp_path):
     assert newest != older
     with open(newest, "r+b") as f:
         f.truncate(os.path.getsize(newest) // 2)
-    path, arrays = checkpoint.newest_valid(case.output.dir, sim.fingerprint)
+    path, arrays = checkpoint.newest_valid(case.output.dir, sim.fingerprint, sim.state.saved_keys)
     assert path == older and int(arrays["steps"]) == steps_older
     resumed = ts.Simulation(case, resume=True)
     assert resumed.steps == steps_older
@@ -119,7 +119,7 @@ def test_truncated_corrupt_and_foreign_checkpoints_are_refused(tmp_path):
         f.seek(os.path.getsize(older) // 2)
         f.write(bytes(b ^ 0xFF for b in chunk))
     with pytest.raises(checkpoint.CheckpointError, match="no valid checkpoint"):
-        checkpoint.newest_valid(case.output.dir, sim.fingerprint)
+        checkpoint.newest_valid(case.output.dir, sim.fingerprint, sim.state.saved_keys)
     with pytest.raises(checkpoint.CheckpointError):
         checkpoint.read(newest, sim.fingerprint)
 
@@ -129,7 +129,7 @@ def test_checkpoint_of_another_case_is_refused(tmp_path):
     sim.run(until=0.005)
     other = checkpoint.case_fingerprint(ts.load_case(CASE, overrides={**SETTINGS, "dp": 0.1}))
     with pytest.raises(checkpoint.CheckpointError, match="another case"):
-        checkpoint.newest_valid(case.output.dir, other)
+        checkpoint.newest_valid(case.output.dir, other, sim.state.saved_keys)
 
 
 def test_the_fingerprint_holds_what_makes_the_simulation_and_not_how_it_is_run():
@@ -221,3 +221,44 @@ def test_kill_inside_a_checkpoint_write_resumes_to_identical_bits(uninterrupted,
         np.testing.assert_array_equal(a[key], b[key])
     with open(os.path.join(uninterrupted, "gauges.csv")) as fa, open(os.path.join(out, "gauges.csv")) as fb:
         assert fa.read() == fb.read()
+
+
+class OneOfTwoRanks:
+    """The rank/size/allgather a checkpoint write asks of the run's domain, for one rank of two
+    with the other rank's answer scripted (its counts)."""
+    size = 2
+
+    def __init__(self, rank, other):
+        self.rank, self.other = rank, other
+
+    def allgather(self, value):
+        if value is None:
+            return [None, None]
+        return [value, self.other] if self.rank == 0 else [self.other, value]
+
+
+def saved_part(ids, n_fluid):
+    return {"pos": np.asarray(ids, float)[:, None], "pid": np.asarray(ids), "n_live": np.int64(len(ids)),
+            "n_fluid": np.int64(n_fluid)}
+
+
+def test_a_checkpoint_in_parts_reads_back_as_one_file_of_all_particles_would(tmp_path):
+    """Two ranks' parts: all particles come back fluid of every part first, then boundary, the
+    order one rank's checkpoint of the same particles holds, so a resume over another rank count
+    sorts them the same; a rank's share keeps that order; bookkeeping whose length happens to be
+    the particle count (the output times) stays whole; a checkpoint missing a part is refused."""
+    out = str(tmp_path)
+    lower, upper = saved_part([0, 1, 10], 2), saved_part([2, 11, 12], 1)
+    bookkeeping = {"steps": np.int64(40), "time": np.float64(0.5), "output_times": np.arange(6) * 0.1}
+    checkpoint.write(out, "case", upper, bookkeeping, 40, OneOfTwoRanks(1, (3, 2)))
+    path = checkpoint.write(out, "case", lower, bookkeeping, 40, OneOfTwoRanks(0, (3, 1)))
+    whole = checkpoint.read_share(path, "case", ("pos", "pid"))
+    np.testing.assert_array_equal(whole["pid"], [0, 1, 2, 10, 11, 12])
+    assert whole["n_fluid"] == 3 and whole["n_live"] == 6 and whole["time"] == 0.5
+    np.testing.assert_array_equal(whole["output_times"], bookkeeping["output_times"])
+    share = checkpoint.read_share(path, "case", ("pos", "pid"), chosen=lambda pos: pos[:, 0] % 2 == 0)
+    np.testing.assert_array_equal(share["pid"], [0, 2, 10, 12])
+    assert share["n_fluid"] == 2 and share["n_live"] == 4
+    os.remove(path[:-len(".npz")] + ".part_0001.npz")
+    with pytest.raises(checkpoint.CheckpointError, match="part_0001.npz: unreadable"):
+        checkpoint.newest_valid(out, "case", ("pos", "pid"))

@@ -35,9 +35,22 @@ def taichisph(*args, timeout=300):
 
 
 def frames(out_dir):
+    """Every HDF5 frame, ordered by id (R ranks' frames join their parts in rank order)."""
     with h5py.File(os.path.join(out_dir, "dambreak2d.h5")) as f:
-        return [{key: f["frames"][name][key][()] for key in ("pos", "vel", "rho", "mass", "id")}
+        return [by_id({key: f["frames"][name][key][()] for key in ("pos", "vel", "rho", "mass", "id")})
                 | {"time": f["frames"][name].attrs["time"]} for name in sorted(f["frames"])]
+
+
+def last_frame(path):
+    """pos, vel, rho and id of an HDF5 file's last frame, ordered by id."""
+    with h5py.File(path) as f:
+        last = f["frames"][sorted(f["frames"])[-1]]
+        return by_id({k: last[k][()] for k in ("pos", "vel", "rho", "id")})
+
+
+def by_id(arrays):
+    order = np.argsort(arrays["id"], kind="stable")
+    return {key: value[order] for key, value in arrays.items()}
 
 
 def gauges(out_dir):
@@ -54,9 +67,10 @@ def runs(tmp_path_factory):
     single = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--set", f"output.dir={one}")
     assert single.returncode == 0, single.stderr
     double = taichisph("run", CASE, *SETTINGS, "--end", "0.28", "--ranks", "2", "--set", f"output.dir={two}",
-                       "--set", "parallel.balance=count", "--set", "parallel.balance_every=50")
+                       "--set", "parallel.balance=count", "--set", "parallel.balance_every=50",
+                       "--set", "output.vtk=true")
     assert double.returncode == 0, double.stderr
-    two_frames, two_gauges = frames(two), gauges(two)
+    two_frames, two_gauges, two_files = frames(two), gauges(two), files_of(two)
     timed = str(base / "timed")  # the default, time balancing
     by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.12", "--ranks", "3", "--set", f"output.dir={timed}",
                         "--set", "parallel.balance_every=50")
@@ -66,7 +80,8 @@ def runs(tmp_path_factory):
     return {"one": frames(one), "two": two_frames, "one_gauges": gauges(one), "two_gauges": two_gauges,
             "resumed": frames(two), "balance": np.genfromtxt(os.path.join(two, "balance.csv"),
                                                              delimiter=",", names=True),
-            "log": double.stdout + double.stderr, "timed": frames(timed),
+            "log": double.stdout + double.stderr, "timed": frames(timed), "two_files": two_files,
+            "two_vtk": vtk_series(two),
             "excluded": int(double.stdout.split(" particles excluded")[0].split()[-1]),
             "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
 
@@ -87,6 +102,49 @@ def test_two_ranks_hold_every_particle_once_and_lose_only_the_excluded(runs):
         speed = np.linalg.norm(before["vel"][gone], axis=1)
         travel = 0.04 * (speed + 2.0)  # a frame's time at its speed, accelerating by less than 50 m/s^2
         assert np.all(before["pos"][gone, 0] >= 1.5 - travel), before["pos"][gone]
+
+
+def files_of(out_dir):
+    """The files of a run's output folder (relative paths)."""
+    return {os.path.relpath(os.path.join(d, f), out_dir) for d, _, fs in os.walk(out_dir) for f in fs}
+
+
+def vtk_series(out_dir):
+    """(time, the pieces' files, their particles joined and ordered by id) for each .pvd entry."""
+    import xml.etree.ElementTree as ET
+
+    import meshio
+
+    series = []
+    for entry in ET.parse(os.path.join(out_dir, "dambreak2d.pvd")).getroot().iter("DataSet"):
+        index = os.path.join(out_dir, entry.get("file"))
+        pieces = [os.path.join(os.path.dirname(index), p.get("Source"))
+                  for p in ET.parse(index).getroot().iter("Piece")]
+        meshes = [meshio.read(p) for p in pieces]
+        joined = by_id({"pos": np.concatenate([m.points[:, :2] for m in meshes]),
+                        "id": np.concatenate([m.point_data["id"] for m in meshes])})
+        series.append((float(entry.get("timestep")), [os.path.basename(p) for p in pieces], joined))
+    return series
+
+
+def test_each_rank_writes_its_own_particles_and_rank_0_the_files_that_join_them(runs):
+    """Two ranks: every HDF5 frame and checkpoint comes in one part per rank, joined by the main
+    file (HDF5 virtual datasets; the checkpoint's part count); every VTK output is a .pvtu over
+    one .vtu piece per rank, which ParaView reads as one dataset. Joined, the parts hold one
+    rank's particles (ordered by id here; float32 positions in VTK)."""
+    files = runs["two_files"]
+    assert {"dambreak2d_h5/frame_000007.r0000.h5", "dambreak2d_h5/frame_000007.r0001.h5",
+            "dambreak2d_h5/frame_000007.h5"} <= files
+    assert not [f for f in files if f.startswith("dambreak2d_h5/frame_000008")]
+    checkpoints = [f for f in files if f.startswith("checkpoints/")]
+    mains = [f for f in checkpoints if ".part_" not in f]
+    assert mains and len(checkpoints) == 3 * len(mains)  # each with one part per rank
+    series = runs["two_vtk"]
+    assert len(series) == len(runs["two"])
+    for (time, pieces, joined), frame in zip(series, runs["two"]):
+        assert time == pytest.approx(frame["time"], rel=1e-8) and len(pieces) == 2
+        np.testing.assert_array_equal(joined["id"], frame["id"])
+        np.testing.assert_array_equal(joined["pos"], frame["pos"].astype(np.float32))
 
 
 def test_two_ranks_give_the_bits_of_one(runs):
@@ -173,10 +231,8 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
         out = str(tmp_path / f"r{ranks}")
         result = taichisph("run", flume, *sets, "--ranks", str(ranks), "--set", f"output.dir={out}")
         assert result.returncode == 0, result.stderr[-2000:]
-        with h5py.File(os.path.join(out, "wave_flume2d.h5")) as f:
-            last = f["frames"][sorted(f["frames"])[-1]]
-            outs[ranks] = ({k: last[k][()] for k in ("pos", "vel", "rho", "id")},
-                           np.genfromtxt(os.path.join(out, "bodies.csv"), delimiter=",", names=True))
+        outs[ranks] = (last_frame(os.path.join(out, "wave_flume2d.h5")),
+                       np.genfromtxt(os.path.join(out, "bodies.csv"), delimiter=",", names=True))
     (one, bodies_one), (two, bodies_two) = outs[1], outs[2]
     for key in ("pos", "vel", "rho", "id"):
         np.testing.assert_array_equal(one[key], two[key])
@@ -206,10 +262,7 @@ def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
         path.write_text(yaml.safe_dump(raw))
         result = taichisph("run", str(path), "--ranks", str(ranks), "--arch", "cpu", "--threads", "1")
         assert result.returncode == 0, result.stderr[-2000:]
-        with h5py.File(out / "dropped_box.h5") as f:
-            last = f["frames"][sorted(f["frames"])[-1]]
-            outs[ranks] = ({k: last[k][()] for k in ("pos", "vel", "rho", "id")},
-                           np.genfromtxt(out / "bodies.csv", delimiter=",", names=True))
+        outs[ranks] = (last_frame(out / "dropped_box.h5"), np.genfromtxt(out / "bodies.csv", delimiter=",", names=True))
     (one, bodies_one), (two, bodies_two) = outs[1], outs[2]
     for key in ("pos", "vel", "rho", "id"):
         np.testing.assert_array_equal(one[key], two[key])

@@ -8,7 +8,6 @@ import pytest
 import taichi as ti
 
 import taichisph as ts
-from taichisph.parallel import slabs
 from conftest import case_path
 
 
@@ -51,20 +50,6 @@ def test_carried_fields_keep_their_own_dtype(quiet):
     state.load(saved)
     np.testing.assert_array_equal(wide.to_numpy()[:n_live], values)
     np.testing.assert_array_equal(big.to_numpy()[:n_live], large)
-
-
-def test_a_checkpoint_split_over_ranks_keeps_its_bookkeeping_whole():
-    """Only per-particle arrays are split between ranks: a bookkeeping array whose length
-    happens to equal the particle count (here the list of output times) stays whole."""
-    n = 6
-    saved = {"pos": np.linspace(0, 1, n)[:, None], "rho": np.full(n, 1000.0), "pid": np.arange(n),
-             "n_live": np.int64(n), "n_fluid": np.int64(4), "output_times": np.arange(n) * 0.1,
-             "time": np.float64(0.5)}
-    mine = np.array([True, False, True, True, False, False])
-    share = slabs.share_of_saved_state(saved, ("pos", "rho", "pid"), mine)
-    np.testing.assert_array_equal(share["pid"], [0, 2, 3])
-    np.testing.assert_array_equal(share["output_times"], saved["output_times"])
-    assert share["n_live"] == 3 and share["n_fluid"] == 3 and share["time"] == 0.5
 
 
 def test_run_after_advance_starts_every_output(quiet):

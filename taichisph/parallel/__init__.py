@@ -2,8 +2,8 @@
 domain cut into slabs, one per MPI rank.
 
 slabs.py decides where the faces go (pure numpy); comm.py finds out whether this process is one
-of several MPI ranks; domain.py moves particles between ranks (migration, halos) and gathers
-outputs; local.py is the same interface for a single process, which never imports mpi4py.
+of several MPI ranks; domain.py moves particles between ranks (migration, halos) and reduces
+over them; local.py is the same interface for a single process, which never imports mpi4py.
 """
 
 

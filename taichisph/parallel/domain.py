@@ -1,4 +1,4 @@
-"""One rank's slab of a multi-process run: migration, halos, global reductions, gathered outputs.
+"""One rank's slab of a multi-process run: migration, halos, global reductions.
 
 Domínguez et al. 2015, "Optimisation and SPH tricks", section 5, on MPI (mpi4py). Rank r owns the
 particles in its slab (slabs.py) and holds, as ghosts, the particles of its two neighbours within
@@ -18,7 +18,8 @@ role bits).
   evaluate the particles with no ghost in reach, wait, evaluate the particles next to the faces.
 - The time step is the global minimum (the PI maxima are reduced over ranks), exclusions and
   boundary failures are counted globally, gauges are summed over ranks (each probe point is
-  evaluated by the rank that owns it), outputs and checkpoints are gathered on rank 0.
+  evaluated by the rank that owns it); each rank writes its own particles' part of an output or a
+  checkpoint (output/), and only the PNG frames are gathered on rank 0.
 - Balancing (`rebalance`): the faces move so that each slab carries the same weight: particles
   (count) or particles weighted by their rank's measured PI time per particle (time, for unequal
   hardware or load).
@@ -492,24 +493,6 @@ class SlabDomain:
         merged = {key: np.concatenate([p[key] for p in parts]) for key in snap}
         order = np.argsort(merged["id"], kind="stable")
         return {key: value[order] for key, value in merged.items()}
-
-    def gather_state(self, arrays):
-        """The saved states of all ranks as one (fluid of every rank, then boundary), on rank 0."""
-        parts = self.comm.gather(arrays, root=0)
-        if self.rank != 0:
-            return None
-        fluid = [{k: v[:int(p["n_fluid"])] for k, v in p.items() if np.ndim(v)} for p in parts]
-        boundary = [{k: v[int(p["n_fluid"]):] for k, v in p.items() if np.ndim(v)} for p in parts]
-        merged = {k: np.concatenate([f[k] for f in fluid] + [b[k] for b in boundary]) for k in fluid[0]}
-        merged["n_live"] = np.int64(sum(int(p["n_live"]) for p in parts))
-        merged["n_fluid"] = np.int64(sum(int(p["n_fluid"]) for p in parts))
-        return merged
-
-    def share_of(self, arrays):
-        """This rank's part of a saved state of all particles (a checkpoint of any rank count),
-        fluid still first, with the run's bookkeeping kept."""
-        mine = slabs.owners(arrays["pos"][:, self.axis], self.faces) == self.rank
-        return slabs.share_of_saved_state(arrays, set(self.state.carried) - {"role"}, mine)
 
     def agree(self, stop, save):
         """(any rank stops, rank 0 saves): decisions taken on one rank's clock or signal, made

@@ -60,12 +60,6 @@ class LocalDomain:
     def gather_snapshot(self, snap):
         return snap
 
-    def gather_state(self, arrays):
-        return arrays
-
-    def share_of(self, arrays):
-        return arrays
-
     def agree(self, stop, save):
         return stop, save
 

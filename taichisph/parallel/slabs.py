@@ -96,16 +96,6 @@ def owners(coords, faces):
     return np.searchsorted(np.asarray(faces), np.asarray(coords), side="right")
 
 
-def share_of_saved_state(arrays, particle_keys, mine):
-    """The part of a saved state of all particles (`arrays`, fluid first) that the mask `mine`
-    selects: the per-particle arrays named in `particle_keys` are cut, the bookkeeping (times,
-    counters, whatever its length) is kept whole, and the counts are those of the share."""
-    n_fluid = int(arrays["n_fluid"])
-    out = {k: (v[mine] if k in particle_keys else v) for k, v in arrays.items()}
-    out["n_live"], out["n_fluid"] = np.int64(mine.sum()), np.int64(mine[:n_fluid].sum())
-    return out
-
-
 def balanced_faces(coords, weights, n_ranks, lo, hi, step, min_width):
     """R-1 inner faces between lo and hi that split the total weight of the points at `coords`
     into R equal shares, each face on the lattice lo + k step, each slab at least `min_width`
