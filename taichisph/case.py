@@ -103,8 +103,8 @@ SCHEMA = Section({
         "boundary": Choice(["dbc", "mdbc"], "dbc",
                            doc="wall particles' density: from continuity (dynamic boundaries, Crespo et al. "
                                "2007), or extrapolated from the fluid at mirror nodes across the wall face "
-                               "(modified DBC, English et al. 2022; floating bodies too); walls without a known "
-                               "face (meshes, terrain) keep DBC"),
+                               "(modified DBC, English et al. 2022; boxes, tanks, meshes, terrain, floating "
+                               "bodies too)"),
         "wall_velocity": Choice(["body", "no_slip", "free_slip"], "body",
                                 doc="under mDBC, the velocity a wall particle shows the fluid: its body's, or "
                                     "from the fluid at its mirror node: no_slip (2 v_body - v_node: the water at "

@@ -276,3 +276,118 @@ def winding_on_lattice(vertices, triangles, axes):
         estimate = delta.sum(axis=2)[:, :, None] - 2 * below        # up the line plus down it
         total += estimate.transpose(np.argsort([u, v, axis]))
     return (total / 6.0).transpose(2, 1, 0)
+
+
+# Feet whose ways from a point differ by less than this angle's cosine (some 25 degrees) lie on one
+# face: neighbouring triangles of a curved surface, which a box entry would not offer apart
+SAME_FACE = 0.9
+
+
+def closest_points(vertices, triangles, points, radius, count=3, chunk=65536):
+    """The `count` nearest distinct points of the surface to each of `points` ((N, 3)), nearest
+    first, among the triangles within `radius` of it: (N, count, 3), and their distances (N, count),
+    inf with the point itself where there are fewer. After the nearest, only feet straight across
+    a triangle's plane count (the faces a box entry would offer), each in a way from the point
+    that no nearer foot took (SAME_FACE): the feet on two faces of a box at once count twice, the
+    foot on an edge shared by two triangles of one face, or on the next triangle of a sphere, once. Triangles are binned on cells of side `radius` by their
+    bounding boxes grown by `radius`, so a point need only try those of its own cell; `chunk`
+    points at a time, to bound the (point, triangle) pairs held."""
+    points = np.asarray(points, dtype=np.float64)
+    nearest = np.repeat(points[:, None, :], count, axis=1)
+    distance = np.full((len(points), count), np.inf)
+    if not len(points) or not len(triangles):
+        return nearest, distance
+    corners = vertices[triangles]                                    # (T, 3, 3)
+    origin = points.min(axis=0)
+    point_cell = np.floor((points - origin) / radius).astype(np.int64)
+    shape = point_cell.max(axis=0) + 1
+    lo = np.floor((corners.min(axis=1) - radius - origin) / radius).astype(np.int64)
+    hi = np.floor((corners.max(axis=1) + radius - origin) / radius).astype(np.int64)
+    reaches = np.all((hi >= 0) & (lo < shape), axis=1)
+    tri_index = np.flatnonzero(reaches)
+    lo, hi = np.maximum(lo[reaches], 0), np.minimum(hi[reaches], shape - 1)
+    span = hi - lo + 1
+    cells = span.prod(axis=1)                                        # the cells each triangle's box covers
+    within = np.arange(cells.sum()) - np.repeat(np.cumsum(cells) - cells, cells)
+    row = within // np.repeat(span[:, 0], cells)
+    cell = np.repeat(lo, cells, axis=0) + np.column_stack([within % np.repeat(span[:, 0], cells),
+                                                           row % np.repeat(span[:, 1], cells),
+                                                           row // np.repeat(span[:, 1], cells)])
+    pair_key = np.ravel_multi_index(tuple(cell.T), tuple(shape))
+    by_cell = np.argsort(pair_key, kind="stable")
+    cell_keys, cell_tris = pair_key[by_cell], np.repeat(tri_index, cells)[by_cell]
+    point_key = np.ravel_multi_index(tuple(point_cell.T), tuple(shape))
+    first = np.searchsorted(cell_keys, point_key)
+    many = np.searchsorted(cell_keys, point_key, side="right") - first
+    grain = 1e-9 * radius  # feet closer than this are one
+    tie = 1e-5 * radius    # distances closer than this are equal
+    for start in range(0, len(points), chunk):
+        stop = min(start + chunk, len(points))
+        n = many[start:stop]
+        owner = np.repeat(np.arange(start, stop), n)
+        tri = cell_tris[np.repeat(first[start:stop], n) + np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)]
+        foot = closest_on_triangles(points[owner], corners[tri])
+        gap = np.linalg.norm(foot - points[owner], axis=1)
+        keep = gap <= radius
+        owner, foot, gap, tri = owner[keep], foot[keep], gap[keep], tri[keep]
+        snapped = np.rint(foot / grain).astype(np.int64)
+        # equally near feet (to the file's float32 rounding) in a box entry's order of its faces:
+        # by the axis and the sense of the way to them, -x, +x, -y, +y, -z, +z
+        way = foot - points[owner]
+        axis = np.argmax(np.abs(way), axis=1)
+        sense = 2 * axis + (way[np.arange(len(way)), axis] > 0)
+        order = np.lexsort((snapped[:, 2], snapped[:, 1], snapped[:, 0], sense, np.rint(gap / tie), owner))
+        owner, foot, gap, snapped, tri = owner[order], foot[order], gap[order], snapped[order], tri[order]
+        # the nearest foot, and after it only feet straight across a triangle's plane: the foot on
+        # the edge of a triangle beside a nearer one of the same face is no face of its own
+        normal = np.cross(corners[tri, 1] - corners[tri, 0], corners[tri, 2] - corners[tri, 0])
+        normal /= np.maximum(np.linalg.norm(normal, axis=1), 1e-300)[:, None]
+        slant = np.linalg.norm(np.cross(points[owner] - foot, normal), axis=1)
+        new = np.ones(len(owner), bool)
+        new[1:] = (owner[1:] != owner[:-1]) | np.any(snapped[1:] != snapped[:-1], axis=1)
+        nearest_of = np.ones(len(owner), bool)
+        nearest_of[1:] = owner[1:] != owner[:-1]
+        new &= nearest_of | (slant <= 1e-6 * gap + grain)
+        owner, foot, gap = owner[new], foot[new], gap[new]
+        way = (foot - points[owner]) / np.maximum(gap, 1e-300)[:, None]
+        rank = np.arange(len(owner)) - np.searchsorted(owner, owner)  # place among its point's feet
+        for k in range(count):  # the k-th face: a foot whose way no nearer face of its point takes
+            slot = np.flatnonzero(rank == 0)
+            nearest[owner[slot], k], distance[owner[slot], k] = foot[slot], gap[slot]
+            taken = np.zeros((len(points), 3))
+            taken[owner[slot]] = way[slot]
+            later = rank > 0
+            later &= np.einsum("ij,ij->i", way, taken[owner]) < SAME_FACE
+            owner, foot, gap, way = owner[later], foot[later], gap[later], way[later]
+            rank = np.arange(len(owner)) - np.searchsorted(owner, owner)
+    return nearest, distance
+
+
+def closest_on_triangles(p, corners):
+    """The point of each triangle (corners (K, 3, 3)) nearest to p (K, 3): the Voronoi regions of
+    its vertices, edges and face, tried in turn (Ericson 2005, "Real-Time Collision Detection",
+    section 5.1.5)."""
+    a, b, c = corners[:, 0], corners[:, 1], corners[:, 2]
+    ab, ac = b - a, c - a
+
+    def dot(u, v):
+        return np.einsum("ij,ij->i", u, v)
+
+    d1, d2 = dot(ab, p - a), dot(ac, p - a)
+    d3, d4 = dot(ab, p - b), dot(ac, p - b)
+    d5, d6 = dot(ab, p - c), dot(ac, p - c)
+    va, vb, vc = d3 * d6 - d5 * d4, d5 * d2 - d1 * d6, d1 * d4 - d3 * d2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        on_ab = a + (d1 / (d1 - d3))[:, None] * ab
+        on_ac = a + (d2 / (d2 - d6))[:, None] * ac
+        on_bc = b + ((d4 - d3) / ((d4 - d3) + (d5 - d6)))[:, None] * (c - b)
+        total = va + vb + vc
+        face = a + (vb / total)[:, None] * ab + (vc / total)[:, None] * ac
+    regions = [(d1 <= 0) & (d2 <= 0), (d3 >= 0) & (d4 <= d3), (vc <= 0) & (d1 >= 0) & (d3 <= 0),
+               (d6 >= 0) & (d5 <= d6), (vb <= 0) & (d2 >= 0) & (d6 <= 0),
+               (va <= 0) & (d4 - d3 >= 0) & (d5 - d6 >= 0)]
+    choices = [a, b, on_ab, c, on_ac, on_bc]
+    out = face.copy()
+    for region, choice in zip(reversed(regions), reversed(choices)):  # the first region that holds wins
+        out[region] = choice[region]
+    return out

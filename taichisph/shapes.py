@@ -7,9 +7,10 @@ shape it has, and a new shape touches nothing but this module and the schema:
 - `boundary_points(dp)`: the particles of a wall or structure made from it (`layers` thick, a
   number each shape is made with);
 - `covers(points, dp)`: which fluid points it takes away (a solid; a tank takes none);
-- `wall_mirrors(points)`: for each of its boundary points, the offsets to the point's mirror images
-  across the faces the fluid meets, nearest face first ((N, K, dim)), where modified dynamic
-  boundaries (sph/mdbc.py) read the fluid; None where the shape does not know its faces.
+- `wall_mirrors(points, reach)`: for each of its boundary points, the offsets to the point's mirror
+  images across the faces the fluid meets, nearest face first ((N, K, dim)), where modified
+  dynamic boundaries (sph/mdbc.py) read the fluid; a face farther than `reach` (the kernel's
+  support) may be left out (a zero offset).
 
 Lattices are square/cubic with spacing dp. A box holds the points min + (i + 1/2) dp inside it, so its
 particles' faces lie on the box faces; a tank's walls are the layers outside its interior box.
@@ -20,7 +21,7 @@ import math
 
 import numpy as np
 
-from .mesh import behind_sheet, extrude, winding_numbers, winding_on_lattice
+from .mesh import behind_sheet, closest_points, extrude, winding_numbers, winding_on_lattice
 
 
 def lattice(lo, hi, dp):
@@ -71,7 +72,7 @@ class BoxShape:
             pts = pts[depth < self.layers * dp]
         return pts
 
-    def wall_mirrors(self, points):
+    def wall_mirrors(self, points, reach):
         """Across each of the 2 dim faces, nearest first: a point inside a block meets the fluid
         through whichever face is free (walls.py leaves out faces that rest on other solids)."""
         points = np.asarray(points, dtype=np.float64)
@@ -132,7 +133,7 @@ class TankShape:
         """None: the walls are outside the interior, where the fluid goes."""
         return np.zeros(len(points), bool)
 
-    def wall_mirrors(self, points):
+    def wall_mirrors(self, points, reach):
         """Across the interior box: twice the way to its nearest point (a corner's particles are
         mirrored through the corner)."""
         points = np.asarray(points, dtype=np.float64)
@@ -211,9 +212,15 @@ class MeshShape:
             covered |= behind_sheet(self.vertices, self.triangles, points, dp)
         return covered
 
-    def wall_mirrors(self, points):
-        """Unknown (a mesh's particles keep dynamic boundaries)."""
-        return None
+    def wall_mirrors(self, points, reach):
+        """Across the surface, nearest first (N, 3, 3): twice the way from each point to the
+        surface's three nearest distinct points within `reach` (on a triangle, an edge or a
+        vertex), zero beyond it. A point inside a box made of triangles gets the mirrors a box
+        entry gives across its nearest faces (walls.py then mirrors one equally near two faces
+        through their edge). For a sheet, the sheet itself: its slab's back and sides meet no water."""
+        points = np.asarray(points, dtype=np.float64)
+        nearest, _ = closest_points(self.vertices, self.triangles, points, reach)
+        return 2.0 * (nearest - points[:, None, :])
 
 
 class TerrainShape:
@@ -287,7 +294,7 @@ class TerrainShape:
         surface, over = self._at(self.heights, points[:, :-1])
         return over & (points[:, -1] < surface)
 
-    def wall_mirrors(self, points):
+    def wall_mirrors(self, points, reach):
         """Across the surface, one face (N, 1, dim): twice the way from each point along the normal
         n = (-grad h, 1) to the surface's tangent plane over it, 2 (h - z) n / |n|^2, with h and
         grad h (from the nodes, like the heights) at the point's own column."""

@@ -7,9 +7,10 @@ Computational Particle Mechanics 9) give a wall particle the density that the fl
 ghost node, the particle's mirror image across the wall face, extrapolated back to the particle
 (sph/mdbc.py); here it is the mirror node ("ghost" names a copy of another rank's particle).
 The wall face lies dp/2 beyond the outermost layer of particles, where a shape's faces are
-(shapes.py): a box's faces, a tank's interior box; a terrain's face is its surface itself, which
-lies within dp/2 of the midway between its top particles and the water's first row. A floating
-body's offsets turn with it (floating.py), as a rotating moving body's do (motion.py).
+(shapes.py): a box's faces, a tank's interior box; a terrain's or a mesh's face is its surface
+itself, which the lattice cuts anywhere (its outer particles stand between 0 and dp behind it, the
+water's first row as far in front). A floating body's offsets turn with it (floating.py), as a
+rotating moving body's do (motion.py).
 
 A shape offers the mirrors across each of its faces (`wall_mirrors`), nearest first; a particle
 takes the nearest face that is free: one whose mirror image does not fall inside a solid (a paddle
@@ -18,12 +19,12 @@ top). A mirror lies inside a solid when a boundary particle of any body sits wit
 SOLID_RADIUS dp of it: a free face's mirror is at least dp from every particle, since the
 particles stand dp/2 or more behind the face and the mirror dp/2 or more in front of it, while a
 point inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest
-particle. A terrain is the exception: its surface cuts the lattice anywhere, so its top particles
-may stand closer than dp/2 to it; but its mirrors point up out of it, so the test leaves its own
-particles out. Faces are chosen once, at the start: a body that later moves against another keeps its
-faces. Along a periodic axis the solids repeat (`periodic_images`), so a body that spans the
-domain there has no faces at its ends. Particles with no free face within the kernel support and
-those of shapes that do not know their faces (meshes) get no mirror node (offset 0): they keep
+particle. Terrains and meshes are the exception: their surfaces cut the lattice anywhere, so their
+outer particles may stand closer than dp/2 to them; but a mirror across the nearest point of the
+surface lies outside it, so the test leaves the shape's own particles out. Faces are chosen once,
+at the start: a body that later moves against another keeps its faces. Along a periodic axis the
+solids repeat (`periodic_images`), so a body that spans the domain there has no faces at its ends.
+Particles with no free face within the kernel support get no mirror node (offset 0): they keep
 dynamic boundaries.
 """
 from __future__ import annotations
@@ -31,7 +32,9 @@ from __future__ import annotations
 import numpy as np
 
 SOLID_RADIUS = 0.9  # in dp: a mirror image closer than this to a boundary particle is inside a solid
-TIE = 1e-6  # in dp: faces nearer to a particle than this to one another are equally near
+# in dp: faces nearer to a particle than this to one another are equally near (a mesh file's float32
+# vertices place a face some 1e-7 of its coordinates off; a lattice's faces differ by dp/2 or none)
+TIE = 1e-4
 
 
 def mirror_offsets(case, particles, reach):
@@ -48,11 +51,11 @@ def mirror_offsets(case, particles, reach):
         if body.role not in ("boundary", FLOATING_ROLE):
             continue
         mine = np.flatnonzero(particles.body == index)
-        mirrors = body.shape.wall_mirrors(particles.pos[mine])
-        if mirrors is None or not len(mine):
+        mirrors = body.shape.wall_mirrors(particles.pos[mine], reach)
+        if not len(mine):
             continue
         others = solids
-        if body.shape.kind == "terrain":  # its mirrors point up out of it: only other solids can hold them
+        if body.shape.kind in ("terrain", "mesh"):  # mirrors out of its surface: only other solids hold them
             others = _PointSet(periodic_images(case, particles.pos[walls & (particles.body != index)]), dp)
         offsets[mine] = _nearest_free(particles.pos[mine], mirrors, others, SOLID_RADIUS * dp, reach, TIE * dp)
     return offsets

@@ -65,6 +65,61 @@ def test_a_box_written_as_stl_gives_the_particles_of_the_same_box_entry(tmp_path
     np.testing.assert_allclose(sorted_rows(from_mesh), sorted_rows(from_box), rtol=0, atol=1e-12)
 
 
+@pytest.mark.parametrize("layers", [1, 2])
+def test_a_box_written_as_stl_gets_the_mirror_nodes_of_the_same_box_entry(tmp_path, layers):
+    """Under mDBC a mesh's particles mirror across the surface's nearest points: a hollow box as
+    STL, standing on a tank's floor in water, gets the offsets of the box entry to the file's
+    float32 rounding, those on an edge's diagonal through the edge, none through the bottom face
+    (it rests on the floor). (Deep inside a solid block, where two faces are equally near and the
+    way through their edge is beyond the kernel's reach, either face is as good: the two entries
+    may choose differently there.)"""
+    lo, hi = [0.2, 0.1, 0.0], [0.6, 0.45, 0.3]
+    stl = write(tmp_path / "box.stl", box_surface(lo, hi))
+
+    def wall_offsets(shape):
+        case = case3d([{"fluid": {"box": {"min": [0, 0, 0], "max": [1, 1, 0.5]}}},
+                       {"boundary": {"tank": {"min": [0, 0, 0], "max": [1, 1, 1]}, "open": "top"}},
+                       {"boundary": {**shape, "layers": layers}}], physics={"hswl": 0.5, "boundary": "mdbc"})
+        p = build_particles(case)
+        mine = p.body == 2
+        order = np.lexsort(p.pos[mine].T[::-1])
+        return p.pos[mine][order], p.wall[mine][order]
+
+    box_pos, box_wall = wall_offsets({"box": {"min": lo, "max": hi}})
+    mesh_pos, mesh_wall = wall_offsets({"mesh": {"file": stl}})
+    np.testing.assert_allclose(mesh_pos, box_pos, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(mesh_wall, box_wall, rtol=0, atol=1e-7)
+    assert np.count_nonzero(np.linalg.norm(mesh_wall, axis=1)) > 0.5 * len(mesh_wall)
+    edge = np.isclose(mesh_pos[:, 0], 0.225) & np.isclose(mesh_pos[:, 1], 0.125) & (mesh_pos[:, 2] > 0.1)
+    np.testing.assert_allclose(mesh_wall[edge][:, :2], -0.05, atol=1e-7)  # through the vertical edge
+    assert not (mesh_wall[:, 2] < -1e-9).any()
+
+
+def test_a_mesh_spheres_mirror_nodes_lie_across_its_surface_along_the_radius(tmp_path):
+    """A sphere's shell under mDBC: each particle within the kernel's reach of the surface has its
+    node across the nearest facet, as far outside as it is inside: twice its depth to the facets'
+    sag (r (1 - cos) of half an edge's angle, some 4e-5 m here), along the radius to the facets'
+    tilt (about a degree); the rest have none. (A sum of the feet on two neighbouring facets, as
+    if at a corner, would be twice as long.)"""
+    r, dp, centre = 0.2, 0.02, np.array([0.5, 0.5, 0.5])
+    sphere = write(tmp_path / "sphere.stl", icosphere(5, r, centre))
+    case = case3d([{"fluid": {"box": {"min": [0, 0, 0], "max": [0.1, 0.1, 0.1]}}},
+                   {"boundary": {"mesh": {"file": sphere}, "layers": 4}}], dp=dp,
+                  physics={"hswl": 0.1, "boundary": "mdbc"})
+    p = build_particles(case)
+    shell, wall = p.pos[p.body == 1], p.wall[p.body == 1]
+    radial = (shell - centre) / np.linalg.norm(shell - centre, axis=1)[:, None]
+    depth = r - np.linalg.norm(shell - centre, axis=1)
+    reach = 2 * case.physics.coefh * math.sqrt(3) * dp
+    near, far = depth < reach - 1e-4, depth > reach + 1e-4
+    assert near.sum() > 0.5 * len(shell) and far.any()
+    length = np.linalg.norm(wall[near], axis=1)
+    assert np.abs(length - 2 * depth[near]).max() < 2e-4
+    cosine = np.einsum("ij,ij->i", wall[near], radial[near]) / length
+    assert cosine.min() > math.cos(math.radians(2))
+    assert not wall[far].any()
+
+
 def test_a_scaled_rotated_translated_mesh_gives_the_transformed_shape(tmp_path):
     # a 1 x 2 x 0.5 box at the origin, scaled to 0.3, turned 20 degrees about x and 30 about z, moved
     stl = write(tmp_path / "unit.stl", box_surface([0, 0, 0], [1.0, 2.0, 0.5]), binary=False)
