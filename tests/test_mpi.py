@@ -61,7 +61,7 @@ def gauges(out_dir):
 def runs(tmp_path_factory):
     """One rank to t = 0.36 s; two ranks (count balancing every 50 steps) to 0.28 s; then one
     rank resumed from the two ranks' last checkpoint to 0.36 s; and three ranks with time
-    balancing to 0.12 s (the middle one has halos and migrants on both sides)."""
+    balancing to 0.12 s (the middle one has halos and migrants on both sides), four to 0.08 s."""
     base = tmp_path_factory.mktemp("mpi")
     one, two = str(base / "one"), str(base / "two")
     single = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--set", f"output.dir={one}")
@@ -75,12 +75,18 @@ def runs(tmp_path_factory):
     by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.12", "--ranks", "3", "--set", f"output.dir={timed}",
                         "--set", "parallel.balance_every=50")
     assert by_time.returncode == 0, by_time.stderr
+    four = str(base / "four")  # two middle slabs side by side
+    by_four = taichisph("run", CASE, *SETTINGS, "--end", "0.08", "--ranks", "4", "--set", f"output.dir={four}",
+                        "--set", "parallel.balance_every=50")
+    assert by_four.returncode == 0, by_four.stderr
     resumed = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--resume", "--set", f"output.dir={two}")
     assert resumed.returncode == 0, resumed.stderr
     return {"one": frames(one), "two": two_frames, "one_gauges": gauges(one), "two_gauges": two_gauges,
             "resumed": frames(two), "balance": np.genfromtxt(os.path.join(two, "balance.csv"),
                                                              delimiter=",", names=True),
             "log": double.stdout + double.stderr, "timed": frames(timed), "two_files": two_files,
+            "four": frames(four), "four_balance": np.genfromtxt(os.path.join(four, "balance.csv"), delimiter=",",
+                                                                 names=True),
             "two_vtk": vtk_series(two),
             "excluded": int(double.stdout.split(" particles excluded")[0].split()[-1]),
             "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
@@ -188,6 +194,19 @@ def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
     assert balance["fluid_1"].min() > 0  # the middle slab holds water
     assert len(runs["timed"]) == 4  # t = 0, 0.04, 0.08, 0.12
     for a, b in zip(runs["one"], runs["timed"]):
+        assert a["time"] == b["time"]
+        for key in ("pos", "vel", "rho", "id"):
+            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+
+
+def test_four_ranks_keep_the_bits_of_one(runs):
+    """Four ranks (two middle slabs side by side, each with halos and migrants on both sides),
+    faces moved by time balancing: the particles of one rank."""
+    balance = runs["four_balance"]
+    assert min(balance[f"fluid_{r}"].min() for r in range(4)) > 0
+    assert any(len(np.unique(balance[f"face_{k}"])) > 1 for k in (1, 2, 3)), balance
+    assert len(runs["four"]) == 3  # t = 0, 0.04, 0.08
+    for a, b in zip(runs["one"], runs["four"]):
         assert a["time"] == b["time"]
         for key in ("pos", "vel", "rho", "id"):
             np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
