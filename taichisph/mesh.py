@@ -128,6 +128,13 @@ def extrude(vertices, triangles, thickness):
             np.concatenate([triangles, triangles[:, ::-1] + n, walls]))
 
 
+def ranks_within(counts):
+    """For runs of `counts` items laid end to end, each item's place within its run: the ranges
+    0..counts[i]-1 concatenated."""
+    counts = np.asarray(counts, dtype=np.int64)
+    return np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+
+
 def _crossings(vertices, triangles, axis, columns, cell):
     """Where rays along `axis` through `columns` ((C, 2) coordinates in the plane across the axis,
     the axes after it in cyclic order) cross the surface: (column index, coordinate along the axis,
@@ -147,7 +154,7 @@ def _crossings(vertices, triangles, axis, columns, cell):
     nu, nv = hi[:, 0] - lo[:, 0] + 1, hi[:, 1] - lo[:, 1] + 1
     count = nu * nv
     pair_tri = np.repeat(tri_index, count)
-    within = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+    within = ranks_within(count)
     pair_cell = ((np.repeat(lo[:, 0], count) + within // np.repeat(nv, count)) * width
                  + np.repeat(lo[:, 1], count) + within % np.repeat(nv, count))
     # every column in each of those cells
@@ -157,7 +164,7 @@ def _crossings(vertices, triangles, axis, columns, cell):
     first, last = np.searchsorted(sorted_keys, pair_cell), np.searchsorted(sorted_keys, pair_cell, side="right")
     many = last - first
     cand_tri = np.repeat(pair_tri, many)
-    cand_col = order[np.repeat(first, many) + np.arange(many.sum()) - np.repeat(np.cumsum(many) - many, many)]
+    cand_col = order[np.repeat(first, many) + ranks_within(many)]
     # most small triangles' boxes miss the ray of the cell they touch: drop those pairs cheaply
     ray = columns[cand_col]
     near = np.all((ray >= tri_min[cand_tri]) & (ray <= tri_max[cand_tri]), axis=1)
@@ -285,82 +292,95 @@ SAME_FACE = 0.9
 
 def closest_points(vertices, triangles, points, radius, count=3, chunk=65536):
     """The `count` nearest distinct points of the surface to each of `points` ((N, 3)), nearest
-    first, among the triangles within `radius` of it: (N, count, 3), and their distances (N, count),
-    inf with the point itself where there are fewer. After the nearest, only feet straight across
-    a triangle's plane count (the faces a box entry would offer), each in a way from the point
-    that no nearer foot took (SAME_FACE): the feet on two faces of a box at once count twice, the
-    foot on an edge shared by two triangles of one face, or on the next triangle of a sphere, once. Triangles are binned on cells of side `radius` by their
-    bounding boxes grown by `radius`, so a point need only try those of its own cell; `chunk`
-    points at a time, to bound the (point, triangle) pairs held."""
+    first, among the triangles within `radius` of it: (N, count, 3), the point itself where there
+    are fewer. After the nearest, only feet straight across a triangle's plane count (the faces a
+    box entry would offer), each in a way from the point that no nearer foot took (SAME_FACE): the
+    feet on two faces of a box at once count twice, the foot on an edge shared by two triangles of
+    one face, or on the next triangle of a sphere, once. A point tries the triangles binned on its
+    cell (`_triangles_by_cell`), `chunk` points at a time to bound the pairs held."""
     points = np.asarray(points, dtype=np.float64)
     nearest = np.repeat(points[:, None, :], count, axis=1)
-    distance = np.full((len(points), count), np.inf)
     if not len(points) or not len(triangles):
-        return nearest, distance
+        return nearest
     corners = vertices[triangles]                                    # (T, 3, 3)
     origin = points.min(axis=0)
     point_cell = np.floor((points - origin) / radius).astype(np.int64)
     shape = point_cell.max(axis=0) + 1
+    cell_keys, cell_tris = _triangles_by_cell(corners, origin, radius, shape)
+    point_key = np.ravel_multi_index(tuple(point_cell.T), tuple(shape))
+    first = np.searchsorted(cell_keys, point_key)
+    many = np.searchsorted(cell_keys, point_key, side="right") - first
+    for start in range(0, len(points), chunk):
+        stop = min(start + chunk, len(points))
+        owner = np.repeat(np.arange(start, stop), many[start:stop])
+        tri = cell_tris[np.repeat(first[start:stop], many[start:stop]) + ranks_within(many[start:stop])]
+        foot = closest_on_triangles(points[owner], corners[tri])
+        owner, foot = _faces_met(points, owner, foot, corners[tri], radius)
+        rank = ranks_within(np.bincount(owner - start, minlength=stop - start))
+        use = rank < count
+        nearest[owner[use], rank[use]] = foot[use]
+    return nearest
+
+
+def _triangles_by_cell(corners, origin, radius, shape):
+    """(cell keys, sorted, and the triangle of each): every triangle in each cell of side `radius`
+    (from `origin`, `shape` cells along each axis) that its bounding box grown by `radius` covers,
+    so that a point need only try the triangles of its own cell."""
     lo = np.floor((corners.min(axis=1) - radius - origin) / radius).astype(np.int64)
     hi = np.floor((corners.max(axis=1) + radius - origin) / radius).astype(np.int64)
     reaches = np.all((hi >= 0) & (lo < shape), axis=1)
-    tri_index = np.flatnonzero(reaches)
     lo, hi = np.maximum(lo[reaches], 0), np.minimum(hi[reaches], shape - 1)
     span = hi - lo + 1
-    cells = span.prod(axis=1)                                        # the cells each triangle's box covers
-    within = np.arange(cells.sum()) - np.repeat(np.cumsum(cells) - cells, cells)
+    cells = span.prod(axis=1)
+    within = ranks_within(cells)
     row = within // np.repeat(span[:, 0], cells)
     cell = np.repeat(lo, cells, axis=0) + np.column_stack([within % np.repeat(span[:, 0], cells),
                                                            row % np.repeat(span[:, 1], cells),
                                                            row // np.repeat(span[:, 1], cells)])
-    pair_key = np.ravel_multi_index(tuple(cell.T), tuple(shape))
-    by_cell = np.argsort(pair_key, kind="stable")
-    cell_keys, cell_tris = pair_key[by_cell], np.repeat(tri_index, cells)[by_cell]
-    point_key = np.ravel_multi_index(tuple(point_cell.T), tuple(shape))
-    first = np.searchsorted(cell_keys, point_key)
-    many = np.searchsorted(cell_keys, point_key, side="right") - first
-    grain = 1e-9 * radius  # feet closer than this are one
-    tie = 1e-5 * radius    # distances closer than this are equal
-    for start in range(0, len(points), chunk):
-        stop = min(start + chunk, len(points))
-        n = many[start:stop]
-        owner = np.repeat(np.arange(start, stop), n)
-        tri = cell_tris[np.repeat(first[start:stop], n) + np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)]
-        foot = closest_on_triangles(points[owner], corners[tri])
-        gap = np.linalg.norm(foot - points[owner], axis=1)
-        keep = gap <= radius
-        owner, foot, gap, tri = owner[keep], foot[keep], gap[keep], tri[keep]
-        snapped = np.rint(foot / grain).astype(np.int64)
-        # equally near feet (to the file's float32 rounding) in a box entry's order of its faces:
-        # by the axis and the sense of the way to them, -x, +x, -y, +y, -z, +z
-        way = foot - points[owner]
-        axis = np.argmax(np.abs(way), axis=1)
-        sense = 2 * axis + (way[np.arange(len(way)), axis] > 0)
-        order = np.lexsort((snapped[:, 2], snapped[:, 1], snapped[:, 0], sense, np.rint(gap / tie), owner))
-        owner, foot, gap, snapped, tri = owner[order], foot[order], gap[order], snapped[order], tri[order]
-        # the nearest foot, and after it only feet straight across a triangle's plane: the foot on
-        # the edge of a triangle beside a nearer one of the same face is no face of its own
-        normal = np.cross(corners[tri, 1] - corners[tri, 0], corners[tri, 2] - corners[tri, 0])
-        normal /= np.maximum(np.linalg.norm(normal, axis=1), 1e-300)[:, None]
-        slant = np.linalg.norm(np.cross(points[owner] - foot, normal), axis=1)
-        new = np.ones(len(owner), bool)
-        new[1:] = (owner[1:] != owner[:-1]) | np.any(snapped[1:] != snapped[:-1], axis=1)
-        nearest_of = np.ones(len(owner), bool)
-        nearest_of[1:] = owner[1:] != owner[:-1]
-        new &= nearest_of | (slant <= 1e-6 * gap + grain)
-        owner, foot, gap = owner[new], foot[new], gap[new]
-        way = (foot - points[owner]) / np.maximum(gap, 1e-300)[:, None]
-        rank = np.arange(len(owner)) - np.searchsorted(owner, owner)  # place among its point's feet
-        for k in range(count):  # the k-th face: a foot whose way no nearer face of its point takes
-            slot = np.flatnonzero(rank == 0)
-            nearest[owner[slot], k], distance[owner[slot], k] = foot[slot], gap[slot]
-            taken = np.zeros((len(points), 3))
-            taken[owner[slot]] = way[slot]
-            later = rank > 0
-            later &= np.einsum("ij,ij->i", way, taken[owner]) < SAME_FACE
-            owner, foot, gap, way = owner[later], foot[later], gap[later], way[later]
-            rank = np.arange(len(owner)) - np.searchsorted(owner, owner)
-    return nearest, distance
+    keys = np.ravel_multi_index(tuple(cell.T), tuple(shape))
+    order = np.argsort(keys, kind="stable")
+    return keys[order], np.repeat(np.flatnonzero(reaches), cells)[order]
+
+
+def _faces_met(points, owner, foot, corners, radius):
+    """Of the feet `foot` of the points `owner` on the triangles `corners`, the faces each point
+    meets, by point and nearest first (closest_points): (owner, foot), sorted."""
+    gap = np.linalg.norm(foot - points[owner], axis=1)
+    keep = gap <= radius
+    owner, foot, gap, corners = owner[keep], foot[keep], gap[keep], corners[keep]
+    grain, tie = 1e-9 * radius, 1e-5 * radius  # feet closer than grain are one; gaps closer than tie equal
+    snapped = np.rint(foot / grain).astype(np.int64)
+    # equally near feet (to a mesh file's float32 rounding) in a box entry's order of its faces:
+    # by the axis and the sense of the way to them, -x, +x, -y, +y, -z, +z
+    way = foot - points[owner]
+    axis = np.argmax(np.abs(way), axis=1)
+    sense = 2 * axis + (way[np.arange(len(way)), axis] > 0)
+    order = np.lexsort((snapped[:, 2], snapped[:, 1], snapped[:, 0], sense, np.rint(gap / tie), owner))
+    owner, foot, gap, snapped, corners = owner[order], foot[order], gap[order], snapped[order], corners[order]
+    # after the nearest, only feet straight across their triangle's plane: the foot on the edge of a
+    # triangle beside a nearer one of the same face is no face of its own; and each foot once
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    normal /= np.maximum(np.linalg.norm(normal, axis=1), 1e-300)[:, None]
+    slant = np.linalg.norm(np.cross(points[owner] - foot, normal), axis=1)
+    first_of_point = np.ones(len(owner), bool)
+    first_of_point[1:] = owner[1:] != owner[:-1]
+    new = first_of_point.copy()
+    new[1:] |= np.any(snapped[1:] != snapped[:-1], axis=1)
+    keep = new & (first_of_point | (slant <= 1e-6 * gap + grain))
+    owner, foot, gap = owner[keep], foot[keep], gap[keep]
+    # then each face in a way from the point that no nearer face took
+    way = (foot - points[owner]) / np.maximum(gap, 1e-300)[:, None]
+    met = np.zeros(len(owner), bool)
+    pending = np.arange(len(owner))
+    while len(pending):
+        lead = np.ones(len(pending), bool)
+        lead[1:] = owner[pending][1:] != owner[pending][:-1]   # each point's nearest face still pending
+        met[pending[lead]] = True
+        taken = np.zeros((len(points), 3))
+        taken[owner[pending[lead]]] = way[pending[lead]]
+        rest = pending[~lead]
+        pending = rest[np.einsum("ij,ij->i", way[rest], taken[owner[rest]]) < SAME_FACE]
+    return owner[met], foot[met]
 
 
 def closest_on_triangles(p, corners):

@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from .mesh import behind_sheet, closest_points, extrude, winding_numbers, winding_on_lattice
+from .mesh import behind_sheet, closest_points, extrude, ranks_within, winding_numbers, winding_on_lattice
 
 
 def lattice(lo, hi, dp):
@@ -219,8 +219,7 @@ class MeshShape:
         entry gives across its nearest faces (walls.py then mirrors one equally near two faces
         through their edge). For a sheet, the sheet itself: its slab's back and sides meet no water."""
         points = np.asarray(points, dtype=np.float64)
-        nearest, _ = closest_points(self.vertices, self.triangles, points, reach)
-        return 2.0 * (nearest - points[:, None, :])
+        return 2.0 * (closest_points(self.vertices, self.triangles, points, reach) - points[:, None, :])
 
 
 class TerrainShape:
@@ -286,7 +285,7 @@ class TerrainShape:
             depth = self.layers * dp * self._at(self.stretch, columns)[0]
             bottom = np.maximum(np.ceil((surface - depth - z0) / dp - 0.5).astype(np.int64), 0)
         count = np.maximum(top - bottom + 1, 0)
-        k = np.repeat(bottom, count) + np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+        k = np.repeat(bottom, count) + ranks_within(count)
         points = np.column_stack([np.repeat(columns, count, axis=0), z0 + (k + 0.5) * dp])
         return points[np.lexsort(points.T)]    # x fastest, then y, then z: the lattice order
 
