@@ -58,14 +58,16 @@ def default_layers(case):
     return max(1, math.ceil(2 * smoothing_length(case) / case.dp - 1e-9))
 
 
-def build_particles(case):
-    """All initial particles of a case, fluid first, then boundary, in lattice order."""
+def particle_parts(case):
+    """Each geometry entry's initial particles, one entry at a time in the order of the joined
+    set (fluid entries first, then the solids, each in the case's order): (positions, densities,
+    kind, geometry index, initial velocity or None). An entry's particles need none of another's,
+    so a caller may keep what it wants of each and let the rest go."""
     dp, dim = case.dp, case.dim
     phys = case.physics
     g = max(0.0, -phys.gravity[dim - 1])  # the downward part: a body force along x is no weight
     b_eos = eos_stiffness(case)
     boundaries = [(i, b) for i, b in enumerate(case.geometry) if b.role != "fluid"]  # floating ones too
-    parts = []
     fluids = [b for b in case.geometry if b.role == "fluid"]
 
     def hydrostatic(depth):
@@ -76,8 +78,7 @@ def build_particles(case):
             pts = body.shape.fill(dp)
             for _, solid in boundaries:
                 pts = pts[~solid.shape.covers(pts, dp)]
-            rho = hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1])
-            parts.append([pts, rho, FLUID, index, body.velocity])
+            yield pts, hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1]), FLUID, index, body.velocity
     reach = 2 * smoothing_length(case)
     for index, body in boundaries:
         pts = body.shape.boundary_points(dp)
@@ -86,25 +87,35 @@ def build_particles(case):
             lo, hi = np.asarray(fluid.shape.min[:-1]), np.asarray(fluid.shape.max[:-1])
             near = np.all((pts[:, :-1] > lo - reach) & (pts[:, :-1] < hi + reach), axis=1)
             depth = np.where(near, np.maximum(depth, fluid.shape.max[-1] - pts[:, -1]), depth)
-        parts.append([pts, hydrostatic(depth), BOUNDARY, index, None])
-    parts.sort(key=lambda p: p[2])  # fluid first
+        yield pts, hydrostatic(depth), BOUNDARY, index, None
+
+
+def build_particles(case):
+    """All initial particles of a case, fluid first, then boundary, in lattice order."""
+    parts = [list(part) for part in particle_parts(case)]
+    particles = joined_particles(case, parts)
+    if case.physics.boundary == "mdbc":
+        particles.wall = mirror_offsets(case, particles, 2 * smoothing_length(case))
+    return particles
+
+
+def joined_particles(case, parts):
+    """The Particles of `parts` ([positions, densities, kind, index, velocity] lists) end to end,
+    each part's arrays let go as they are joined."""
     sizes = [len(p[0]) for p in parts]
     n = sum(sizes)
-    vel = np.zeros((n, dim))
+    vel = np.zeros((n, case.dim))
     for (_, _, _, _, velocity), start, size in zip(parts, np.cumsum([0] + sizes), sizes):
         if velocity:
             vel[start:start + size] = velocity
-    particles = Particles(
+    return Particles(
         pos=_joined(parts, 0),
         vel=vel,
         rho=_joined(parts, 1),
-        mass=np.full(n, phys.rho0 * dp ** dim),
+        mass=np.full(n, case.physics.rho0 * case.dp ** case.dim),
         kind=np.repeat(np.array([p[2] for p in parts], np.int32), sizes),
         body=np.repeat(np.array([p[3] for p in parts], np.int32), sizes),
     )
-    if phys.boundary == "mdbc":
-        particles.wall = mirror_offsets(case, particles, reach)
-    return particles
 
 
 def _joined(parts, column):
