@@ -23,12 +23,6 @@ def names(case):
     return {k: b.name or f"body{k}" for k, b in enumerate(case.geometry) if b.role != FLUID_ROLE}
 
 
-def centroids(case, particles):
-    """{geometry index: centroid at t = 0} of the boundary bodies, from all initial particles."""
-    return {k: particles.pos[particles.body == k].mean(axis=0) if np.any(particles.body == k)
-            else np.zeros(case.dim) for k in names(case)}
-
-
 def columns(case):
     """The bodies.csv columns after time, body by body."""
     axes = "xyz"[:case.dim]

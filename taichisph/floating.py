@@ -55,7 +55,8 @@ class FloatingBodies:
     """Every floating body of a case: its state on the device, the per-body loads, the rigid-body
     steps the integrators call and the placement of its particles."""
 
-    def __init__(self, case, state, particles, rho0):
+    def __init__(self, case, state, points, rho0):
+        """`points`: {geometry index: its particles' initial positions} of every floating body."""
         self.state, self.dim = state, case.dim
         self.indices = [k for k, b in enumerate(case.geometry) if b.role == FLOATING_ROLE]
         self.active = bool(self.indices)
@@ -94,15 +95,15 @@ class FloatingBodies:
         self.torque_quantum = self.force_quantum * diagonal
         self.gravity = [float(g) for g in case.physics.gravity]
         self.properties = {}
-        self._set_up(case, particles)
+        self._set_up(case, points)
 
-    def _set_up(self, case, particles):
+    def _set_up(self, case, points):
         slot = np.full(self.slot.shape[0], -1, np.int32)
         dim = self.dim
         for k, index in enumerate(self.indices):
             body = case.geometry[index]
             slot[index] = k
-            mass, centre, inertia = mass_properties(body, particles.pos[particles.body == index], case.dp, dim)
+            mass, centre, inertia = mass_properties(body, points[index], case.dp, dim)
             self.properties[index] = (mass, centre, inertia)
             self.mass[k] = mass
             self.origin[k] = centre.tolist()

@@ -19,7 +19,6 @@ from . import bodies as body_report
 from .floating import FloatingBodies
 from .gauges import Probes, Readings, make_gauges
 from .motion import Motions
-from .geometry import build_particles
 from .parallel import comm as mpi
 from .parallel import make_domain, partition
 from .sph.body_loads import BodyLoads
@@ -27,7 +26,7 @@ from .sph.cells import CellGrid
 from .sph.forces import Interaction
 from .sph.integrate import UnstableRun, make_integrator
 from .sph.mdbc import WallDensity
-from .sph.params import grid_bounds, params_from_case
+from .sph.params import params_from_case
 from .sph.verlet import VerletList
 from .sph.vorticity import Vorticity
 from .timers import STAGE_SAMPLE_EVERY, StageTimers
@@ -49,17 +48,15 @@ class Solver:
         self.arch, self.real, self.threads = backend.init(case.solver.arch, mpi.threads_for(self.comm, case),
                                                           case.solver.precision, mpi.rank_on_this_node(self.comm))
         self.params = params_from_case(case)
-        particles = build_particles(case)
-        self.n_initial, self.n_fluid0 = particles.n, particles.n_fluid
-        lo, ncell, cell_sizes = grid_bounds(case, particles.pos, self.params.cell_size)
+        self.state, self.plan, summary, (lo, ncell, cell_sizes) = partition(self.comm, case, self.params, self.real)
+        self.n_initial, self.n_fluid0 = summary.n, summary.n_fluid
         self.grid_lo = lo
-        self.state, self.plan = partition(self.comm, case, self.params, particles, self.real, (lo, ncell, cell_sizes))
         self.body_names = body_report.names(case)
-        self.centroids = body_report.centroids(case, particles)
+        self.centroids = {k: summary.centroids[k] for k in self.body_names}
         self.motions = Motions(case, self.state, self.centroids)
         if self.motions.active:
             self.motions.place_all(0.0)  # velocities of the moving bodies at t = 0
-        self.floating = FloatingBodies(case, self.state, particles, self.params.rho0)
+        self.floating = FloatingBodies(case, self.state, summary.floating, self.params.rho0)
         if self.floating.active:
             self.floating.place_all()  # their initial velocities
         self.integrator = make_integrator(case, self.state, self.params, self.motions, self.floating)
@@ -76,8 +73,8 @@ class Solver:
         self._vorticity = None  # made on first use (frames of the vorticity, particles(vorticity=True))
         self.timers = StageTimers(ti.sync, STAGE_SAMPLE_EVERY if self.arch == "cuda" else 1)
         self.time, self.steps, self.dt = 0.0, 0, float("nan")
-        self.view_lo = np.minimum(case.domain.min, particles.pos.min(axis=0) - case.dp / 2)
-        self.view_hi = np.maximum(case.domain.max, particles.pos.max(axis=0) + case.dp / 2)
+        self.view_lo = np.minimum(case.domain.min, summary.lo - case.dp / 2)
+        self.view_hi = np.maximum(case.domain.max, summary.hi + case.dp / 2)
 
     # ------------------------------------------------------------------ public
     @property

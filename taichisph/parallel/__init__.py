@@ -1,38 +1,45 @@
 """Multi-process runs (Domínguez et al. 2015, "Optimisation and SPH tricks", section 5): the
 domain cut into slabs, one per MPI rank.
 
-slabs.py decides where the faces go (pure numpy); comm.py finds out whether this process is one
-of several MPI ranks; domain.py moves particles between ranks (migration, halos) and reduces
+slabs.py decides where the faces go (pure numpy); build.py makes a rank's share of the initial
+particles; comm.py finds out whether this process is one of several MPI ranks; domain.py moves particles between ranks (migration, halos) and reduces
 over them; local.py is the same interface for a single process, which never imports mpi4py.
 """
 
 
-def partition(comm, case, params, particles, real, grid):
-    """(this process's ParticleState, the slab plan or None): every particle in one process, or
-    this rank's slab of them (with room for migrants and ghosts) when `comm` has several ranks.
-    `grid`: (lo, cells per axis, cell sizes) of the cell grid."""
+def partition(comm, case, params, real):
+    """(this process's ParticleState, the slab plan or None, the build's summary, the cell grid
+    (lo, cells per axis, cell sizes)): every particle in one process; over several ranks, this
+    rank's slab of them (with room for migrants and ghosts), built without holding the others
+    (build.py)."""
     import numpy as np
 
     from ..bodies import moves
-    from ..geometry import FLUID
+    from ..geometry import build_particles
+    from ..sph.params import grid_bounds
     from ..state import ParticleState
-    from .slabs import plan_slabs
+    from .build import BuildSummary, census, share
 
     shifting = params.shift_coef != 0
-    reference = any(moves(b) for b in case.geometry)
-    slip = params.wall_velocity != "body"
-    sps = params.viscosity == "laminar_sps"
+    options = dict(shifting=shifting, layout=case.solver.layout,
+                   reference=any(moves(b) for b in case.geometry), slip=params.wall_velocity != "body",
+                   sps=params.viscosity == "laminar_sps")
     if comm is None:
-        return ParticleState(particles, real, shifting, layout=case.solver.layout, reference=reference,
-                             slip=slip, sps=sps), None
-    mirrors = 0.0 if particles.wall is None else float(np.linalg.norm(particles.wall, axis=1).max(initial=0.0))
-    plan = plan_slabs(case, params.h, comm.Get_size(), particles.pos, particles.kind == FLUID, *grid,
-                      mirror_reach=mirrors)
-    mine = plan.owns(particles.pos, comm.Get_rank())
-    state = ParticleState(particles.subset(mine), real, shifting, capacity=plan.capacity,
-                          ids=np.nonzero(mine)[0], roles=True, layout=case.solver.layout, reference=reference,
-                          slip=slip, sps=sps)
-    return state, plan
+        particles = build_particles(case)
+        summary = BuildSummary.of(case, particles)
+        grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
+        return ParticleState(particles, real, **options), None, summary, grid
+    from .slabs import plan_slabs, slab_axis
+
+    axis = slab_axis(case)
+    summary, coords, fluid, walls = census(case, axis)
+    grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
+    mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
+    plan = plan_slabs(case, params.h, comm.Get_size(), axis, coords, fluid, *grid, mirror_reach=mirrors)
+    del coords, fluid
+    particles, ids = share(case, summary, walls, lambda x: plan.owns_coords(x, comm.Get_rank()), axis)
+    state = ParticleState(particles, real, capacity=plan.capacity, ids=ids, roles=True, **options)
+    return state, plan, summary, grid
 
 
 def make_domain(comm, plan, case, state, grid, forces, verlet, integrator):

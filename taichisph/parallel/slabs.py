@@ -32,15 +32,16 @@ class SlabPlan:
     capacity: int
 
     def owns(self, positions, rank):
-        return owners(np.asarray(positions)[:, self.axis], self.faces) == rank
+        return self.owns_coords(np.asarray(positions)[:, self.axis], rank)
+
+    def owns_coords(self, coords, rank):
+        """Which of the coordinates along the axis lie in `rank`'s slab."""
+        return owners(coords, self.faces) == rank
 
 
-def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes, mirror_reach=0.0):
-    """The decomposition of a case over `n_ranks`, faces balanced by the count of fluid particles
-    (`fluid` a mask of `positions`); CaseError (naming the parallel key) where the case cannot be
-    cut so. `mirror_reach`: the largest wall offset to a mirror node (sph/mdbc.py), 0 without: a
-    ghost wall particle within 2h of the face takes its density from the fluid within 2h of its
-    node, so the halo reaches 2h + mirror_reach further."""
+def slab_axis(case):
+    """The axis a case's slabs are cut along (`parallel.axis`, or the longest non-periodic one);
+    CaseError naming the key where the case cannot be cut so."""
     from ..case import CaseError
 
     if case.solver.neighbour_list != "cells":
@@ -54,22 +55,34 @@ def plan_slabs(case, h, n_ranks, positions, fluid, grid_lo, ncell, cell_sizes, m
         if axis is None:
             raise CaseError("parallel.axis", choice, "a non-periodic axis to cut into slabs "
                             "(every axis of this domain is periodic)")
-    else:
-        axis = "xyz".index(choice)
-        if axis in periodic:
-            raise CaseError("parallel.axis", choice, "an axis that is not periodic")
+        return axis
+    axis = "xyz".index(choice)
+    if axis in periodic:
+        raise CaseError("parallel.axis", choice, "an axis that is not periodic")
+    return axis
+
+
+def plan_slabs(case, h, n_ranks, axis, coords, fluid, grid_lo, ncell, cell_sizes, mirror_reach=0.0):
+    """The decomposition of a case over `n_ranks` along `axis` (slab_axis), faces balanced by
+    the count of fluid particles (`coords`: every particle's coordinate along the axis, `fluid` a
+    mask of them); CaseError (naming the parallel key) where the slabs do not fit.
+    `mirror_reach`: the largest wall offset to a mirror node (sph/mdbc.py), 0 without: a ghost
+    wall particle within 2h of the face takes its density from the fluid within 2h of its node,
+    so the halo reaches 2h + mirror_reach further."""
+    from ..case import CaseError
+
     lo = float(grid_lo[axis])
     hi = lo + float(cell_sizes[axis]) * int(ncell[axis])
     step = case.dp / 2  # the faces' lattice: a face fits between any two layers of particles
     width = HALO_WIDTH * h + ((2.0 * h + mirror_reach) if mirror_reach > 0 else 0.0)
     if hi - lo < n_ranks * width:
-        raise CaseError("parallel.axis", choice, f"an axis along which {n_ranks} slabs at least "
+        raise CaseError("parallel.axis", case.parallel.axis, f"an axis along which {n_ranks} slabs at least "
                         f"{width:.4g} m wide (the halo) fit; {'xyz'[axis]} spans {hi - lo:.4g} m")
-    faces = balanced_faces(np.asarray(positions)[fluid, axis], 1.0, n_ranks, lo, hi, step, width)
-    n = len(positions)
+    coords = np.asarray(coords)
+    faces = balanced_faces(coords[fluid], 1.0, n_ranks, lo, hi, step, width)
+    n = len(coords)
     # a redistribution appends the new ghosts before the sort drops the old: up to 2n slots
-    capacity = min(2 * n, int(np.ceil(case.parallel.capacity * largest_share(np.asarray(positions)[:, axis],
-                                                                               faces, width))))
+    capacity = min(2 * n, int(np.ceil(case.parallel.capacity * largest_share(coords, faces, width))))
     return SlabPlan(axis, lo, hi, step, faces, width, capacity)
 
 

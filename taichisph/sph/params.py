@@ -88,13 +88,13 @@ def params_from_case(case):
     )
 
 
-def grid_bounds(case, positions, cell_size):
+def grid_bounds(case, low, high, cell_size):
     """(lo, cells per axis, cell size per axis). The grid covers the domain and every initial
-    particle (walls may lie outside the domain), padded by one cell so that neighbour rows never
-    need a bounds check on the far side; along a periodic axis it spans the period exactly, with
-    cells a little larger than asked so that a whole number of them fits."""
-    lo = np.minimum(np.asarray(case.domain.min), positions.min(axis=0)) - cell_size
-    hi = np.maximum(np.asarray(case.domain.max), positions.max(axis=0)) + cell_size
+    particle (between `low` and `high`: walls may lie outside the domain), padded by one cell so
+    that neighbour rows never need a bounds check on the far side; along a periodic axis it spans
+    the period exactly, with cells a little larger than asked so that a whole number of them fits."""
+    lo = np.minimum(np.asarray(case.domain.min), low) - cell_size
+    hi = np.maximum(np.asarray(case.domain.max), high) + cell_size
     ncell = np.maximum(1, np.ceil((hi - lo) / cell_size).astype(int))
     sizes = np.full(case.dim, float(cell_size))
     for a, name in enumerate("xyz"[:case.dim]):
