@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .shapes import ball_offsets
+from .shapes import ball_offsets, fill_pieces
 from .walls import mirror_offsets
 
 FLUID, BOUNDARY = 0, 1
@@ -59,10 +59,11 @@ def default_layers(case):
 
 
 def particle_parts(case):
-    """Each geometry entry's initial particles, one entry at a time in the order of the joined
-    set (fluid entries first, then the solids, each in the case's order): (positions, densities,
-    kind, geometry index, initial velocity or None). An entry's particles need none of another's,
-    so a caller may keep what it wants of each and let the rest go."""
+    """The initial particles in pieces, in the order of the joined set (fluid entries first, then
+    the solids, each in the case's order): (positions, densities, kind, geometry index, initial
+    velocity or None). A solid is one piece; a fluid block may come in several (shapes.fill_pieces).
+    A piece needs none of another's particles, so a caller may keep what it wants of each and let
+    the rest go."""
     dp, dim = case.dp, case.dim
     phys = case.physics
     g = max(0.0, -phys.gravity[dim - 1])  # the downward part: a body force along x is no weight
@@ -74,8 +75,9 @@ def particle_parts(case):
         return phys.rho0 * (1.0 + phys.rho0 * g * np.maximum(depth, 0.0) / b_eos) ** (1.0 / phys.gamma)
 
     for index, body in enumerate(case.geometry):
-        if body.role == "fluid":
-            pts = body.shape.fill(dp)
+        if body.role != "fluid":
+            continue
+        for pts in fill_pieces(body.shape, dp):  # a large block a few planes at a time
             for _, solid in boundaries:
                 pts = pts[~solid.shape.covers(pts, dp)]
             yield pts, hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1]), FLUID, index, body.velocity

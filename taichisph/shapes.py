@@ -23,15 +23,35 @@ import numpy as np
 
 from .mesh import behind_sheet, closest_points, extrude, ranks_within, winding_numbers, winding_on_lattice
 
+PIECE_POINTS = 1 << 20  # lattice points a build makes at a time (fill_pieces)
+
 
 def lattice(lo, hi, dp):
     """Points lo + (i + 1/2) dp that lie inside [lo, hi] (a half-cell tolerance on the far side),
     x varying fastest, like the cell order."""
+    return lattice_of(lattice_axes(lo, hi, dp))
+
+
+def lattice_axes(lo, hi, dp):
+    """The coordinates of `lattice(lo, hi, dp)` along each axis."""
     axes = []
     for a, b in zip(lo, hi):
         n = max(1, int(math.floor((b - a) / dp + 1e-6)))
         axes.append(a + (np.arange(n) + 0.5) * dp)
-    return lattice_of(axes)
+    return axes
+
+
+def fill_pieces(shape, dp):
+    """`shape.fill(dp)` in consecutive pieces, in its order: a box's lattice a few planes of its
+    slowest axis at a time (at most PIECE_POINTS points, one plane at least), so that a build need
+    not hold a large block's lattice whole; other shapes whole."""
+    if shape.kind != "box":
+        yield shape.fill(dp)
+        return
+    axes = lattice_axes(shape.min, shape.max, dp)
+    planes = max(1, PIECE_POINTS // math.prod(len(a) for a in axes[:-1]))
+    for start in range(0, len(axes[-1]), planes):
+        yield lattice_of(axes[:-1] + [axes[-1][start:start + planes]])
 
 
 def lattice_of(axes):

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
+BLOCK = 65536  # wall particles whose mirrors are worked out at once (the arrays per particle are many)
 SOLID_RADIUS = 0.9  # in dp: a mirror image closer than this to a boundary particle is inside a solid
 # in dp: faces nearer to a particle than this to one another are equally near (a mesh file's float32
 # vertices place a face some 1e-7 of its coordinates off; a lattice's faces differ by dp/2 or none)
@@ -51,13 +52,15 @@ def mirror_offsets(case, particles, reach):
         if body.role not in ("boundary", FLOATING_ROLE):
             continue
         mine = np.flatnonzero(particles.body == index)
-        mirrors = body.shape.wall_mirrors(particles.pos[mine], reach)
         if not len(mine):
             continue
         others = solids
         if body.shape.kind in ("terrain", "mesh"):  # mirrors out of its surface: only other solids hold them
             others = _PointSet(periodic_images(case, particles.pos[walls & (particles.body != index)]), dp)
-        offsets[mine] = _nearest_free(particles.pos[mine], mirrors, others, SOLID_RADIUS * dp, reach, TIE * dp)
+        for start in range(0, len(mine), BLOCK):  # each particle's offset is its own: a block at a time
+            block = mine[start:start + BLOCK]
+            mirrors = body.shape.wall_mirrors(particles.pos[block], reach)
+            offsets[block] = _nearest_free(particles.pos[block], mirrors, others, SOLID_RADIUS * dp, reach, TIE * dp)
     return offsets
 
 

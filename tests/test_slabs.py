@@ -138,24 +138,24 @@ def test_each_rank_on_a_machine_takes_its_own_gpu(monkeypatch):
 @pytest.mark.parametrize("name, overrides", [
     ("wave_flume2d.yaml", {"dp": 0.04, "physics.boundary": "mdbc"}),          # a paddle, a damping zone
     ("validation/floating_still2d.yaml", {"physics.boundary": "mdbc"}),        # a floating box
-    ("dambreak3d.yaml", {"dp": 0.04})])
+    ("dambreak3d.yaml", {"dp": 0.01})])                                         # a fluid block in pieces
 def test_the_ranks_shares_of_the_build_are_the_particles_of_one_process(name, overrides):
-    """Three ranks' shares (census, then each rank's slab of every entry; parallel/build.py)
+    """Three ranks' shares (a census, then each rank's slab of every piece; parallel/build.py)
     together hold every particle of one process's build once, with its id, density, velocity,
     body and mirror offset; the census has the build's counts, extent, centroids and the floating
     bodies' particles."""
     import taichisph as ts
     from taichisph.geometry import build_particles
-    from taichisph.parallel.build import BuildSummary, census, share
+    from taichisph.parallel.build import BuildSummary, Census
 
     case = ts.load_case(case_path(name), overrides)
     whole = build_particles(case)
     expected = BuildSummary.of(case, whole)
-    axis = slabs.slab_axis(case)
-    summary, coords, fluid, walls = census(case, axis)
-    np.testing.assert_array_equal(coords, whole.pos[:, axis])
-    np.testing.assert_array_equal(fluid, whole.kind == 0)
-    assert (summary.n, summary.n_fluid, summary.sizes) == (expected.n, expected.n_fluid, expected.sizes)
+    census = Census(case, slabs.slab_axis(case))
+    summary = census.summary
+    np.testing.assert_array_equal(census.coords, whole.pos[:, census.axis])
+    np.testing.assert_array_equal(census.fluid, whole.kind == 0)
+    assert (summary.n, summary.n_fluid) == (expected.n, expected.n_fluid)
     np.testing.assert_array_equal(summary.lo, expected.lo)
     np.testing.assert_array_equal(summary.hi, expected.hi)
     for k in expected.centroids:
@@ -163,35 +163,38 @@ def test_the_ranks_shares_of_the_build_are_the_particles_of_one_process(name, ov
     assert summary.floating.keys() == expected.floating.keys()
     for k in expected.floating:
         np.testing.assert_array_equal(summary.floating[k], expected.floating[k])
-    faces = np.quantile(coords[fluid], [1 / 3, 2 / 3])
+    faces = np.quantile(census.coords[census.fluid], [1 / 3, 2 / 3])
     seen = np.zeros(whole.n, int)
     for rank in range(3):
-        mine, ids = share(case, summary, walls, lambda x: slabs.owners(x, faces) == rank, axis)
+        mine, ids = census.share(lambda x: slabs.owners(x, faces) == rank)
         assert np.all(np.diff(mine.kind) >= 0)  # fluid first
         seen[ids] += 1
-        for key in ("pos", "vel", "rho", "mass", "kind", "body") + (("wall",) if walls is not None else ()):
+        for key in ("pos", "vel", "rho", "mass", "kind", "body") + (("wall",) if whole.wall is not None else ()):
             np.testing.assert_array_equal(getattr(mine, key), getattr(whole, key)[ids], err_msg=key)
     assert np.all(seen == 1)
 
 
-def test_a_ranks_build_never_holds_every_particle():
-    """One rank of four on the 3D dam break (dp 0.01, 172,820 particles): at its peak the census
-    and its share allocate less than one process's build of all particles does (measured 0.75 of
-    it: what remains is the lattice of the largest entry, the fluid box, generated whole before the
-    rank keeps its slab, and the census's coordinate and flag per particle, 9 bytes)."""
+def test_a_ranks_build_never_holds_every_particle(monkeypatch):
+    """One rank of four on the 3D dam break (dp 0.01, 172,820 particles, the fluid block made
+    20,000 points at a time): at its peak the census and the rank's share allocate less than half
+    of what one process's build of all particles does: the census's coordinate and flag per
+    particle (9 bytes), the walls whole, a piece of the block, the share."""
     import taichisph as ts
+    from taichisph import shapes
     from taichisph.geometry import build_particles
-    from taichisph.parallel.build import census, share
+    from taichisph.parallel.build import Census
     from test_build_memory import traced
 
+    monkeypatch.setattr(shapes, "PIECE_POINTS", 20_000)
     case = ts.load_case(case_path("dambreak3d.yaml"), {"dp": 0.01})
     whole, whole_peak, _ = traced(lambda: build_particles(case))
 
     def one_rank():
-        summary, coords, fluid, walls = census(case, 0)
-        faces = np.quantile(coords[fluid], [0.25, 0.5, 0.75])
-        return share(case, summary, walls, lambda x: slabs.owners(x, faces) == 1, 0)
+        census = Census(case, 0)
+        faces = np.quantile(census.coords[census.fluid], [0.25, 0.5, 0.75])
+        census.coords = census.fluid = None
+        return census.share(lambda x: slabs.owners(x, faces) == 1)
 
     (mine, _), peak, _ = traced(one_rank)
     assert mine.n < 0.2 * whole.n
-    assert peak < 0.85 * whole_peak, peak / whole_peak
+    assert peak < 0.5 * whole_peak, peak / whole_peak

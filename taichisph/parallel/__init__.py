@@ -18,7 +18,7 @@ def partition(comm, case, params, real):
     from ..geometry import build_particles
     from ..sph.params import grid_bounds
     from ..state import ParticleState
-    from .build import BuildSummary, census, share
+    from .build import BuildSummary, Census
 
     shifting = params.shift_coef != 0
     options = dict(shifting=shifting, layout=case.solver.layout,
@@ -31,13 +31,14 @@ def partition(comm, case, params, real):
         return ParticleState(particles, real, **options), None, summary, grid
     from .slabs import plan_slabs, slab_axis
 
-    axis = slab_axis(case)
-    summary, coords, fluid, walls = census(case, axis)
+    census = Census(case, slab_axis(case))
+    summary, walls = census.summary, census.wall_offsets
     grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
     mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
-    plan = plan_slabs(case, params.h, comm.Get_size(), axis, coords, fluid, *grid, mirror_reach=mirrors)
-    del coords, fluid
-    particles, ids = share(case, summary, walls, lambda x: plan.owns_coords(x, comm.Get_rank()), axis)
+    plan = plan_slabs(case, params.h, comm.Get_size(), census.axis, census.coords, census.fluid, *grid,
+                      mirror_reach=mirrors)
+    census.coords = census.fluid = None  # the faces are placed
+    particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))
     state = ParticleState(particles, real, capacity=plan.capacity, ids=ids, roles=True, **options)
     return state, plan, summary, grid
 
