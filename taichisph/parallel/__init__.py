@@ -2,8 +2,9 @@
 domain cut into slabs, one per MPI rank.
 
 slabs.py decides where the faces go (pure numpy); build.py makes a rank's share of the initial
-particles; comm.py finds out whether this process is one of several MPI ranks; domain.py moves particles between ranks (migration, halos) and reduces
-over them; local.py is the same interface for a single process, which never imports mpi4py.
+particles; comm.py finds out whether this process is one of several MPI ranks; domain.py moves
+particles between ranks (migration, halos) and reduces over them; local.py is the same interface
+for a single process, which never imports mpi4py.
 """
 
 
