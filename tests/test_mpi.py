@@ -70,7 +70,7 @@ def runs(tmp_path_factory):
                        "--set", "parallel.balance=count", "--set", "parallel.balance_every=50",
                        "--set", "output.vtk=true")
     assert double.returncode == 0, double.stderr
-    two_frames, two_gauges, two_files = frames(two), gauges(two), files_of(two)
+    two_frames, two_gauges, two_files, two_vtk = frames(two), gauges(two), files_of(two), vtk_series(two)
     timed = str(base / "timed")  # the default, time balancing
     by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.12", "--ranks", "3", "--set", f"output.dir={timed}",
                         "--set", "parallel.balance_every=50")
@@ -79,15 +79,16 @@ def runs(tmp_path_factory):
     by_four = taichisph("run", CASE, *SETTINGS, "--end", "0.08", "--ranks", "4", "--set", f"output.dir={four}",
                         "--set", "parallel.balance_every=50")
     assert by_four.returncode == 0, by_four.stderr
-    resumed = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--resume", "--set", f"output.dir={two}")
+    resumed = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--resume", "--set", f"output.dir={two}",
+                        "--set", "output.vtk=true")
     assert resumed.returncode == 0, resumed.stderr
     return {"one": frames(one), "two": two_frames, "one_gauges": gauges(one), "two_gauges": two_gauges,
-            "resumed": frames(two), "balance": np.genfromtxt(os.path.join(two, "balance.csv"),
+            "resumed": frames(two), "resumed_vtk": vtk_series(two), "balance": np.genfromtxt(os.path.join(two, "balance.csv"),
                                                              delimiter=",", names=True),
             "log": double.stdout + double.stderr, "timed": frames(timed), "two_files": two_files,
             "four": frames(four), "four_balance": np.genfromtxt(os.path.join(four, "balance.csv"), delimiter=",",
                                                                  names=True),
-            "two_vtk": vtk_series(two),
+            "two_vtk": two_vtk,
             "excluded": int(double.stdout.split(" particles excluded")[0].split()[-1]),
             "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
 
@@ -124,8 +125,8 @@ def vtk_series(out_dir):
     series = []
     for entry in ET.parse(os.path.join(out_dir, "dambreak2d.pvd")).getroot().iter("DataSet"):
         index = os.path.join(out_dir, entry.get("file"))
-        pieces = [os.path.join(os.path.dirname(index), p.get("Source"))
-                  for p in ET.parse(index).getroot().iter("Piece")]
+        pieces = ([os.path.join(os.path.dirname(index), p.get("Source"))
+                   for p in ET.parse(index).getroot().iter("Piece")] if index.endswith(".pvtu") else [index])
         meshes = [meshio.read(p) for p in pieces]
         joined = by_id({"pos": np.concatenate([m.points[:, :2] for m in meshes]),
                         "id": np.concatenate([m.point_data["id"] for m in meshes])})
@@ -219,6 +220,12 @@ def test_a_run_resumes_on_one_rank_from_two_ranks_checkpoint(runs):
         for key in ("pos", "vel", "rho", "id"):
             np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
     assert len(runs["resumed"]) == len(runs["one"])
+    # the VTK series goes on from the two ranks' .pvtu files to the one rank's .vtu files
+    series = runs["resumed_vtk"]
+    assert [len(pieces) for _, pieces, _ in series] == [2] * len(runs["two"]) + [1] * (len(series) - len(runs["two"]))
+    for (time, _, joined), frame in zip(series, runs["resumed"]):
+        assert time == pytest.approx(frame["time"], rel=1e-8)
+        np.testing.assert_array_equal(joined["id"], frame["id"])
 
 
 def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):

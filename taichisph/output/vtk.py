@@ -90,9 +90,15 @@ class VTKWriter:
                 match = numbered.match(f)
                 if match and int(match.group(1)) >= n_outputs:
                     os.remove(os.path.join(self.dir, f))
-            self.entries = [(t, self._relative(self._file(i))) for i, t in enumerate(times[:n_outputs])]
+            self.entries = [(t, self._relative(self._written(i))) for i, t in enumerate(times[:n_outputs])]
             self._write_index()
         self.ranks.allgather(None)  # no rank writes before the folder is ready
+
+    def _written(self, index):
+        """The file output `index` was written to: a .pvtu by several ranks, else the .vtu (a run
+        resumed on another rank count keeps the earlier outputs as they were written)."""
+        parallel = os.path.join(self.dir, f"{self.name}_{index:06d}.pvtu")
+        return parallel if os.path.exists(parallel) else os.path.join(self.dir, f"{self.name}_{index:06d}.vtu")
 
     def _file(self, index):
         """The file the .pvd names for output `index`: the .vtu, or over several ranks the .pvtu."""
