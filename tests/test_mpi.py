@@ -83,8 +83,8 @@ def runs(tmp_path_factory):
                         "--set", "output.vtk=true")
     assert resumed.returncode == 0, resumed.stderr
     return {"one": frames(one), "two": two_frames, "one_gauges": gauges(one), "two_gauges": two_gauges,
-            "resumed": frames(two), "resumed_vtk": vtk_series(two), "balance": np.genfromtxt(os.path.join(two, "balance.csv"),
-                                                             delimiter=",", names=True),
+            "resumed": frames(two), "resumed_vtk": vtk_series(two),
+            "balance": np.genfromtxt(os.path.join(two, "balance.csv"), delimiter=",", names=True),
             "log": double.stdout + double.stderr, "timed": frames(timed), "two_files": two_files,
             "four": frames(four), "four_balance": np.genfromtxt(os.path.join(four, "balance.csv"), delimiter=",",
                                                                  names=True),

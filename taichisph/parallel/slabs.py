@@ -31,9 +31,6 @@ class SlabPlan:
     halo_width: float
     capacity: int
 
-    def owns(self, positions, rank):
-        return self.owns_coords(np.asarray(positions)[:, self.axis], rank)
-
     def owns_coords(self, coords, rank):
         """Which of the coordinates along the axis lie in `rank`'s slab."""
         return owners(coords, self.faces) == rank
