@@ -127,16 +127,21 @@ class TankShape:
     def boundary_points(self, dp):
         """`layers` rows outside the interior box. Lower walls are aligned to min and upper walls to
         max (min - (k + 1/2) dp and max + (k + 1/2) dp), so a tank whose size is not a whole number
-        of dp still gets every wall whole."""
+        of dp still gets every wall whole. Along a wall, the rows span the interior evenly: the
+        whole number of rows nearest its size over dp, dp apart where it is a multiple of dp, a
+        little more or less otherwise; rows dp apart from min would leave a hole up to 2 dp wide at
+        max, where the fluid next to a wall and a corner sinks out of the tank under mDBC."""
         layers = self.layers
         lo, hi = self.min, self.max
         axes, outside = [], []
         for a in range(len(lo)):
-            n = max(1, int(math.floor((hi[a] - lo[a]) / dp + 1e-6)))
+            size = hi[a] - lo[a]
+            n = max(1, int(math.floor(size / dp + 0.5)))
+            step = dp if abs(size - n * dp) <= 1e-6 * dp else size / n
             k = np.arange(layers) + 0.5
             lower = lo[a] - k * dp if f"{'xyz'[a]}min" not in self.open else np.zeros(0)
             upper = hi[a] + k * dp if f"{'xyz'[a]}max" not in self.open else np.zeros(0)
-            inner = lo[a] + (np.arange(n) + 0.5) * dp
+            inner = lo[a] + (np.arange(n) + 0.5) * step
             axes.append(np.concatenate([lower[::-1], inner, upper]))
             outside.append(np.concatenate([np.ones(len(lower), bool), np.zeros(n, bool), np.ones(len(upper), bool)]))
         # One plane of the last (slowest) axis at a time: the box around the walls holds many times

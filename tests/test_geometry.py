@@ -1,4 +1,4 @@
-"""Geometry: tank walls whole on every face whatever dp, hollow obstacles, fluid carved out of solids."""
+"""Geometry: tank walls whole and without holes on every face whatever dp, hollow obstacles, fluid carved out of solids."""
 import numpy as np
 
 from taichisph.case import case_from_dict
@@ -16,6 +16,22 @@ def test_tank_walls_are_whole_when_the_tank_is_not_a_multiple_of_dp():
         np.testing.assert_allclose(above, hi + (np.arange(layers) + 0.5) * dp)
     assert not np.any(np.all((walls > 0) & (walls < [1.0, 0.67]), axis=1))  # none inside
 
+
+
+def test_tank_walls_have_no_hole_where_the_tank_is_not_a_multiple_of_dp():
+    """The 1.0 x 0.67 tank at dp 0.1: along every wall row the particles stand at most a little
+    more than dp apart (the rows span the 0.67 m evenly, 7 of them 0.096 m apart), the corners'
+    columns included; rows dp apart from the lower corner left a gap of 1.7 dp before the upper
+    wall, a hole the water next to it sank through (test_mdbc.py)."""
+    dp = 0.1
+    size = [1.0, 0.67]
+    walls = TankShape([0.0, 0.0], size, open_faces=[], layers=2).boundary_points(dp)
+    for axis in (0, 1):
+        across = 1 - axis
+        rows = np.unique(np.round(walls[:, across], 9))
+        for row in rows[(rows < 0) | (rows > size[across])]:  # the floor's, the lid's, the sides' layers
+            along = np.sort(walls[np.isclose(walls[:, across], row), axis])
+            assert np.diff(along).max() < 1.05 * dp, (axis, row)
 
 def test_open_face_and_hollow_obstacle_and_carved_fluid():
     raw = {"dim": 2, "dp": 0.1, "domain": {"min": [0, 0], "max": [2, 2]}, "time": {"end": 1},

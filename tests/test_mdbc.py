@@ -129,6 +129,23 @@ def test_still_water_presses_on_the_wall_face_with_rho_g_depth(still_water):
         assert np.all(np.abs(late[sensor["name"]] / expected - 1) < 0.02), sensor["name"]
 
 
+
+def test_still_water_stays_in_a_tank_that_is_not_a_multiple_of_dp(quiet):
+    """Still water filling cases/still_water.yaml's 1 m tank 0.5 m deep at dp 0.02959 (33.8 dp
+    across) under mDBC with free slip, for 1 s: no particle leaves the tank. With the tank's floor
+    rows dp apart from its left wall, a 1.8 dp hole opened in the floor by the right wall, and 8
+    particles sank through it and were excluded."""
+    case = ts.load_case(case_path("still_water.yaml"), overrides={
+        **quiet, "dp": 0.02959, "time.end": 1.0, "physics.boundary": "mdbc", "physics.wall_velocity": "free_slip",
+        "physics.density_diffusion.type": "fourtakas", "gauges": []})
+    sim = ts.Simulation(case, outputs=False)
+    n_fluid = sim.state.counts()[1]
+    sim.run()
+    p = sim.particles()
+    water = p["pos"][p["kind"] == 0]
+    assert sim.excluded == 0 and len(water) == n_fluid
+    assert water[:, 1].min() > 0 and water[:, 0].min() > 0 and water[:, 0].max() < 1.0
+
 def test_a_turning_flap_turns_its_mirror_offsets_with_it(quiet):
     """A flap hinged at the floor: after 0.3 s every particle's offset is its first one turned by
     the flap's angle (bodies.csv's rotation), so the mirror nodes stay across its faces."""
