@@ -12,8 +12,10 @@ shape it has, and a new shape touches nothing but this module and the schema:
   dynamic boundaries (sph/mdbc.py) read the fluid; a face farther than `reach` (the kernel's
   support) may be left out (a zero offset).
 
-Lattices are square/cubic with spacing dp. A box holds the points min + (i + 1/2) dp inside it, so its
-particles' faces lie on the box faces; a tank's walls are the layers outside its interior box.
+Lattices are square/cubic with spacing dp. A fluid box holds the points min + (i + 1/2) dp inside
+it; a solid box, and a tank's walls along each side, rows that span the side evenly (even_rows), so
+the particles' faces lie on the box faces whatever dp; a tank's walls are the layers outside its
+interior box.
 """
 from __future__ import annotations
 
@@ -39,6 +41,17 @@ def lattice_axes(lo, hi, dp):
         n = max(1, int(math.floor((b - a) / dp + 1e-6)))
         axes.append(a + (np.arange(n) + 0.5) * dp)
     return axes
+
+
+def even_rows(lo, hi, dp):
+    """The coordinates lo + (i + 1/2) s of n rows that span [lo, hi] evenly: n the whole number
+    nearest (hi - lo) / dp (at least 1), s = dp where hi - lo is n dp, (hi - lo) / n otherwise
+    (within dp / (2 n) of dp), so the outer rows stand s/2 inside lo and hi. For walls and solids,
+    whose faces must lie on the shape's; a fluid keeps dp (its particles' mass is rho0 dp^dim)."""
+    size = hi - lo
+    n = max(1, int(math.floor(size / dp + 0.5)))
+    step = dp if abs(size - n * dp) <= 1e-6 * dp else size / n
+    return lo + (np.arange(n) + 0.5) * step
 
 
 def fill_pieces(shape, dp):
@@ -74,8 +87,9 @@ def ball_offsets(radius, dim):
 
 
 class BoxShape:
-    """An axis-aligned block `{min, max}`: filled on its own lattice; with `layers`, hollow (its
-    outer rows only; None: filled)."""
+    """An axis-aligned block `{min, max}`: as a fluid, filled on its own dp lattice; as a solid, on
+    rows that span each side evenly (`even_rows`), so that its faces are the box's whatever dp;
+    with `layers`, hollow (its outer rows only; None: filled)."""
 
     kind = "box"
 
@@ -86,10 +100,12 @@ class BoxShape:
         return lattice(self.min, self.max, dp)
 
     def boundary_points(self, dp):
-        pts = self.fill(dp)
-        if self.layers:  # a hollow obstacle
-            depth = np.minimum(pts - np.asarray(self.min), np.asarray(self.max) - pts).min(axis=1)
-            pts = pts[depth < self.layers * dp]
+        axes = [even_rows(lo, hi, dp) for lo, hi in zip(self.min, self.max)]
+        pts = lattice_of(axes)
+        if self.layers:  # a hollow obstacle: the points within `layers` rows of a face
+            index = lattice_of([np.arange(len(a)) for a in axes])
+            depth = np.minimum(index, np.array([len(a) for a in axes]) - 1 - index).min(axis=1)
+            pts = pts[depth < self.layers]
         return pts
 
     def wall_mirrors(self, points, reach):
@@ -127,21 +143,18 @@ class TankShape:
     def boundary_points(self, dp):
         """`layers` rows outside the interior box. Lower walls are aligned to min and upper walls to
         max (min - (k + 1/2) dp and max + (k + 1/2) dp), so a tank whose size is not a whole number
-        of dp still gets every wall whole. Along a wall, the rows span the interior evenly: the
-        whole number of rows nearest its size over dp, dp apart where it is a multiple of dp, a
-        little more or less otherwise; rows dp apart from min would leave a hole up to 2 dp wide at
-        max, where the fluid next to a wall and a corner sinks out of the tank under mDBC."""
+        of dp still gets every wall whole. Along a wall, the rows span the interior evenly
+        (`even_rows`): rows dp apart from min would leave a hole up to 2 dp wide at max, where the
+        fluid next to a wall and a corner sinks out of the tank under mDBC."""
         layers = self.layers
         lo, hi = self.min, self.max
         axes, outside = [], []
         for a in range(len(lo)):
-            size = hi[a] - lo[a]
-            n = max(1, int(math.floor(size / dp + 0.5)))
-            step = dp if abs(size - n * dp) <= 1e-6 * dp else size / n
             k = np.arange(layers) + 0.5
             lower = lo[a] - k * dp if f"{'xyz'[a]}min" not in self.open else np.zeros(0)
             upper = hi[a] + k * dp if f"{'xyz'[a]}max" not in self.open else np.zeros(0)
-            inner = lo[a] + (np.arange(n) + 0.5) * step
+            inner = even_rows(lo[a], hi[a], dp)
+            n = len(inner)
             axes.append(np.concatenate([lower[::-1], inner, upper]))
             outside.append(np.concatenate([np.ones(len(lower), bool), np.zeros(n, bool), np.ones(len(upper), bool)]))
         # One plane of the last (slowest) axis at a time: the box around the walls holds many times

@@ -15,19 +15,21 @@ rotating moving body's do (motion.py).
 A shape offers the mirrors across each of its faces (`wall_mirrors`), nearest first; a particle
 takes the nearest face that is free: one whose mirror image does not fall inside a solid (a paddle
 resting on the floor meets no water through its bottom face, nor the floor under it through its
-top). A mirror lies inside a solid when a boundary particle of any body sits within
-SOLID_RADIUS dp of it: a free face's mirror is at least dp from every particle, since the
-particles stand dp/2 or more behind the face and the mirror dp/2 or more in front of it, while a
-point inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest
-particle. Terrains and meshes are the exception: their surfaces cut the lattice anywhere, so their
-outer particles may stand closer than dp/2 to them; but a mirror across the nearest point of the
-surface lies outside it, so the test leaves the shape's own particles out. Faces are chosen once,
+top). A mirror lies inside a solid when a boundary particle of another body sits within
+SOLID_RADIUS dp of it: a free face's mirror is at least dp from every other body's particle, since
+those stand dp/2 or more behind its face and the mirror dp/2 or more in front of it, while a point
+inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest particle.
+A body's own particles are left out of the test: a mirror across one of its faces lies outside it,
+and its outer particles may stand closer than dp/2 to that face (a solid box's rows span it evenly,
+a little less than dp apart; a terrain's or a mesh's surface cuts the lattice anywhere). Faces are chosen once,
 at the start: a body that later moves against another keeps its faces. Along a periodic axis the
 solids repeat (`periodic_images`), so a body that spans the domain there has no faces at its ends.
 Particles with no free face within the kernel support get no mirror node (offset 0): they keep
 dynamic boundaries.
 """
 from __future__ import annotations
+
+import copy
 
 import numpy as np
 
@@ -36,6 +38,7 @@ SOLID_RADIUS = 0.9  # in dp: a mirror image closer than this to a boundary parti
 # in dp: faces nearer to a particle than this to one another are equally near (a mesh file's float32
 # vertices place a face some 1e-7 of its coordinates off; a lattice's faces differ by dp/2 or none)
 TIE = 1e-4
+IMAGE = -2  # the label of a body's periodic copies, which no body's own test leaves out
 
 
 def mirror_offsets(case, particles, reach):
@@ -47,38 +50,37 @@ def mirror_offsets(case, particles, reach):
     dp = case.dp
     offsets = np.zeros_like(particles.pos, dtype=np.float64)
     walls = particles.kind != FLUID
-    solids = _PointSet(periodic_images(case, particles.pos[walls]), dp)
+    solids = _PointSet(*periodic_images(case, particles.pos[walls], particles.body[walls]), dp)
     for index, body in enumerate(case.geometry):
         if body.role not in ("boundary", FLOATING_ROLE):
             continue
         mine = np.flatnonzero(particles.body == index)
-        if not len(mine):
-            continue
-        others = solids
-        if body.shape.kind in ("terrain", "mesh"):  # mirrors out of its surface: only other solids hold them
-            others = _PointSet(periodic_images(case, particles.pos[walls & (particles.body != index)]), dp)
         for start in range(0, len(mine), BLOCK):  # each particle's offset is its own: a block at a time
             block = mine[start:start + BLOCK]
             mirrors = body.shape.wall_mirrors(particles.pos[block], reach)
-            offsets[block] = _nearest_free(particles.pos[block], mirrors, others, SOLID_RADIUS * dp, reach, TIE * dp)
+            offsets[block] = _nearest_free(particles.pos[block], mirrors, solids.without(index), SOLID_RADIUS * dp,
+                                           reach, TIE * dp)
     return offsets
 
 
-def periodic_images(case, points):
-    """`points` and their copies one domain length away along each periodic axis: across a
-    periodic end a body goes on (a plate spanning a periodic channel has no face at its ends)."""
+def periodic_images(case, points, labels):
+    """`points` and their copies one domain length away along each periodic axis, with their
+    `labels` (the copies' IMAGE): across a periodic end a body goes on, as another body would (a
+    plate spanning a periodic channel has no face at its ends)."""
     for axis in (a for a in range(case.dim) if "xyz"[a] in case.domain.periodic):
         shift = np.zeros(case.dim)
         shift[axis] = case.domain.max[axis] - case.domain.min[axis]
         points = np.concatenate([points, points - shift, points + shift])
-    return points
+        labels = np.concatenate([labels, np.full(2 * len(labels), IMAGE)])
+    return points, labels
 
 
 def _nearest_free(pos, mirrors, solids, radius, reach, tie):
     """Each particle's offset to its mirror across the nearest free face (0 if none is within
     `reach`). Where free faces are equally near (a particle on a convex corner's diagonal) the
     offsets add up, the mirror through the corner, which keeps a symmetric body's nodes symmetric;
-    if that image is not free, the first of them in the shape's order stands."""
+    if that image is not free, or they cancel (opposite faces), the first of them in the shape's
+    order stands."""
     face_distance = 0.5 * np.linalg.norm(mirrors, axis=2)
     free = (face_distance > 0) & (face_distance < reach)
     for k in range(mirrors.shape[1]):
@@ -89,7 +91,8 @@ def _nearest_free(pos, mirrors, solids, radius, reach, tie):
     offsets = (mirrors * tied[:, :, None]).sum(axis=1)
     corner = tied.sum(axis=1) > 1
     if corner.any():
-        usable = 0.5 * np.linalg.norm(offsets[corner], axis=1) < reach
+        way = 0.5 * np.linalg.norm(offsets[corner], axis=1)
+        usable = (way > 0) & (way < reach)  # 0: opposite faces (the middle row of a thin plate)
         usable[usable] = ~solids.any_within(pos[corner][usable] + offsets[corner][usable], radius)
         first = np.argmax(tied[corner], axis=1)
         single = mirrors[np.flatnonzero(corner), first]
@@ -98,10 +101,12 @@ def _nearest_free(pos, mirrors, solids, radius, reach, tie):
 
 
 class _PointSet:
-    """Points hashed on cells of side `size`, for "is any of them within r <= size of q" queries."""
+    """Points hashed on cells of side `size`, for "is any of them within r <= size of q" queries;
+    each point has a label (its body), and `without(label)` asks the same of the others only."""
 
-    def __init__(self, points, size):
+    def __init__(self, points, labels, size):
         self.points, self.size = np.asarray(points, dtype=np.float64), size
+        self.labels, self.skipped = np.asarray(labels), -1
         self.dim = self.points.shape[1]
         cells = np.floor(self.points / size).astype(np.int64)
         self.lo = cells.min(axis=0) - 2 if len(cells) else np.zeros(self.dim, np.int64)
@@ -109,6 +114,12 @@ class _PointSet:
         keys = self._keys(cells)
         self.order = np.argsort(keys, kind="stable")
         self.keys = keys[self.order]
+
+    def without(self, label):
+        """The same set with the points labelled `label` left out of the queries."""
+        other = copy.copy(self)
+        other.skipped = label
+        return other
 
     def _keys(self, cells):
         c = np.clip(cells - self.lo, 0, self.shape - 1)
@@ -129,5 +140,5 @@ class _PointSet:
                 has = inside & (left + k < right)
                 j = self.order[np.minimum(left + k, len(self.order) - 1)]
                 d2 = ((self.points[j] - queries) ** 2).sum(axis=1)
-                found |= has & (d2 < radius * radius)
+                found |= has & (d2 < radius * radius) & (self.labels[j] != self.skipped)
         return found

@@ -1,9 +1,10 @@
-"""Geometry: tank walls whole and without holes on every face whatever dp, hollow obstacles, fluid carved out of solids."""
+"""Geometry: tank walls whole and without holes on every face whatever dp, solids' faces where
+the case puts them, hollow obstacles, fluid carved out of solids."""
 import numpy as np
 
 from taichisph.case import case_from_dict
 from taichisph.geometry import build_particles
-from taichisph.shapes import TankShape
+from taichisph.shapes import BoxShape, TankShape
 
 
 def test_tank_walls_are_whole_when_the_tank_is_not_a_multiple_of_dp():
@@ -32,6 +33,24 @@ def test_tank_walls_have_no_hole_where_the_tank_is_not_a_multiple_of_dp():
         for row in rows[(rows < 0) | (rows > size[across])]:  # the floor's, the lid's, the sides' layers
             along = np.sort(walls[np.isclose(walls[:, across], row), axis])
             assert np.diff(along).max() < 1.05 * dp, (axis, row)
+
+
+def test_a_solid_box_that_is_not_a_multiple_of_dp_keeps_its_faces():
+    """SPHERIC 2's box (0.161 x 0.403 x 0.161 m) at dp 0.03, filled and hollow: the outer rows stand
+    half a row inside each face, on both sides of every axis, the rows at most dp (1 + 1/(2n))
+    apart, so the mirror nodes of mDBC (across the box's faces) lie as far out as the particles lie
+    in. On rows dp apart from min the box came out 0.15 m tall, its top and front 11 mm short."""
+    dp, lo, hi = 0.03, np.array([0.6635, 0.295, 0.0]), np.array([0.8245, 0.698, 0.161])
+    for layers in (None, 1):
+        pts = BoxShape(lo, hi, layers).boundary_points(dp)
+        for axis in range(3):
+            rows = np.unique(np.round(pts[:, axis], 9))
+            n = len(rows)
+            assert n == round((hi[axis] - lo[axis]) / dp)
+            np.testing.assert_allclose([rows[0] - lo[axis], hi[axis] - rows[-1]], 0.5 * np.diff(rows).mean(), rtol=1e-6)
+            assert np.diff(rows).max() <= dp * (1 + 0.5 / n)
+        if layers:
+            assert len(pts) == 5 * 13 * 5 - 3 * 11 * 3  # the outer shell of 5 x 13 x 5 rows
 
 def test_open_face_and_hollow_obstacle_and_carved_fluid():
     raw = {"dim": 2, "dp": 0.1, "domain": {"min": [0, 0], "max": [2, 2]}, "time": {"end": 1},

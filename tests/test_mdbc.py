@@ -41,8 +41,10 @@ def test_walls_mirror_across_the_faces_the_water_meets():
     corner = (body == tank) & np.isclose(pos[:, 0], 8 + dp / 2) & np.isclose(pos[:, 1], -dp / 2)
     np.testing.assert_allclose(wall[corner], [[-dp, dp]], rtol=1e-12)
     # the paddle rests on the floor: its bottom row meets the water through its front face (or
-    # the air through its back), never the floor; the floor under it meets no water
-    bottom = (body == paddle) & np.isclose(pos[:, 1], dp / 2)
+    # the air through its back), never the floor; the floor under it meets no water. It is 2.5 dp
+    # thick: three rows 0.83 dp apart, whose front one stands 0.42 dp behind its face, and whose
+    # middle one is as near its back face as its front face
+    bottom = (body == paddle) & np.isclose(pos[:, 1], pos[body == paddle, 1].min())
     assert np.all(wall[bottom, 1] == 0) and np.all(wall[bottom, 0] != 0)
     front = bottom & (pos[:, 0] == pos[bottom, 0].max())
     np.testing.assert_allclose(wall[front], [[-2 * pos[front, 0][0], 0.0]], rtol=1e-12)
