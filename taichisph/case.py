@@ -33,8 +33,11 @@ FLUID = OneOf({"box": Box(doc="the lattice points min + (i + 1/2) dp inside the 
               extra={"velocity": Vector(default=None, doc="initial velocity [m/s]; default at rest")},
               doc="water: particles on the dp lattice, at hydrostatic density below the top of the box")
 BOUNDARY = OneOf(
-    {"box": Box(doc="a solid block (an obstacle), filled on the dp lattice"),
-     "tank": Box(doc="walls around this box, outside it: the box is the inside of the tank"),
+    {"box": Box(doc="a solid block (an obstacle), filled with rows that span each side evenly (dp apart where "
+                    "the side is a whole number of dp), so its faces are the box's"),
+     "tank": Box(doc="walls around this box, outside it: the box is the inside of the tank (each wall's rows "
+                     "span its side evenly, dp apart where the side is a whole number of dp, within dp/(2n) of "
+                     "dp otherwise, n rows)"),
      "mesh": MeshEntry(doc="a solid from a closed surface: its shell of `layers` particles inside the "
                            "surface (or all of it with `solid`), on the case's lattice domain.min + (i + 1/2) dp"),
      "terrain": TerrainEntry(doc="the ground under a surface of heights on a grid: `layers` particles below "

@@ -2,9 +2,9 @@
 constraints beside it (`density` or `mass`, `centre`, `inertia`, `constraints`).
 
 A floating body is a rigid block of boundary particles that the water and gravity move
-(floating.py). Its mass is `mass`, or `density` times the volume its particles stand for (dp^dim
-each); its centre of mass and inertia come from its particles unless given. Every check names the
-key, the value and what was expected.
+(floating.py). Its mass is `mass`, or `density` times the volume its particles stand for (a filled
+box's own, dp^dim each otherwise); its centre of mass and inertia come from its particles unless
+given. Every check names the key, the value and what was expected.
 """
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from .case_mesh import MeshEntry
 from .schema import Axes, Box, CaseError, Number, OneOf, Raw, Section, Vector, _join
 
 FLOATING = OneOf(
-    {"box": Box(doc="a solid block, filled on the dp lattice"),
+    {"box": Box(doc="a solid block, filled as a boundary box is"),
      "mesh": MeshEntry(doc="a solid from a closed surface, filled on the case's lattice domain.min + (i + 1/2) dp")},
     extra={"velocity": Vector(default=None, doc="initial velocity of its centre of mass [m/s]; default at rest"),
            "omega": Raw(None, values="a number in 2D, a list of 3 numbers in 3D",
@@ -31,7 +31,8 @@ CONSTRAINTS = Section({
 # the keys beside `floating:` in a geometry entry (only a floating entry may hold them)
 BODY_KEYS = {
     "density": Number(None, low=0, low_open=True, doc="floating: the body's density [kg/m^3]; its mass is "
-                                                      "this times the volume of its particles (dp^dim each)"),
+                                                      "this times the volume its particles stand for (a "
+                                                      "filled box's own, dp^dim each otherwise)"),
     "mass": Number(None, low=0, low_open=True, doc="floating: the body's mass [kg] (per metre of depth in "
                                                    "2D), instead of density"),
     "centre": Vector(None, doc="floating: its centre of mass [m]; default the centroid of its particles"),

@@ -19,9 +19,10 @@ from the inertia restricted to the free axes). The particles are then placed rig
     x_i = c + R (x_i^0 - c^0),    v_i = V + omega x (x_i - c),
 so the fluid sees v_a - v_body in its pair terms. The body state is f64 whatever the precision.
 
-Mass: `mass`, or `density` times the volume of the body's particles (dp^dim each); centre: `centre`
-or the particles' centroid; I_b: `inertia`, or from the particles about the centre, each particle a
-cell of side dp (its own m dp^2 / 6 added): exact for a filled box.
+Mass: `mass`, or `density` times the volume the body's particles stand for (a filled box's own, its
+rows spanning it evenly, shapes.even_rows; dp^dim each otherwise); centre: `centre` or the
+particles' centroid; I_b: `inertia`, or from the particles about the centre, each particle a cell
+of side dp (its own m dp^2 / 6 added): exact for a filled box whose sides are whole numbers of dp.
 """
 
 import math
@@ -37,7 +38,7 @@ def mass_properties(body, pos, dp, dim):
     """(mass, centre of mass, inertia about it: a number in 2D, 3x3 in 3D) of a floating body
     from its particles `pos` (N, dim), unless the case gives them."""
     n = len(pos)
-    mass = body.mass if body.mass is not None else body.density * n * dp ** dim
+    mass = body.mass if body.mass is not None else body.density * particle_volume(body.shape, n, dp, dim)
     centre = np.asarray(body.centre if body.centre is not None else pos.mean(axis=0), dtype=np.float64)
     if body.inertia is not None:
         return mass, centre, (float(body.inertia) if dim == 2 else np.asarray(body.inertia, dtype=np.float64))
@@ -48,6 +49,14 @@ def mass_properties(body, pos, dp, dim):
         return mass, centre, float(m * (r * r).sum() + n * own)
     inertia = m * ((r * r).sum() * np.eye(3) - r.T @ r) + n * own * np.eye(3)
     return mass, centre, inertia
+
+
+def particle_volume(shape, n, dp, dim):
+    """The volume that the n particles of a solid `shape` stand for: a filled box's own (its rows
+    span each side evenly, so the water meets its faces), dp^dim each otherwise."""
+    if shape.kind == "box" and not shape.layers:
+        return float(np.prod(np.subtract(shape.max, shape.min)))
+    return n * dp ** dim
 
 
 @ti.data_oriented

@@ -187,6 +187,20 @@ def test_a_light_box_floats_at_archimedes_draft_and_a_neutral_one_stays_put():
         assert np.abs(body[:, 2]).max() < 1e-3
 
 
+
+def test_a_box_that_is_not_a_multiple_of_dp_weighs_its_own_volume():
+    """cases/validation/floating_still2d.yaml's light box (0.3 m x 0.2 m, density 500) at dp 0.023,
+    13.0 x 8.7 dp: its rows span the box (its faces are the box's, where the water meets it), and
+    its mass is 500 x 0.06 = 30 kg per metre, so that it floats at its 0.1 m draft. Counted as
+    dp^2 per particle it weighed 27.5 (8 rows of 13) or 31.0 (9 rows)."""
+    case = load_case(case_path("validation/floating_still2d.yaml"), {"dp": 0.023})
+    sim = ts.Simulation(case, outputs=False)
+    assert sim.floating.properties[2][0] == pytest.approx(500 * 0.3 * 0.2, rel=1e-12)
+    pos = sim.particles()["pos"][sim.particles()["body"] == 2]
+    rows = np.unique(np.round(pos[:, 1], 9))
+    assert len(rows) == 9
+    np.testing.assert_allclose([rows[0] - 0.3, 0.5 - rows[-1]], 0.1 / 9, rtol=1e-6)
+
 def test_a_stable_2d_box_rights_itself():
     """The light box of cases/validation/floating_still2d.yaml set rolling at 0.3 rad/s: stable
     (metacentric height 0.025 m, roll period about 1.3 s), the water's torque turns the roll back
