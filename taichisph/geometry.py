@@ -58,12 +58,13 @@ def default_layers(case):
     return max(1, math.ceil(2 * smoothing_length(case) / case.dp - 1e-9))
 
 
-def particle_parts(case):
+def particle_parts(case, window=None):
     """The initial particles in pieces, in the order of the joined set (fluid entries first, then
     the solids, each in the case's order): (positions, densities, kind, geometry index, initial
     velocity or None). A solid is one piece; a fluid block may come in several (shapes.fill_pieces).
     A piece needs none of another's particles, so a caller may keep what it wants of each and let
-    the rest go."""
+    the rest go. With `window` (axis, keep: which coordinates along axis to keep), only the
+    particles whose coordinates it keeps, in the same order (a fluid block's others are not made)."""
     dp, dim = case.dp, case.dim
     phys = case.physics
     g = max(0.0, -phys.gravity[dim - 1])  # the downward part: a body force along x is no weight
@@ -77,19 +78,28 @@ def particle_parts(case):
     for index, body in enumerate(case.geometry):
         if body.role != "fluid":
             continue
-        for pts in fill_pieces(body.shape, dp):  # a large block a few planes at a time
+        for pts in fill_pieces(body.shape, dp, window):  # a large block a few planes at a time
+            pts = windowed(pts, window)
             for _, solid in boundaries:
                 pts = pts[~solid.shape.covers(pts, dp)]
             yield pts, hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1]), FLUID, index, body.velocity
     reach = 2 * smoothing_length(case)
     for index, body in boundaries:
-        pts = body.shape.boundary_points(dp)
+        pts = windowed(body.shape.boundary_points(dp), window)
         depth = np.zeros(len(pts))
         for fluid in fluids:
             lo, hi = np.asarray(fluid.shape.min[:-1]), np.asarray(fluid.shape.max[:-1])
             near = np.all((pts[:, :-1] > lo - reach) & (pts[:, :-1] < hi + reach), axis=1)
             depth = np.where(near, np.maximum(depth, fluid.shape.max[-1] - pts[:, -1]), depth)
         yield pts, hydrostatic(depth), BOUNDARY, index, None
+
+
+def windowed(points, window):
+    """The points whose coordinates along the window's axis it keeps (all without a window)."""
+    if window is None:
+        return points
+    axis, keep = window
+    return points[keep(points[:, axis])]
 
 
 def build_particles(case):

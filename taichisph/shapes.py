@@ -54,15 +54,20 @@ def even_rows(lo, hi, dp):
     return lo + (np.arange(n) + 0.5) * step
 
 
-def fill_pieces(shape, dp):
+def fill_pieces(shape, dp, window=None):
     """`shape.fill(dp)` in consecutive pieces, in its order: a box's lattice a few planes of its
     slowest axis at a time (at most PIECE_POINTS points, one plane at least), so that a build need
-    not hold a large block's lattice whole; other shapes whole."""
+    not hold a large block's lattice whole; other shapes whole. With `window` (axis, keep), a box's
+    lattice is made only where keep holds for its coordinates along axis (a rank's slab: the
+    others' points are never made, and the order of those made is unchanged)."""
     if shape.kind != "box":
         yield shape.fill(dp)
         return
     axes = lattice_axes(shape.min, shape.max, dp)
-    planes = max(1, PIECE_POINTS // math.prod(len(a) for a in axes[:-1]))
+    if window is not None:
+        axis, keep = window
+        axes[axis] = axes[axis][keep(axes[axis])]
+    planes = max(1, PIECE_POINTS // max(1, math.prod(len(a) for a in axes[:-1])))
     for start in range(0, len(axes[-1]), planes):
         yield lattice_of(axes[:-1] + [axes[-1][start:start + planes]])
 

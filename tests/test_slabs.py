@@ -139,18 +139,31 @@ def test_each_rank_on_a_machine_takes_its_own_gpu(monkeypatch):
     ("wave_flume2d.yaml", {"dp": 0.04, "physics.boundary": "mdbc"}),          # a paddle, a damping zone
     ("validation/floating_still2d.yaml", {"physics.boundary": "mdbc"}),        # a floating box
     ("dambreak3d.yaml", {"dp": 0.01})])                                         # a fluid block in pieces
-def test_the_ranks_shares_of_the_build_are_the_particles_of_one_process(name, overrides):
-    """Three ranks' shares (a census, then each rank's slab of every piece; parallel/build.py)
-    together hold every particle of one process's build once, with its id, density, velocity,
-    body and mirror offset; the census has the build's counts, extent, centroids and the floating
-    bodies' particles."""
+def test_the_ranks_shares_of_the_build_are_the_particles_of_one_process(name, overrides, monkeypatch):
+    """Three ranks' shares (a census, then each rank's slab; parallel/build.py) together hold every
+    particle of one process's build once, with its id, density, velocity, body and mirror offset,
+    and make each point of the fluid's lattice once between them (a rank makes its slab's only);
+    the census has the build's counts, extent, centroids and the floating bodies' particles."""
+    import copy
+
     import taichisph as ts
+    from taichisph import geometry
     from taichisph.geometry import build_particles
     from taichisph.parallel.build import BuildSummary, Census
 
+    made = [0]  # fluid lattice points made: by one process's build, the census, each rank
+    fill_pieces = geometry.fill_pieces
+
+    def counted(*args):
+        for pts in fill_pieces(*args):
+            made[-1] += len(pts)
+            yield pts
+
+    monkeypatch.setattr(geometry, "fill_pieces", counted)
     case = ts.load_case(case_path(name), overrides)
     whole = build_particles(case)
     expected = BuildSummary.of(case, whole)
+    made.append(0)
     census = Census(case, slabs.slab_axis(case))
     summary = census.summary
     np.testing.assert_array_equal(census.coords, whole.pos[:, census.axis])
@@ -166,12 +179,14 @@ def test_the_ranks_shares_of_the_build_are_the_particles_of_one_process(name, ov
     faces = np.quantile(census.coords[census.fluid], [1 / 3, 2 / 3])
     seen = np.zeros(whole.n, int)
     for rank in range(3):
-        mine, ids = census.share(lambda x: slabs.owners(x, faces) == rank)
+        made.append(0)
+        mine, ids = copy.copy(census).share(lambda x: slabs.owners(x, faces) == rank)
         assert np.all(np.diff(mine.kind) >= 0)  # fluid first
         seen[ids] += 1
         for key in ("pos", "vel", "rho", "mass", "kind", "body") + (("wall",) if whole.wall is not None else ()):
             np.testing.assert_array_equal(getattr(mine, key), getattr(whole, key)[ids], err_msg=key)
     assert np.all(seen == 1)
+    assert made[1] == made[0] and sum(made[2:]) == made[0] and max(made[2:]) < 0.6 * made[0], made
 
 
 def test_a_ranks_build_never_holds_every_particle(monkeypatch):
@@ -192,7 +207,6 @@ def test_a_ranks_build_never_holds_every_particle(monkeypatch):
     def one_rank():
         census = Census(case, 0)
         faces = np.quantile(census.coords[census.fluid], [0.25, 0.5, 0.75])
-        census.coords = census.fluid = None
         return census.share(lambda x: slabs.owners(x, faces) == 1)
 
     (mine, _), peak, _ = traced(one_rank)

@@ -38,7 +38,6 @@ def partition(comm, case, params, real):
     mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
     plan = plan_slabs(case, params.h, comm.Get_size(), census.axis, census.coords, census.fluid, *grid,
                       mirror_reach=mirrors)
-    census.coords = census.fluid = None  # the faces are placed
     particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))
     state = ParticleState(particles, real, capacity=plan.capacity, ids=ids, roles=True, **options)
     return state, plan, summary, grid

@@ -6,9 +6,10 @@ census keeps what the slabs and the bodies need of all of them: each particle's 
 the slab axis and whether it is fluid (the faces are balanced on them), the extent (the cell
 grid), each body's centroid and a floating body's positions (its mass properties), and with mDBC
 every wall particle's mirror offset (the widest sets the halo; walls are a surface, a small share
-in 3D). The share then keeps, of each piece, the particles in this rank's slab, with the ids one
-process gives them (the piece's first id plus the particle's place in it), so 1 rank and R ranks
-hold the same particles with the same ids and mirror offsets, bit for bit.
+in 3D). The share then makes the particles of this rank's slab only (a fluid block's lattice cut
+to the slab before its points are made; a solid made whole and cut), with the ids one process
+gives them: a particle's id is its place in the build's order, which is the census's, so 1 rank
+and R ranks hold the same particles with the same ids and mirror offsets, bit for bit.
 """
 from __future__ import annotations
 
@@ -49,17 +50,16 @@ def _centroid(case, pos):
 
 class Census:
     """The first pass: the summary, every particle's coordinate along `axis` (`coords`) and whether
-    it is fluid (`fluid`), under mDBC every wall particle's mirror offset (`wall_offsets`, else
-    None), and the size of each piece."""
+    it is fluid (`fluid`), and under mDBC every wall particle's mirror offset (`wall_offsets`, else
+    None)."""
 
     def __init__(self, case, axis):
         self.case, self.axis = case, axis
         coords, fluid, walls = [], [], []
         lo, hi = np.full(case.dim, np.inf), np.full(case.dim, -np.inf)
-        centroids, floating, self.sizes = {}, {}, []
+        centroids, floating = {}, {}
         mdbc = case.physics.boundary == "mdbc"
         for pts, rho, kind, index, _ in particle_parts(case):
-            self.sizes.append(len(pts))
             coords.append(pts[:, axis].copy())
             fluid.append(np.full(len(pts), kind == FLUID))
             if len(pts):
@@ -76,22 +76,17 @@ class Census:
         self.summary = BuildSummary(len(self.coords), int(self.fluid.sum()), lo, hi, centroids, floating)
 
     def share(self, mine):
-        """(Particles, ids) of one rank: of each piece, the particles for whose coordinates along
-        the axis `mine` holds, with their mirror offsets under mDBC. Let the census's coordinates
-        go first (`coords`, `fluid`: they are no longer needed once the faces are placed)."""
+        """(Particles, ids) of one rank: the particles for whose coordinates along the axis `mine`
+        holds, with their mirror offsets under mDBC. The ids are the places of those coordinates
+        in the census; the census's coordinates and flags are let go before the particles are
+        made (the faces are placed by then)."""
         case, offsets = self.case, self.wall_offsets
-        parts, ids, walls = [], [], []
-        first, first_wall = 0, 0
-        for (pts, rho, kind, index, velocity), size in zip(particle_parts(case), self.sizes):
-            keep = mine(pts[:, self.axis])
-            parts.append([pts[keep], rho[keep], kind, index, velocity])
-            ids.append(first + np.flatnonzero(keep))
-            if kind != FLUID and offsets is not None:
-                walls.append(offsets[first_wall:first_wall + size][keep])
-                first_wall += size
-            first += size
+        keep = mine(self.coords)
+        self.coords = self.fluid = None
+        parts = [list(part) for part in particle_parts(case, window=(self.axis, mine))]
         particles = joined_particles(case, parts)
         if offsets is not None:
             fluid = int(np.count_nonzero(particles.kind == FLUID))
-            particles.wall = np.concatenate([np.zeros((fluid, case.dim))] + walls)
-        return particles, np.concatenate(ids)
+            walls = offsets[keep[self.summary.n_fluid:]]
+            particles.wall = np.concatenate([np.zeros((fluid, case.dim)), walls])
+        return particles, np.flatnonzero(keep)
