@@ -22,9 +22,10 @@ role bits).
   checkpoint (output/), and only the PNG frames are gathered on rank 0.
 - Balancing (`rebalance`): the faces move so that each slab carries the same weight: particles
   (count) or particles weighted by their rank's measured PI time per particle (time, for unequal
-  hardware or load). A rank that has filled CROWDED of its slots (owned and ghosts) makes the
-  faces move at the next step, whatever the setting, to even out every rank's owned particles,
-  walls too: the water that gathers in one slab does not run it out of slots.
+  hardware or load), from each rank's particles counted per bin of the faces' lattice on the
+  device (only the bins come to the host). A rank that has filled CROWDED of its slots (owned and
+  ghosts) makes the faces move at the next step, whatever the setting, to even out every rank's
+  owned particles, walls too: the water that gathers in one slab does not run it out of slots.
 
 Ghosts make a rank's sums the same sums, in the same order, as a single process makes: the cells
 hold the same particles in the same (cell, x, id) order near a particle, and those farther than 2h
@@ -75,6 +76,9 @@ class SlabDomain:
         self.face_values = ti.field(ti.f64, max(self.size - 1, 1))  # the faces, on the device
         self.halo_edges = ti.field(ti.f64, 2)  # where this rank's lower and upper halos begin
         self.owner = ti.field(ti.i32, state.capacity)  # an emigrant's new owner at the last NL, else -1
+        self.bin_edges = slabs.bin_edges(plan.lo, plan.hi, plan.step)
+        # per bin of the faces' lattice: this rank's owned particles, and its owned fluid ones
+        self.bin_counts = ti.field(ti.i32, (2, len(self.bin_edges) - 1))
         self.compactor = Compactor(state.capacity)
         self.set_faces(np.asarray(plan.faces, dtype=np.float64))
         self.balance, self.balance_every = balance, balance_every
@@ -110,14 +114,20 @@ class SlabDomain:
 
     # ------------------------------------------------------------------ kernels
     @ti.kernel
-    def _layout(self, coord: ti.types.ndarray(), role: ti.types.ndarray(), pid: ti.types.ndarray(),
-                excluded: ti.types.ndarray()):
+    def _count_in_bins(self, lo: ti.f64, step: ti.f64):
+        """`bin_counts`: the owned particles (row 0) and the owned fluid ones (row 1) in each bin
+        of the faces' lattice, as slabs.histogram bins them (outside it: the end bins)."""
         s = self.state
+        for row, k in self.bin_counts:
+            self.bin_counts[row, k] = 0
+        last = self.bin_counts.shape[1] - 1
         for i in range(s.n_live[None]):
-            coord[i] = s.pos[i][self.axis]
-            role[i] = s.role[i]
-            pid[i] = s.pid[i]
-            excluded[i] = s.excluded[i]
+            if (s.role[i] & GHOST) == 0:
+                place = (ti.cast(s.pos[i][self.axis], ti.f64) - lo) / step
+                k = ti.cast(ti.min(ti.max(place, 0.0), ti.cast(last, ti.f64)), ti.i32)
+                ti.atomic_add(self.bin_counts[0, k], 1)
+                if (s.role[i] & ROLE_BOUNDARY) == 0:
+                    ti.atomic_add(self.bin_counts[1, k], 1)
 
     @ti.kernel
     def _pack(self, slots: ti.types.ndarray(), reals: ti.types.ndarray(), ints: ti.types.ndarray()):
@@ -223,15 +233,6 @@ class SlabDomain:
                 s.sps_tau[i][c] = buf[k, 2 * self.dim + 1 + c]
 
     # ------------------------------------------------------------------ host side
-    def layout(self):
-        """(axis coordinate, role, id, excluded flag) of every live slot."""
-        n = int(self.state.n_live[None])
-        arrays = (np.empty(n, self.state.np_real), np.empty(n, np.int32), np.empty(n, np.int32),
-                  np.empty(n, np.int32))
-        if n:
-            self._layout(*arrays)
-        return arrays
-
     def pack(self, slots):
         slots = np.ascontiguousarray(slots, dtype=np.int32)
         reals = np.empty((len(slots), self._width(self.real_columns)), self.state.np_real)
@@ -430,26 +431,25 @@ class SlabDomain:
         particle (the second); `crowded` (a rank's slots nearly full), each owned particle, walls
         too, weighs 1, so that every rank holds as many. Each face moves RELAXATION of the way from
         where it is (measured times are noisy; a face that jumps to every estimate makes particles
-        migrate to and fro)."""
+        migrate to and fro). The bins are counted on the device; only they come to the host."""
         start = wallclock.perf_counter()
-        coord, role, _, _ = self.layout()
-        owned = (role & GHOST) == 0
-        fluid = owned & ((role & ROLE_BOUNDARY) == 0)
+        self._count_in_bins(self.plan.lo, self.plan.step)
+        owned, fluid = self.bin_counts.to_numpy().astype(np.float64)
+        counts = self.comm.allgather((int(owned.sum()), int(fluid.sum())))
         seconds = self.compute_seconds
         times = self.comm.allgather(seconds)
         # by time once every rank has a period of PI behind it that holds no compilation
         if crowded:
-            coords, weight = coord[owned], 1.0
+            hist = owned
             self.crowded_rebalances += 1
         elif self.balance == "time" and self.history and min(times) > 0:
-            coords, weight = coord[owned], seconds / max(int(owned.sum()), 1)
+            hist = owned * (seconds / max(owned.sum(), 1.0))
         else:
-            coords, weight = coord[fluid], 1.0
-        edges, hist = slabs.histogram(coords, weight, self.plan.lo, self.plan.hi, self.plan.step)
+            hist = fluid
+        hist = np.ascontiguousarray(hist)
         self.comm.Allreduce(self.MPI.IN_PLACE, hist, op=self.MPI.SUM)
-        counts = self.comm.allgather((int(owned.sum()), int(fluid.sum())))
-        target = slabs.faces_from_histogram(edges, hist, self.size, self.halo_width)
-        self.set_faces(slabs.relax_faces(self.faces, target, RELAXATION, edges, self.halo_width))
+        target = slabs.faces_from_histogram(self.bin_edges, hist, self.size, self.halo_width)
+        self.set_faces(slabs.relax_faces(self.faces, target, RELAXATION, self.bin_edges, self.halo_width))
         self.history.append((step, self.faces.copy(), counts, times))
         self.compute_seconds = 0.0
         self.seconds["balance"] += wallclock.perf_counter() - start

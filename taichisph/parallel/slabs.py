@@ -115,10 +115,17 @@ def balanced_faces(coords, weights, n_ranks, lo, hi, step, min_width):
     return faces_from_histogram(edges, hist, n_ranks, min_width)
 
 
-def histogram(coords, weights, lo, hi, step):
-    """(edges, weight per bin) on the lattice lo + k step covering [lo, hi]."""
+def bin_edges(lo, hi, step):
+    """The edges of the histogram bins on the lattice lo + k step covering [lo, hi]."""
     n_bins = max(1, int(np.ceil((hi - lo) / step)))
-    edges = lo + step * np.arange(n_bins + 1)
+    return lo + step * np.arange(n_bins + 1)
+
+
+def histogram(coords, weights, lo, hi, step):
+    """(edges, weight per bin) on the lattice lo + k step covering [lo, hi] (`bin_edges`); a
+    coordinate outside it counts in the first or the last bin."""
+    edges = bin_edges(lo, hi, step)
+    n_bins = len(edges) - 1
     index = np.clip(((np.asarray(coords) - lo) / step).astype(np.int64), 0, n_bins - 1)
     hist = np.bincount(index, weights=np.broadcast_to(weights, index.shape), minlength=n_bins)
     return edges, hist.astype(np.float64)
