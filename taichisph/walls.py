@@ -21,9 +21,10 @@ those stand dp/2 or more behind its face and the mirror dp/2 or more in front of
 inside a solid's lattice is at most sqrt(dim)/2 dp (below 0.9 dp in 3D) from its nearest particle.
 A body's own particles are left out of the test: a mirror across one of its faces lies outside it,
 and its outer particles may stand closer than dp/2 to that face (a solid box's rows span it evenly,
-a little less than dp apart; a terrain's or a mesh's surface cuts the lattice anywhere). Faces are chosen once,
-at the start: a body that later moves against another keeps its faces. Along a periodic axis the
-solids repeat (`periodic_images`), so a body that spans the domain there has no faces at its ends.
+a little less than dp apart; a terrain's or a mesh's surface cuts the lattice anywhere). Faces are
+chosen once, at the start: a body that later moves against another keeps its faces. Along a
+periodic axis the solids repeat (`periodic_images`), so a body that spans the domain there has no
+faces at its ends.
 Particles with no free face within the kernel support get no mirror node (offset 0): they keep
 dynamic boundaries.
 """
