@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .shapes import ball_offsets, fill_pieces
+from .shapes import ball_offsets, fill_pieces, windowed
 from .walls import mirror_offsets
 
 FLUID, BOUNDARY = 0, 1
@@ -79,7 +79,6 @@ def particle_parts(case, window=None):
         if body.role != "fluid":
             continue
         for pts in fill_pieces(body.shape, dp, window):  # a large block a few planes at a time
-            pts = windowed(pts, window)
             for _, solid in boundaries:
                 pts = pts[~solid.shape.covers(pts, dp)]
             yield pts, hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1]), FLUID, index, body.velocity
@@ -92,14 +91,6 @@ def particle_parts(case, window=None):
             near = np.all((pts[:, :-1] > lo - reach) & (pts[:, :-1] < hi + reach), axis=1)
             depth = np.where(near, np.maximum(depth, fluid.shape.max[-1] - pts[:, -1]), depth)
         yield pts, hydrostatic(depth), BOUNDARY, index, None
-
-
-def windowed(points, window):
-    """The points whose coordinates along the window's axis it keeps (all without a window)."""
-    if window is None:
-        return points
-    axis, keep = window
-    return points[keep(points[:, axis])]
 
 
 def build_particles(case):

@@ -57,11 +57,11 @@ def even_rows(lo, hi, dp):
 def fill_pieces(shape, dp, window=None):
     """`shape.fill(dp)` in consecutive pieces, in its order: a box's lattice a few planes of its
     slowest axis at a time (at most PIECE_POINTS points, one plane at least), so that a build need
-    not hold a large block's lattice whole; other shapes whole. With `window` (axis, keep), a box's
-    lattice is made only where keep holds for its coordinates along axis (a rank's slab: the
-    others' points are never made, and the order of those made is unchanged)."""
+    not hold a large block's lattice whole; other shapes whole. With `window` (axis, keep), only
+    the points whose coordinates along axis keep holds, in the same order (a rank's slab): a box's
+    lattice is cut before its points are made, another shape's points after."""
     if shape.kind != "box":
-        yield shape.fill(dp)
+        yield windowed(shape.fill(dp), window)
         return
     axes = lattice_axes(shape.min, shape.max, dp)
     if window is not None:
@@ -70,6 +70,14 @@ def fill_pieces(shape, dp, window=None):
     planes = max(1, PIECE_POINTS // max(1, math.prod(len(a) for a in axes[:-1])))
     for start in range(0, len(axes[-1]), planes):
         yield lattice_of(axes[:-1] + [axes[-1][start:start + planes]])
+
+
+def windowed(points, window):
+    """The points whose coordinates along the window's axis it keeps (all without a window)."""
+    if window is None:
+        return points
+    axis, keep = window
+    return points[keep(points[:, axis])]
 
 
 def lattice_of(axes):

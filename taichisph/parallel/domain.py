@@ -446,7 +446,6 @@ class SlabDomain:
             hist = owned * (seconds / max(owned.sum(), 1.0))
         else:
             hist = fluid
-        hist = np.ascontiguousarray(hist)
         self.comm.Allreduce(self.MPI.IN_PLACE, hist, op=self.MPI.SUM)
         target = slabs.faces_from_histogram(self.bin_edges, hist, self.size, self.halo_width)
         self.set_faces(slabs.relax_faces(self.faces, target, RELAXATION, self.bin_edges, self.halo_width))
