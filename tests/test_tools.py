@@ -140,6 +140,31 @@ def test_spheric2_measures_on_the_experiment_itself_and_late():
     assert "H2 arrival (volume)" not in by_volume  # no such column
 
 
+def test_record_means_average_a_run_as_the_spheric2_record_is_averaged():
+    """A run's gauges sampled at 1 kHz, a little after each millisecond (a gauge is read at the
+    first step end past its time), averaged as the record is (5 ms bins centred on its times): a
+    spike of one sample counts for a fifth of its height, a constant stays itself, a ramp's mean is
+    its value at the bin's centre less the samples' lag, and a run sampled every 5 ms keeps its
+    samples; a bin past the run's end is left out."""
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import validate
+
+    centres = np.arange(1, 201) * 0.005  # the record's times, 0.005-1.0 s
+    t = np.arange(0, 901) * 0.001 + 0.0001  # to 0.9 s, 0.1 ms late
+    table = np.zeros(len(t), dtype=[("time", float), ("P1", float), ("H4", float), ("ramp", float)])
+    table["time"], table["H4"], table["ramp"] = t, 0.55, t
+    table["P1"][400] = 50e3  # one sample at 0.4001 s
+    means = validate.record_means(table, centres)
+    assert means["t"][-1] == pytest.approx(0.9)  # the bins after the run's end are left out
+    assert means["P1"].max() == pytest.approx(10e3)
+    assert means["t"][np.argmax(means["P1"])] == pytest.approx(0.4)
+    assert np.allclose(means["H4"], 0.55)
+    assert np.allclose(means["ramp"][1:-1], means["t"][1:-1] + 0.0001)
+    coarse = table[::5]  # every 5 ms: one sample a bin
+    kept = validate.record_means(coarse, centres)
+    assert np.array_equal(kept["ramp"], coarse["ramp"][1:])  # t = 0 is before the first bin
+
+
 def test_gpu_check_script_runs_smoke_test_only(tmp_path):
     """A smoke test of tools/gpu_check.py, not a GPU check: with no GPU here its dry run compares
     the CPU with itself, which proves only that every line of the script runs and that it says so."""

@@ -365,8 +365,32 @@ def spheric2_experiment():
     return data, spheric2_arrivals(data["t"], data)
 
 
+SPHERIC2_BIN = 0.005  # s: the record's means (1 kHz samples in 5 ms bins centred on its times)
+
+
+def record_means(data, centres, width=SPHERIC2_BIN):
+    """A gauge table (`data`, a structured array with a "time" column) as the record is made: each
+    column's mean over the samples within the bin of `width` centred on each of `centres` (half
+    open, [c - width/2, c + width/2)); bins without a sample are left out. A run sampled at the
+    record's 1 kHz gives the record's 5 ms means, so an impact spike a few steps long is compared
+    as the record's transducer series was averaged; a run sampled every 5 ms keeps its samples."""
+    t = data["time"]
+    edges = np.append(centres - width / 2, centres[-1] + width / 2)
+    which = np.searchsorted(edges, t, side="right") - 1
+    inside = (which >= 0) & (which < len(centres))
+    counts = np.bincount(which[inside], minlength=len(centres))
+    kept = counts > 0
+    means = {"t": centres[kept]}
+    for name in series_names(data):
+        if name != "time":
+            sums = np.bincount(which[inside], weights=data[name][inside], minlength=len(centres))
+            means[name] = sums[kept] / counts[kept]
+    return means
+
+
 SPHERIC2_DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_spheric2.csv, MARIN's record as "
-                       "SPHERIC distributes it, in 5 ms means). arrival: first t where H exceeds 0.02 m; impact: "
+                       "SPHERIC distributes it, its 1 kHz samples in 5 ms means; the run's gauges, sampled at 1 kHz, are "
+                       "averaged over the same bins before every measure). arrival: first t where H exceeds 0.02 m; impact: "
                        "first t where P exceeds 2 kPa; by volume: the same from the water's volume per unit "
                        "area over the gauge's line (H1_volume-H4_volume, which see a film one particle "
                        "thick); drawdown: first t where the reservoir's water at H4 (x = 2.638 m) stands 3 cm "
@@ -383,8 +407,8 @@ def spheric2(quick, out):
                          {"dp": 0.05, "time.end": 2.0} if quick else {})
     r.ran(case, sim)
     sim.run()
-    data = gauges(case)
-    t = data["time"]
+    data = record_means(gauges(case), experiment["t"])
+    t = data["t"]
     report_dir = os.path.dirname(os.path.dirname(out))
     shutil.copyfile(os.path.join(case.output.dir, "gauges.csv"), os.path.join(report_dir, "spheric2_gauges.csv"))
     m = spheric2_measures(t, data, experiment)
@@ -394,10 +418,10 @@ def spheric2(quick, out):
     force = data["F_box_x"]  # the water comes from +x: the force on the box points to -x
     strongest = int(np.argmax(np.abs(force)))
     r.row(f"strongest force on the box F_x [N] (at t = {t[strongest]:.2f} s)", float(force[strongest]))
-    for name in ("P1", "P3"):
+    for name in ("P1", "P2", "P3", "P4"):
         p, q = data[name], experiment[name]
-        when = f"at t = {t[np.argmax(p)]:.2f} s; measured at {experiment['t'][np.argmax(q)]:.2f} s"
-        r.row(f"{name}: peak P [kPa] ({when})", float(p.max()) / 1000, float(q.max()) / 1000,
+        when = f"at t = {t[np.argmax(p)]:.3f} s; measured at {experiment['t'][np.argmax(q)]:.3f} s"
+        r.row(f"{name}: peak P, 5 ms mean [kPa] ({when})", float(p.max()) / 1000, float(q.max()) / 1000,
               abs(p.max() / q.max() - 1))
     span = experiment["t"] <= t[-1]  # the record over the run's time
     for name in ("H1", "H2", "H3", "H4"):
@@ -454,10 +478,10 @@ def spheric2_section2d(quick, out):
                              os.path.join(out, f"dp{dp:g}"), {"dp": dp})
         r.ran(case, sim)
         sim.run()
-        data = gauges(case)
-        spheric2_arrival_rows(r, spheric2_arrivals(data["time"], data), measured, f", dp {dp:g}")
-        r.curve(f"dp {dp:g}", data["time"], data["H3"], panel=0)
-        r.curve(f"dp {dp:g}", data["time"], data["H4"], panel=1)
+        data = record_means(gauges(case), experiment["t"])
+        spheric2_arrival_rows(r, spheric2_arrivals(data["t"], data), measured, f", dp {dp:g}")
+        r.curve(f"dp {dp:g}", data["t"], data["H3"], panel=0)
+        r.curve(f"dp {dp:g}", data["t"], data["H4"], panel=1)
     return r
 
 
@@ -483,8 +507,8 @@ def spheric2_study(quick, out):
                                  {**overrides, "dp": dp, "time.end": SPHERIC2_END})
             r.ran(case, sim)
             sim.run()
-            data = gauges(case)
-            m = spheric2_measures(data["time"], data, experiment)
+            data = record_means(gauges(case), experiment["t"])
+            m = spheric2_measures(data["t"], data, experiment)
             for name, _ in SPHERIC2_ARRIVALS:
                 for key, how in ((f"{name} arrival", ""), (f"{name} arrival (volume)", " by volume")):
                     if key not in m:
@@ -501,7 +525,7 @@ def spheric2_study(quick, out):
             if len(lags.get(name, ())) == len(dps):
                 r.curve(f"{name}, {label}", np.array(dps), np.array(lags[name]), style, panel=0)
         for name, panel in zip(("H3", "H2", "H4"), heights):
-            r.curve(f"{label}, dp {dps[-1]:g}", data["time"], data[name], panel=panel)
+            r.curve(f"{label}, dp {dps[-1]:g}", data["t"], data[name], panel=panel)
     return r
 
 

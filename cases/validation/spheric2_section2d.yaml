@@ -11,7 +11,7 @@ physics: {gravity: [0, -9.81], rho0: 1000, coefsound: 20, coefh: 1.0,
           kernel: wendland, viscosity: {type: artificial, alpha: 0.01},
           density_diffusion: {type: fourtakas, delta: 0.1}, boundary: mdbc, wall_velocity: free_slip}
 solver:  {integrator: symplectic, cfl: 0.2, precision: f32}
-time:    {end: 0.45, output_every: 0.05, gauge_every: 0.005}
+time:    {end: 0.45, output_every: 0.05, gauge_every: 0.001}   # the record's 1 kHz
 geometry:
   - {fluid: {box: {min: [1.992, 0], max: [3.22, 0.55]}}, name: water}
   - {boundary: {tank: {min: [0, 0], max: [3.22, 1.0]}, open: top, layers: 4}, name: tank}
