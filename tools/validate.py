@@ -365,6 +365,8 @@ def spheric2_experiment():
     return data, spheric2_arrivals(data["t"], data)
 
 
+SPHERIC2_LOAD_WINDOW = (0.45, 0.70)  # s: after the impact, while the water stands against the box's face
+SPHERIC2_FACE = (0.403, 0.161)  # m: the box's face towards the water, across the flow and up
 SPHERIC2_BIN = 0.005  # s: the record's means (1 kHz samples in 5 ms bins centred on its times)
 
 
@@ -396,7 +398,9 @@ SPHERIC2_DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_sph
                        "thick); drawdown: first t where the reservoir's water at H4 (x = 2.638 m) stands 3 cm "
                        "below its first sample, a clock far from the front; height: the largest "
                        "|H - H_measured| over t = 0.3-1.0 s, over the column's depth 0.55 m (the issue's "
-                       "criterion: 10 %). The gauges are in "
+                       "criterion: 10 %); the force's mean over 0.45-0.70 s against the record's P1-P4 (its "
+                       "sensors on the face towards the water) averaged and spread over that face, "
+                       "0.403 x 0.161 m. The gauges are in "
                        "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
 
 
@@ -418,6 +422,12 @@ def spheric2(quick, out):
     force = data["F_box_x"]  # the water comes from +x: the force on the box points to -x
     strongest = int(np.argmax(np.abs(force)))
     r.row(f"strongest force on the box F_x [N] (at t = {t[strongest]:.2f} s)", float(force[strongest]))
+    (start, end), (width, height) = SPHERIC2_LOAD_WINDOW, SPHERIC2_FACE
+    w, we = (t >= start) & (t < end), (experiment["t"] >= start) & (experiment["t"] < end)
+    front = np.mean([experiment[name][we].mean() for name in ("P1", "P2", "P3", "P4")])
+    if w.any():
+        load, expected = float(force[w].mean()), -front * width * height
+        r.row(f"force on the box F_x, mean over {start:g}-{end:g} s [N]", load, expected, abs(load / expected - 1))
     for name in ("P1", "P2", "P3", "P4"):
         p, q = data[name], experiment[name]
         when = f"at t = {t[np.argmax(p)]:.3f} s; measured at {experiment['t'][np.argmax(q)]:.3f} s"
