@@ -55,8 +55,9 @@ def particle_volume(shape, n, dp, dim):
     """The volume that the n particles of a solid `shape` stand for: a filled box's own (its rows
     span each side evenly, and the fluid keeps clear of its faces), dp^dim each otherwise. A mesh's
     particles are the nodes inside it of the case's lattice, the fluid's too where its boxes' corners
-    lie on it (shapes.MeshShape), so their cells are the very room the fluid leaves it: a body of the water's density then displaces its own mass, where the
-    surface's volume would differ from that room by the staircase of the lattice."""
+    lie on it (shapes.MeshShape), so their cells are the very room the fluid leaves it: a body of
+    the water's density then displaces its own mass, where the surface's volume would differ from
+    that room by the staircase of the lattice."""
     if shape.kind == "box" and not shape.layers:
         return float(np.prod(np.subtract(shape.max, shape.min)))
     return n * dp ** dim

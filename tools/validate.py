@@ -376,32 +376,34 @@ def record_means(data, centres, width=SPHERIC2_BIN):
     open, [c - width/2, c + width/2)); bins without a sample are left out. A run sampled at the
     record's 1 kHz gives the record's 5 ms means, so an impact spike a few steps long is compared
     as the record's transducer series was averaged; a run sampled every 5 ms keeps its samples."""
-    t = data["time"]
     edges = np.append(centres - width / 2, centres[-1] + width / 2)
-    which = np.searchsorted(edges, t, side="right") - 1
+    which = np.searchsorted(edges, data["time"], side="right") - 1
     inside = (which >= 0) & (which < len(centres))
-    counts = np.bincount(which[inside], minlength=len(centres))
+    bins = which[inside]
+    counts = np.bincount(bins, minlength=len(centres))
     kept = counts > 0
     means = {"t": centres[kept]}
     for name in series_names(data):
         if name != "time":
-            sums = np.bincount(which[inside], weights=data[name][inside], minlength=len(centres))
+            sums = np.bincount(bins, weights=data[name][inside], minlength=len(centres))
             means[name] = sums[kept] / counts[kept]
     return means
 
 
 SPHERIC2_DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_spheric2.csv, MARIN's record as "
-                       "SPHERIC distributes it, its 1 kHz samples in 5 ms means; the run's gauges, sampled at 1 kHz, are "
-                       "averaged over the same bins before every measure). arrival: first t where H exceeds 0.02 m; impact: "
+                       "SPHERIC distributes it, its 1 kHz samples in 5 ms means; the run's gauges, sampled at "
+                       "1 kHz, are averaged over the same bins before every measure). arrival: first t where H "
+                       "exceeds 0.02 m; impact: "
                        "first t where P exceeds 2 kPa; by volume: the same from the water's volume per unit "
                        "area over the gauge's line (H1_volume-H4_volume, which see a film one particle "
                        "thick); drawdown: first t where the reservoir's water at H4 (x = 2.638 m) stands 3 cm "
                        "below its first sample, a clock far from the front; height: the largest "
                        "|H - H_measured| over t = 0.3-1.0 s, over the column's depth 0.55 m (the issue's "
-                       "criterion: 10 %); the force's mean over 0.45-0.70 s against the record's P1-P4 (its "
+                       "criterion: 10 %); the force's mean over {0:g}-{1:g} s against the record's P1-P4 (its "
                        "sensors on the face towards the water) averaged and spread over that face, "
-                       "0.403 x 0.161 m. The gauges are in "
-                       "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).")
+                       "{2:g} x {3:g} m. The gauges are in "
+                       "spheric2_gauges.csv (time, H1-H4 [m], P1-P8 [Pa], force on the box [N]).").format(
+                           *SPHERIC2_LOAD_WINDOW, *SPHERIC2_FACE)
 
 
 def spheric2(quick, out):
