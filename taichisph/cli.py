@@ -43,11 +43,16 @@ def cmd_run(args):
               f"outputs in {case.output.dir}")
 
 
+def mpiexec_path():
+    """The mpiexec beside this Python (the mpich wheel's), else the first on PATH, else None."""
+    here = os.path.join(os.path.dirname(sys.executable), "mpiexec")
+    return here if os.path.exists(here) else shutil.which("mpiexec")
+
+
 def launch_ranks(argv, ranks):
     """Run this command again under `mpiexec -n ranks` (the one beside this Python, from the
     mpich wheel, or the first on PATH); returns its exit code."""
-    here = os.path.join(os.path.dirname(sys.executable), "mpiexec")
-    mpiexec = here if os.path.exists(here) else shutil.which("mpiexec")
+    mpiexec = mpiexec_path()
     if mpiexec is None:
         print("error: --ranks needs mpiexec: pip install 'taichisph[mpi]' (mpi4py and the mpich "
               "wheel), or a system MPI", file=sys.stderr)
