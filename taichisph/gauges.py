@@ -38,7 +38,7 @@ import taichi as ti
 
 from .geometry import smoothing_length
 from .sph.cells import BOUNDARY_GROUP, FLUID_GROUP
-from .sph.mdbc import DET_LIMIT, first_order_system
+from .sph.mdbc import DET_LIMIT, FirstOrderFit
 
 WALL_PROBE_OFFSET = 1.5  # probe distance from a wall face, in h: where DBC keeps the fluid
 FACE_WET_REACH = 0.75  # in h: how far along a face the water in front of a sensor may be centred from it
@@ -52,8 +52,9 @@ class Probes:
     the fluid in front of the face, and over the wall particles in front of it sum V W and sum V W d
     (V = m / rho0, the space each stands for; d their offset from the point)."""
 
-    def __init__(self, state, grid, forces, points, normals):
-        self.state, self.grid, self.forces = state, grid, forces
+    def __init__(self, state, forces, points, normals):
+        self.state, self.forces, self.neighbours = state, forces, forces.neighbours
+        self.face_fit = FirstOrderFit(state, forces.kernel, forces.neighbours, False, True)
         self.dim = state.dim
         self.count = len(points)
         self.n = max(1, self.count)  # a field needs at least one slot
@@ -71,44 +72,37 @@ class Probes:
 
     @ti.kernel
     def evaluate(self):
-        s, grid, f = self.state, self.grid, self.forces
+        s, f = self.state, self.forces
         for k in range(self.n):
             x = self.points[k]
-            cell = grid.cell_coord(x)
-            weight, press = 0.0, 0.0
-            vel = ti.Vector.zero(s.real, self.dim)
-            for row in range(grid.n_rows):
-                begin, end = grid.row_range(FLUID_GROUP, cell, row)
-                for j in range(begin, end):
-                    r = grid.separation(x, s.pos[j])
-                    r2 = r.dot(r)
-                    if r2 < f.support2:
-                        vw = s.mass[j] / s.rho[j] * f.kernel.w(r2)
-                        weight += vw
-                        press += vw * f.pressure(s.rho[j])
-                        vel += vw * s.vel[j]
-            self.weight[k], self.press[k], self.vel[k] = weight, press, vel
+            sums = ti.Struct(weight=0.0, press=0.0, vel=ti.Vector.zero(s.real, self.dim))
+            self.neighbours.around(x, FLUID_GROUP, f.support2, -1, self.fluid_pair, sums)
+            self.weight[k], self.press[k], self.vel[k] = sums.weight, sums.press, sums.vel
             normal = self.normal[k]
             if normal.dot(normal) > 0:
-                self.system[k] = first_order_system(s, grid, f.kernel, f.support2, x, False, True, normal)
-                self.walls[k] = self.walls_in_front(x, cell, normal)
+                self.system[k] = self.face_fit.system(x, normal)
+                walls = ti.Struct(normal=normal, sums=ti.Vector.zero(s.real, self.dim + 1))
+                self.neighbours.around(x, BOUNDARY_GROUP, f.support2, -1, self.wall_in_front_pair, walls)
+                self.walls[k] = walls.sums
 
     @ti.func
-    def walls_in_front(self, x, cell, normal):
-        """[sum V W, sum V W d] over the wall particles in front of the face at x."""
-        s, grid, f = self.state, self.grid, self.forces
-        walls = ti.Vector.zero(s.real, self.dim + 1)
-        for row in range(grid.n_rows):
-            begin, end = grid.row_range(BOUNDARY_GROUP, cell, row)
-            for j in range(begin, end):
-                r = grid.separation(x, s.pos[j])  # -d
-                r2 = r.dot(r)
-                if r2 < f.support2 and r.dot(normal) < 0:
-                    vw = s.mass[j] / f.rho0 * f.kernel.w(r2)
-                    walls[0] += vw
-                    for p in ti.static(range(self.dim)):
-                        walls[1 + p] -= vw * r[p]
-        return walls
+    def fluid_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        """Fluid particle j's share of sum V W, sum P V W and sum v V W."""
+        s, f = self.state, self.forces
+        vw = s.mass[j] / s.rho[j] * f.kernel.w(r2)
+        sums.weight += vw
+        sums.press += vw * f.pressure(s.rho[j])
+        sums.vel += vw * s.vel[j]
+
+    @ti.func
+    def wall_in_front_pair(self, group: ti.template(), i, j, r, r2, walls: ti.template()):
+        """Wall particle j's share of [sum V W, sum V W d] if it is in front of the face (r = -d)."""
+        s, f = self.state, self.forces
+        if r.dot(walls.normal) < 0:
+            vw = s.mass[j] / f.rho0 * f.kernel.w(r2)
+            walls.sums[0] += vw
+            for p in ti.static(range(self.dim)):
+                walls.sums[1 + p] -= vw * r[p]
 
     def read(self):
         self.evaluate()

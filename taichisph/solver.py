@@ -61,15 +61,15 @@ class Solver:
             self.floating.place_all()  # their initial velocities
         self.integrator = make_integrator(case, self.state, self.params, self.motions, self.floating)
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
-        self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded)
+        self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded, self.floating)
                        if self.params.verlet_skin > 0 else None)
         self.forces = Interaction(self.state, self.grid, self.params, self.verlet, self.floating)
         self.body_loads = BodyLoads(self.state, list(self.body_names), len(case.geometry))
-        self.walls = WallDensity(self.state, self.grid, self.forces, self.integrator) if self.state.has_walls else None
+        self.walls = WallDensity(self.state, self.forces, self.integrator) if self.state.has_walls else None
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
                                   self.integrator)
         self.gauges, points, normals = make_gauges(case)
-        self.probes = Probes(self.state, self.grid, self.forces, points, normals)
+        self.probes = Probes(self.state, self.forces, points, normals)
         self._vorticity = None  # made on first use (frames of the vorticity, particles(vorticity=True))
         self.timers = StageTimers(ti.sync, STAGE_SAMPLE_EVERY if self.arch == "cuda" else 1)
         self.time, self.steps, self.dt = 0.0, 0, float("nan")
@@ -96,7 +96,7 @@ class Solver:
         if vorticity:
             self.update_neighbours(step=False)  # current cells (a no-op right after a step's NL)
             if self._vorticity is None:
-                self._vorticity = Vorticity(self.state, self.grid, self.forces)
+                self._vorticity = Vorticity(self.state, self.forces)
             extra = {"vorticity": self._vorticity.compute()}
         snap = self.state.snapshot(extra)
         snap["press"] = self.params.pressure(snap["rho"])

@@ -29,7 +29,7 @@ def test_cell_list_matches_brute_force(dim, cell, quiet):
     sim.grid.update()
     count = ti.field(ti.i32, state.capacity)
     id_sum = ti.field(ti.i32, state.capacity)
-    sim.grid.count_neighbours(count, id_sum)
+    sim.forces.neighbours.count(count, id_sum)
     pos = state.pos.to_numpy()[:n_live].astype(np.float64)
     pid = state.pid.to_numpy()[:n_live]
     d2 = ((pos[:, None, :] - pos[None, :, :]) ** 2).sum(-1)
@@ -107,7 +107,7 @@ def test_periodic_neighbours_match_minimum_image_brute_force(dim, periodic, cell
     sim.grid.update()
     count = ti.field(ti.i32, state.capacity)
     id_sum = ti.field(ti.i32, state.capacity)
-    sim.grid.count_neighbours(count, id_sum)
+    sim.forces.neighbours.count(count, id_sum)
     pos = state.pos.to_numpy()[:n_live]
     pid = state.pid.to_numpy()[:n_live]
     r = pos[:, None, :] - pos[None, :, :]

@@ -72,7 +72,7 @@ def neighbours_per_particle(sim):
 
     count = ti.field(ti.i32, sim.state.capacity)
     id_sum = ti.field(ti.i32, sim.state.capacity)
-    sim.grid.count_neighbours(count, id_sum)
+    sim.forces.neighbours.count(count, id_sum)
     n_live, n_fluid = sim.state.counts()
     return float(count.to_numpy()[:n_fluid].mean())
 

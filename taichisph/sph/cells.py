@@ -202,23 +202,3 @@ class CellGrid:
                     count = self.count[b]
                     self.count[b] = total  # from here on the bin's next free slot
                     total += count
-
-    # ------------------------------------------------------------------ diagnostics
-    @ti.kernel
-    def count_neighbours(self, count: ti.template(), id_sum: ti.template()):
-        """Neighbours within 2h of every live particle (itself excluded), and the sum of their ids:
-        the test against brute force, and the benchmark's neighbours per particle."""
-        s = self.state
-        for i in range(s.n_live[None]):
-            c = self.cell_coord(s.pos[i])
-            n, total = 0, 0
-            for group in ti.static(range(2)):
-                for row in range(self.n_rows):
-                    begin, end = self.row_range(group, c, row)
-                    for j in range(begin, end):
-                        r = self.separation(s.pos[i], s.pos[j])
-                        if j != i and r.dot(r) < self.support2:
-                            n += 1
-                            total += s.pid[j]
-            count[i] = n
-            id_sum[i] = total

@@ -32,6 +32,7 @@ import taichi as ti
 from ..state import GHOST, SEND
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .kernels import make_kernel
+from .neighbours import Neighbours
 from .sps import SubParticleStress, sym_dot, sym_outer, sym_size
 
 ACC2, MU, VEL2 = 0, 1, 2  # slots of Interaction.stats
@@ -44,14 +45,12 @@ class Interaction:
         """`verlet`: a VerletList to walk instead of the cell rows (sph/verlet.py), or None;
         `floating`: the floating bodies (floating.py), whose particles get forces every PI."""
         self.state, self.grid, self.p = state, grid, params
-        self.verlet = verlet
         self.floating = floating
         self.has_floating = floating is not None and floating.active
-        self.use_verlet = verlet is not None
-        self.n_rows = verlet.n_rows if verlet is not None else grid.n_rows
         self.dim = params.dim
         self.kernel = make_kernel(params.kernel, params.dim, params.h)
         self.support2 = (2.0 * params.h) ** 2
+        self.neighbours = Neighbours(state, grid, self.support2, verlet)
         self.h, self.eta2 = params.h, params.eta2
         self.rho0, self.inv_rho0, self.gamma = params.rho0, 1.0 / params.rho0, params.gamma
         self.c0, self.eos_b = params.c0, params.eos_b
@@ -146,25 +145,6 @@ class Interaction:
             dv += visc_scale * s.mass[j] * self.laminar_4nu * fac * r2 / ((rho_a + rho_b) * (r2 + self.eta2)) * v_ab
         return dv, mu
 
-    # ------------------------------------------------------------------ neighbours
-    @ti.func
-    def neighbour_range(self, group: ti.template(), i, cell, row):
-        """Range `row` of particle i's candidate neighbours in `group`: a cell row of slots, or
-        its Verlet list (where `neighbour_slot` maps a list entry to its slot)."""
-        begin, end = 0, 0
-        if ti.static(self.use_verlet):
-            begin, end = self.verlet.row_range(group, i)
-        else:
-            begin, end = self.grid.row_range(group, cell, row)
-        return begin, end
-
-    @ti.func
-    def neighbour_slot(self, k):
-        j = k
-        if ti.static(self.use_verlet):
-            j = self.verlet.slot(k)
-        return j
-
     # ------------------------------------------------------------------ kernels
     @ti.func
     def continuity_pair(self, rho_a, rho_b, volume_b, fac, v_ab, r, r2, diffusion: ti.template()):
@@ -232,73 +212,65 @@ class Interaction:
 
     @ti.func
     def fluid_particle(self, i):
-        s, grid = self.state, self.grid
-        pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
-        press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
-        cell = grid.cell_coord(pos_i)
-        acc = ti.Vector.zero(s.real, self.dim)
-        grad_c = ti.Vector.zero(s.real, self.dim)
-        strain = ti.Vector.zero(s.real, self.n_sym)
-        drho, mu_max, div_r = 0.0, 0.0, 0.0
+        s = self.state
+        vel_i, rho_i = s.vel[i], s.rho[i]
+        sums = ti.Struct(vel=vel_i, rho=rho_i, press=self.pressure(rho_i), c=self.sound_speed(rho_i),
+                         acc=ti.Vector.zero(s.real, self.dim), grad_c=ti.Vector.zero(s.real, self.dim),
+                         strain=ti.Vector.zero(s.real, self.n_sym), drho=0.0, mu_max=0.0, div_r=0.0)
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
-            for row in range(self.n_rows):
-                begin, end = self.neighbour_range(group, i, cell, row)
-                for k in range(begin, end):
-                    j = self.neighbour_slot(k)
-                    r = grid.separation(pos_i, s.pos[j])
-                    r2 = r.dot(r)
-                    if r2 < self.support2 and j != i:
-                        fac = self.kernel.grad_factor(r2)
-                        v_ab = vel_i - s.vel[j]
-                        visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
-                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.viscous_velocity(j)
-                        dv, mu = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, visc_scale)
-                        acc += dv
-                        mu_max = ti.max(mu_max, ti.abs(mu))
-                        volume_b = s.mass[j] * (1.0 / s.rho[j])  # the 1/rho_b of momentum_pair
-                        drho += self.continuity_pair(rho_i, s.rho[j], volume_b, fac, v_ab, r, r2,
-                                                     group == FLUID_GROUP)
-                        if ti.static(self.sps):
-                            tau = s.sps_tau[i] + (s.sps_tau[j] if ti.static(group == FLUID_GROUP) else 0.0)
-                            acc += self.stress_term(tau, j, fac, r)
-                            strain -= volume_b * sym_outer(shown, fac * r, self.dim)
-                        if ti.static(self.shifting):
-                            grad_c += volume_b * fac * r
-                            div_r -= volume_b * fac * r2
-        s.acc[i] = acc
-        s.drho[i] = drho
+            self.neighbours.of_particle(i, group, self.fluid_pair, sums)
+        s.acc[i] = sums.acc
+        s.drho[i] = sums.drho
         if ti.static(self.sps):
-            s.strain[i] = strain
+            s.strain[i] = sums.strain
         if ti.static(self.shifting):
-            s.grad_c[i] = grad_c
-            s.div_r[i] = div_r
-        ti.atomic_max(self.stats[ACC2], acc.norm_sqr())
-        ti.atomic_max(self.stats[MU], mu_max)
+            s.grad_c[i] = sums.grad_c
+            s.div_r[i] = sums.div_r
+        ti.atomic_max(self.stats[ACC2], sums.acc.norm_sqr())
+        ti.atomic_max(self.stats[MU], sums.mu_max)
         ti.atomic_max(self.stats[VEL2], vel_i.norm_sqr())
+
+    @ti.func
+    def fluid_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        """Fluid particle i's momentum, continuity (and SPS strain, shifting) terms from j."""
+        s = self.state
+        fac = self.kernel.grad_factor(r2)
+        v_ab = sums.vel - s.vel[j]
+        visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
+        shown = v_ab if ti.static(group == FLUID_GROUP) else sums.vel - s.viscous_velocity(j)
+        dv, mu = self.momentum_pair(r, r2, fac, shown, sums.rho, sums.press, sums.c, j, visc_scale)
+        sums.acc += dv
+        sums.mu_max = ti.max(sums.mu_max, ti.abs(mu))
+        volume_b = s.mass[j] * (1.0 / s.rho[j])  # the 1/rho_b of momentum_pair
+        sums.drho += self.continuity_pair(sums.rho, s.rho[j], volume_b, fac, v_ab, r, r2, group == FLUID_GROUP)
+        if ti.static(self.sps):
+            tau = s.sps_tau[i] + (s.sps_tau[j] if ti.static(group == FLUID_GROUP) else 0.0)
+            sums.acc += self.stress_term(tau, j, fac, r)
+            sums.strain -= volume_b * sym_outer(shown, fac * r, self.dim)
+        if ti.static(self.shifting):
+            sums.grad_c += volume_b * fac * r
+            sums.div_r -= volume_b * fac * r2
 
     @ti.func
     def boundary_particle(self, i):
         """Continuity from the fluid (DBC); none for a particle whose density its mirror node
         gives (sph/mdbc.py)."""
-        s, grid = self.state, self.grid
-        pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
-        cell = grid.cell_coord(pos_i)
-        drho = 0.0
-        rows = self.n_rows
+        s = self.state
+        sums = ti.Struct(vel=s.vel[i], rho=s.rho[i], drho=0.0)
+        walks = True
         if ti.static(s.has_walls):
-            if s.has_mirror(i):
-                rows = 0
-        for row in range(rows):
-            begin, end = self.neighbour_range(FLUID_GROUP, i, cell, row)
-            for k in range(begin, end):
-                j = self.neighbour_slot(k)
-                r = grid.separation(pos_i, s.pos[j])
-                r2 = r.dot(r)
-                if r2 < self.support2:
-                    fac = self.kernel.grad_factor(r2)
-                    drho += self.continuity_pair(rho_i, s.rho[j], s.mass[j] / s.rho[j], fac, vel_i - s.vel[j],
-                                                 r, r2, False)
-        s.drho[i] = drho
+            walks = not s.has_mirror(i)
+        if walks:
+            self.neighbours.of_particle(i, FLUID_GROUP, self.wall_continuity_pair, sums)
+        s.drho[i] = sums.drho
+
+    @ti.func
+    def wall_continuity_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        """A boundary particle's continuity term from fluid particle j (no diffusion)."""
+        s = self.state
+        fac = self.kernel.grad_factor(r2)
+        sums.drho += self.continuity_pair(sums.rho, s.rho[j], s.mass[j] / s.rho[j], fac, sums.vel - s.vel[j],
+                                          r, r2, False)
 
     @ti.func
     def floating_particle(self, i):
@@ -308,32 +280,30 @@ class Interaction:
         density, hence its pressure), with density diffusion from the fluid (as DualSPHysics
         does for floating particles: what a body's entry pumps into its particles' density
         relaxes towards the water's). Its own body's particles move with it and are left out."""
-        s, grid = self.state, self.grid
-        pos_i, vel_i, rho_i = s.pos[i], s.vel[i], s.rho[i]
-        press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
-        body_i = s.body[i]
-        cell = grid.cell_coord(pos_i)
-        acc = ti.Vector.zero(s.real, self.dim)
-        drho = 0.0
+        s = self.state
+        vel_i, rho_i = s.vel[i], s.rho[i]
+        sums = ti.Struct(vel=vel_i, rho=rho_i, press=self.pressure(rho_i), c=self.sound_speed(rho_i),
+                         body=s.body[i], acc=ti.Vector.zero(s.real, self.dim), drho=0.0)
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
-            for row in range(grid.n_rows):
-                begin, end = grid.row_range(group, cell, row)
-                for j in range(begin, end):
-                    r = grid.separation(pos_i, s.pos[j])
-                    r2 = r.dot(r)
-                    if r2 < self.support2 and s.body[j] != body_i:
-                        fac = self.kernel.grad_factor(r2)
-                        v_ab = vel_i - s.vel[j]
-                        shown = (s.viscous_velocity(i) if ti.static(group == FLUID_GROUP) else vel_i) - s.vel[j]
-                        dv, _ = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, self.visc_boundary)
-                        acc += dv
-                        if ti.static(self.sps and group == FLUID_GROUP):  # the water's stress, in balance
-                            acc += self.stress_term(s.sps_tau[j], j, fac, r)
-                        drho += self.continuity_pair(rho_i, s.rho[j], s.mass[j] / s.rho[j], fac, v_ab, r, r2,
-                                                     group == FLUID_GROUP)
-        s.acc[i] = acc
-        s.drho[i] = drho
+            self.neighbours.of_particle(i, group, self.floating_pair, sums)
+        s.acc[i] = sums.acc
+        s.drho[i] = sums.drho
         ti.atomic_max(self.stats[VEL2], vel_i.norm_sqr())  # the body's speed bounds the time step too
+
+    @ti.func
+    def floating_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        """Floating particle i's momentum and continuity terms from j, unless j is of its body."""
+        s = self.state
+        if s.body[j] != sums.body:
+            fac = self.kernel.grad_factor(r2)
+            v_ab = sums.vel - s.vel[j]
+            shown = (s.viscous_velocity(i) if ti.static(group == FLUID_GROUP) else sums.vel) - s.vel[j]
+            dv, _ = self.momentum_pair(r, r2, fac, shown, sums.rho, sums.press, sums.c, j, self.visc_boundary)
+            sums.acc += dv
+            if ti.static(self.sps and group == FLUID_GROUP):  # the water's stress, in balance
+                sums.acc += self.stress_term(s.sps_tau[j], j, fac, r)
+            sums.drho += self.continuity_pair(sums.rho, s.rho[j], s.mass[j] / s.rho[j], fac, v_ab, r, r2,
+                                              group == FLUID_GROUP)
 
     @ti.kernel
     def _floating_particles(self):
@@ -370,77 +340,70 @@ class Interaction:
 
     @ti.func
     def fluid_particle_symmetric(self, i):
-        s, grid = self.state, self.grid
-        pos_i, vel_i, rho_i, mass_i = s.pos[i], s.vel[i], s.rho[i], s.mass[i]
-        press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
-        volume_i = mass_i / rho_i
-        cell = grid.cell_coord(pos_i)
-        acc = ti.Vector.zero(s.real, self.dim)
-        grad_c = ti.Vector.zero(s.real, self.dim)
-        drho, mu_max, div_r = 0.0, 0.0, 0.0
+        s = self.state
+        vel_i, rho_i, mass_i = s.vel[i], s.rho[i], s.mass[i]
+        sums = ti.Struct(vel=vel_i, rho=rho_i, mass=mass_i, press=self.pressure(rho_i), c=self.sound_speed(rho_i),
+                         volume=mass_i / rho_i, acc=ti.Vector.zero(s.real, self.dim),
+                         grad_c=ti.Vector.zero(s.real, self.dim), drho=0.0, mu_max=0.0, div_r=0.0)
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
-            for row in range(grid.n_rows):
-                begin, end = grid.row_range(group, cell, row)
-                if ti.static(group == FLUID_GROUP):
-                    begin = ti.max(begin, i + 1)
-                for j in range(begin, end):
-                    r = grid.separation(pos_i, s.pos[j])
-                    r2 = r.dot(r)
-                    if r2 < self.support2:
-                        fac = self.kernel.grad_factor(r2)
-                        v_ab = vel_i - s.vel[j]
-                        rho_j = s.rho[j]
-                        visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
-                        shown = v_ab if ti.static(group == FLUID_GROUP) else vel_i - s.viscous_velocity(j)
-                        dv, mu = self.momentum_pair(r, r2, fac, shown, rho_i, press_i, c_i, j, visc_scale)
-                        volume_j = s.mass[j] / rho_j
-                        fluid_pair = ti.static(group == FLUID_GROUP)
-                        if ti.static(self.sps):  # in dv, so that the partner's share balances it
-                            dv += self.stress_term(s.sps_tau[i] + (s.sps_tau[j] if fluid_pair else 0.0), j, fac, r)
-                            ti.atomic_add(s.strain[i], -volume_j * sym_outer(shown, fac * r, self.dim))
-                            if ti.static(fluid_pair):
-                                ti.atomic_add(s.strain[j], -volume_i * sym_outer(v_ab, fac * r, self.dim))
-                        acc += dv
-                        mu_max = ti.max(mu_max, ti.abs(mu))
-                        drho += self.continuity_pair(rho_i, rho_j, volume_j, fac, v_ab, r, r2, fluid_pair)
-                        ti.atomic_add(s.drho[j], self.continuity_pair(rho_j, rho_i, volume_i, fac, -v_ab, -r, r2,
-                                                                      fluid_pair))
-                        if ti.static(fluid_pair):
-                            ti.atomic_add(s.acc[j], -dv * (mass_i / s.mass[j]))
-                        if ti.static(self.shifting):
-                            grad_c += volume_j * fac * r
-                            div_r -= volume_j * fac * r2
-                            if ti.static(fluid_pair):
-                                ti.atomic_add(s.grad_c[j], -volume_i * fac * r)
-                                ti.atomic_add(s.div_r[j], -volume_i * fac * r2)
-        ti.atomic_add(s.acc[i], acc)
-        ti.atomic_add(s.drho[i], drho)
+            self.neighbours.of_particle(i, group, self.symmetric_pair, sums, True)
+        ti.atomic_add(s.acc[i], sums.acc)
+        ti.atomic_add(s.drho[i], sums.drho)
         if ti.static(self.shifting):
-            ti.atomic_add(s.grad_c[i], grad_c)
-            ti.atomic_add(s.div_r[i], div_r)
-        ti.atomic_max(self.stats[MU], mu_max)
+            ti.atomic_add(s.grad_c[i], sums.grad_c)
+            ti.atomic_add(s.div_r[i], sums.div_r)
+        ti.atomic_max(self.stats[MU], sums.mu_max)
+
+    @ti.func
+    def symmetric_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        """The pair (i, j) once: i's terms into `sums`, j's share (a fluid j) by atomics."""
+        s = self.state
+        fac = self.kernel.grad_factor(r2)
+        v_ab = sums.vel - s.vel[j]
+        rho_j = s.rho[j]
+        visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
+        shown = v_ab if ti.static(group == FLUID_GROUP) else sums.vel - s.viscous_velocity(j)
+        dv, mu = self.momentum_pair(r, r2, fac, shown, sums.rho, sums.press, sums.c, j, visc_scale)
+        volume_j = s.mass[j] / rho_j
+        fluid_pair = ti.static(group == FLUID_GROUP)
+        if ti.static(self.sps):  # in dv, so that the partner's share balances it
+            dv += self.stress_term(s.sps_tau[i] + (s.sps_tau[j] if fluid_pair else 0.0), j, fac, r)
+            ti.atomic_add(s.strain[i], -volume_j * sym_outer(shown, fac * r, self.dim))
+            if ti.static(fluid_pair):
+                ti.atomic_add(s.strain[j], -sums.volume * sym_outer(v_ab, fac * r, self.dim))
+        sums.acc += dv
+        sums.mu_max = ti.max(sums.mu_max, ti.abs(mu))
+        sums.drho += self.continuity_pair(sums.rho, rho_j, volume_j, fac, v_ab, r, r2, fluid_pair)
+        ti.atomic_add(s.drho[j], self.continuity_pair(rho_j, sums.rho, sums.volume, fac, -v_ab, -r, r2, fluid_pair))
+        if ti.static(fluid_pair):
+            ti.atomic_add(s.acc[j], -dv * (sums.mass / s.mass[j]))
+        if ti.static(self.shifting):
+            sums.grad_c += volume_j * fac * r
+            sums.div_r -= volume_j * fac * r2
+            if ti.static(fluid_pair):
+                ti.atomic_add(s.grad_c[j], -sums.volume * fac * r)
+                ti.atomic_add(s.div_r[j], -sums.volume * fac * r2)
 
     @ti.kernel
     def boundary_forces(self):
         """Force per unit mass that the fluid exerts on each boundary particle, into `acc`
         (the momentum equation with a = the boundary particle: Newton's third law of the fluid's
         own boundary term). Run at gauge times only; PI leaves boundary `acc` alone."""
-        s, grid = self.state, self.grid
+        s = self.state
         for i in range(s.n_fluid[None], s.n_live[None]):
-            pos_i, vel_i, rho_i = s.pos[i], s.viscous_velocity(i), s.rho[i]
-            press_i, c_i = self.pressure(rho_i), self.sound_speed(rho_i)
-            cell = grid.cell_coord(pos_i)
-            acc = ti.Vector.zero(s.real, self.dim)
-            for row in range(grid.n_rows):
-                begin, end = grid.row_range(FLUID_GROUP, cell, row)
-                for j in range(begin, end):
-                    r = grid.separation(pos_i, s.pos[j])
-                    r2 = r.dot(r)
-                    if r2 < self.support2:
-                        fac = self.kernel.grad_factor(r2)
-                        dv, _ = self.momentum_pair(r, r2, fac, vel_i - s.vel[j], rho_i, press_i, c_i, j,
-                                                   self.visc_boundary)
-                        acc += dv
-                        if ti.static(self.sps):  # the water's stress on the wall (none on the water from it)
-                            acc += self.stress_term(s.sps_tau[j], j, fac, r)
-            s.acc[i] = acc
+            rho_i = s.rho[i]
+            sums = ti.Struct(vel=s.viscous_velocity(i), rho=rho_i, press=self.pressure(rho_i),
+                             c=self.sound_speed(rho_i), acc=ti.Vector.zero(s.real, self.dim))
+            self.neighbours.of_particle(i, FLUID_GROUP, self.wall_load_pair, sums)
+            s.acc[i] = sums.acc
+
+    @ti.func
+    def wall_load_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        """The force per unit mass fluid particle j exerts on boundary particle i."""
+        s = self.state
+        fac = self.kernel.grad_factor(r2)
+        dv, _ = self.momentum_pair(r, r2, fac, sums.vel - s.vel[j], sums.rho, sums.press, sums.c, j,
+                                   self.visc_boundary)
+        sums.acc += dv
+        if ti.static(self.sps):  # the water's stress on the wall (none on the water from it)
+            sums.acc += self.stress_term(s.sps_tau[j], j, fac, r)

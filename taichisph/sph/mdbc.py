@@ -45,23 +45,72 @@ DET_LIMIT = 1e-3  # |det A| below which the first-order system gives way to Shep
 
 
 @ti.data_oriented
+class FirstOrderFit:
+    """The first-order consistent interpolation's system at a point over the fluid near it, as
+    one (dim + 1) x (dim + 2) matrix [A | b] (the module's docstring: rho_g and grad rho_g solve
+    A u = b); with `velocity`, dim more columns b_v whose solutions are each velocity component
+    and its gradient; with `in_front`, over the fluid on the side of the plane through the point
+    that `normal` points to only (a sensor on a wall face near an edge, which the water round the
+    corner does not touch). Its sums add over disjoint sets of fluid particles, so another rank's
+    part of a node's fluid adds to it (the gauges' sums)."""
+
+    def __init__(self, state, kernel, neighbours, velocity, in_front):
+        self.state, self.kernel, self.neighbours = state, kernel, neighbours
+        self.velocity, self.in_front = velocity, in_front
+        self.columns = state.dim + 2 + (state.dim if velocity else 0)
+
+    @ti.func
+    def system(self, node, normal):
+        s = self.state
+        fit = ti.Struct(matrix=ti.Matrix.zero(s.real, s.dim + 1, self.columns), normal=normal)
+        self.neighbours.around(node, FLUID_GROUP, self.neighbours.support2, -1, self.pair, fit)
+        return fit.matrix
+
+    @ti.func
+    def pair(self, group: ti.template(), i, j, r, r2, fit: ti.template()):
+        """Fluid particle j's terms (r = r_g - r_j = -d_j)."""
+        s = self.state
+        n = ti.static(s.dim + 1)
+        near = True
+        if ti.static(self.in_front):
+            near = r.dot(fit.normal) < 0  # d_j . n > 0
+        if near:
+            w = self.kernel.w(r2)
+            grad = self.kernel.grad_factor(r2) * r  # grad_g W
+            volume = s.mass[j] / s.rho[j]
+            fit.matrix[0, n] += s.mass[j] * w
+            fit.matrix[0, 0] += volume * w
+            for p in ti.static(range(s.dim)):
+                fit.matrix[1 + p, n] += s.mass[j] * grad[p]
+                fit.matrix[1 + p, 0] += volume * grad[p]
+                fit.matrix[0, 1 + p] -= volume * w * r[p]
+                for q in ti.static(range(s.dim)):
+                    fit.matrix[1 + p, 1 + q] -= volume * grad[p] * r[q]
+            if ti.static(self.velocity):
+                for c in ti.static(range(s.dim)):
+                    fit.matrix[0, n + 1 + c] += volume * s.vel[j][c] * w
+                    for p in ti.static(range(s.dim)):
+                        fit.matrix[1 + p, n + 1 + c] += volume * s.vel[j][c] * grad[p]
+
+
+@ti.data_oriented
 class WallDensity:
-    def __init__(self, state, grid, forces, integrator):
-        """`forces`: PI (sph/forces.py), whose kernel this pass shares; `integrator`: its
-        set_wall_density keeps the result >= rho0 and counts failures."""
-        self.state, self.grid, self.integrator = state, grid, integrator
+    def __init__(self, state, forces, integrator):
+        """`forces`: PI (sph/forces.py), whose kernel and neighbour walk this pass shares;
+        `integrator`: its set_wall_density keeps the result >= rho0 and counts failures."""
+        self.state, self.integrator = state, integrator
         self.dim = forces.dim
-        self.kernel, self.support2, self.rho0 = forces.kernel, forces.support2, forces.rho0
+        self.rho0 = forces.rho0
         self.slip = forces.p.wall_velocity
+        self.fit = FirstOrderFit(state, forces.kernel, forces.neighbours, state.has_slip, False)
 
     @ti.kernel
     def update(self):
-        s, grid = self.state, self.grid
+        s = self.state
         n = ti.static(self.dim + 1)
         for i in range(s.n_fluid[None], s.n_live[None]):
             if s.has_mirror(i):
-                system = first_order_system(s, grid, self.kernel, self.support2, s.pos[i] + s.wall[i],
-                                            ti.static(s.has_slip), False, s.wall[i])
+                system = self.fit.system(s.pos[i] + s.wall[i], s.wall[i])
                 a = ti.Matrix([[system[p, q] for q in range(n)] for p in range(n)])
                 b = ti.Vector([system[p, n] for p in range(n)])
                 rho = self.rho0
@@ -95,44 +144,3 @@ class WallDensity:
             normal = offset.normalized()
             shown = v_g - 2.0 * (v_g - v_w).dot(normal) * normal
         return shown
-
-
-@ti.func
-def first_order_system(s: ti.template(), grid: ti.template(), kernel: ti.template(), support2, node,
-                       velocity: ti.template(), in_front: ti.template(), normal):
-    """The first-order consistent interpolation's system at `node` over the fluid near it, as one
-    (dim + 1) x (dim + 2) matrix [A | b] (the module's docstring: rho_g and grad rho_g solve
-    A u = b); with `velocity`, dim more columns b_v whose solutions are each velocity component
-    and its gradient; with `in_front`, over the fluid on the side of the plane through `node`
-    that `normal` points to only (a sensor on a wall face near an edge, which the water round the
-    corner does not touch). Its sums add over disjoint sets of fluid particles, so another rank's
-    part of a node's fluid adds to it (the gauges' sums)."""
-    n = ti.static(s.dim + 1)
-    system = ti.Matrix.zero(s.real, n, n + 1 + (s.dim if ti.static(velocity) else 0))
-    cell = grid.cell_coord(node)
-    for row in range(grid.n_rows):
-        begin, end = grid.row_range(FLUID_GROUP, cell, row)
-        for j in range(begin, end):
-            r = grid.separation(node, s.pos[j])  # r_g - r_j = -d_j
-            r2 = r.dot(r)
-            near = r2 < support2
-            if ti.static(in_front):
-                near = near and r.dot(normal) < 0  # d_j . n > 0
-            if near:
-                w = kernel.w(r2)
-                grad = kernel.grad_factor(r2) * r  # grad_g W
-                volume = s.mass[j] / s.rho[j]
-                system[0, n] += s.mass[j] * w
-                system[0, 0] += volume * w
-                for p in ti.static(range(s.dim)):
-                    system[1 + p, n] += s.mass[j] * grad[p]
-                    system[1 + p, 0] += volume * grad[p]
-                    system[0, 1 + p] -= volume * w * r[p]
-                    for q in ti.static(range(s.dim)):
-                        system[1 + p, 1 + q] -= volume * grad[p] * r[q]
-                if ti.static(velocity):
-                    for c in ti.static(range(s.dim)):
-                        system[0, n + 1 + c] += volume * s.vel[j][c] * w
-                        for p in ti.static(range(s.dim)):
-                            system[1 + p, n + 1 + c] += volume * s.vel[j][c] * grad[p]
-    return system

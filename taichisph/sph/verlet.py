@@ -3,13 +3,14 @@ SPH tricks", section 2.1).
 
 Each particle stores the slots of its neighbours within 2h + skin, found through the cell grid
 (whose cells are enlarged by the skin): fluid particles their fluid neighbours, then their boundary
-neighbours; boundary particles their fluid neighbours. Between rebuilds the particles keep their
+neighbours; boundary particles their fluid neighbours, floating ones their boundary neighbours
+too. Between rebuilds the particles keep their
 slots (no reorder) and PI walks the list instead of the cell rows, testing r < 2h as before.
 
 - classic (`solver.verlet.rebuild_every: C`): rebuilt every C steps; a pair that closes in from
   beyond 2h + skin within C steps is missed (the skin must cover C steps of motion);
-- improved (`rebuild_every: 0`, the default): rebuilt when some fluid particle has moved more than
-  half the skin since the last build, so no pair is ever missed.
+- improved (`rebuild_every: 0`, the default): rebuilt when some particle (fluid, or of a moving or
+  floating body) has moved more than half the skin since the last build, so no pair is ever missed.
 Either is rebuilt when a particle was excluded, and when a checkpoint re-sorts the cells. Deciding
 reads the excluded count (and, improved, the largest displacement) back every step: a host round
 trip per step that the cell-list default does not make. The list costs K slots of 4 bytes per
@@ -24,6 +25,7 @@ import taichi as ti
 
 from ..schema import CaseError
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
+from .neighbours import Neighbours
 
 INDEX_LIMIT = 2 ** 31 - 1  # the largest 32-bit index
 
@@ -47,11 +49,16 @@ def check_list_size(capacity, slots):
 
 @ti.data_oriented
 class VerletList:
-    def __init__(self, state, grid, params, n_excluded):
+    def __init__(self, state, grid, params, n_excluded, floating=None):
+        """`floating`: the floating bodies, whose particles list their boundary neighbours too
+        (the walls and other bodies push them); None or inactive: none."""
         self.state, self.grid = state, grid
+        self.floating = floating
+        self.has_floating = floating is not None and floating.active
         self.dim = params.dim
         skin = params.verlet_skin
         self.radius2 = (2.0 * params.h + skin) ** 2
+        self.cells = Neighbours(state, grid, self.radius2)  # the walk that builds the lists
         self.half_skin2 = (0.5 * skin) ** 2
         self.rebuild_every = params.verlet_rebuild_every
         self.n_excluded = n_excluded  # the integrator's count: a rise means a rebuild
@@ -69,8 +76,6 @@ class VerletList:
         self.builds = 0
 
     # ------------------------------------------------------------------ used by PI kernels
-    n_rows = 1  # one slot range per group
-
     @ti.func
     def row_range(self, group, i):
         base = i * self.slots
@@ -111,34 +116,40 @@ class VerletList:
 
     @ti.kernel
     def _max_move2(self):
-        """The largest squared displacement of a fluid particle since the last build."""
+        """The largest squared displacement of a particle since the last build: fluid, and
+        boundary particles that a prescribed motion or the water moves (fixed ones stay at 0)."""
         s = self.state
         self.move2[None] = 0.0
-        for i in range(s.n_fluid[None]):
+        for i in range(s.n_live[None]):
             ti.atomic_max(self.move2[None], (s.pos[i] - self.pos_at_build[i]).norm_sqr())
 
     @ti.kernel
     def build(self):
-        s, grid = self.state, self.grid
+        s = self.state
         self.overflow[None] = 0
         for i in range(s.n_live[None]):
             pos_i = s.pos[i]
             self.pos_at_build[i] = pos_i
-            cell = grid.cell_coord(pos_i)
-            base = i * self.slots
-            n = 0
-            for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
-                if group == FLUID_GROUP or i < s.n_fluid[None]:
-                    for row in range(grid.n_rows):
-                        begin, end = grid.row_range(group, cell, row)
-                        for j in range(begin, end):
-                            r = grid.separation(pos_i, s.pos[j])
-                            if r.dot(r) < self.radius2 and j != i:
-                                if n < self.slots:
-                                    self.nbr[base + n] = j
-                                n += 1
-                if ti.static(group == FLUID_GROUP):
-                    self.n_fluid_nbr[i] = ti.min(n, self.slots)
-            if n > self.slots:
+            listed = ti.Struct(base=i * self.slots, n=0)
+            self.cells.around(pos_i, FLUID_GROUP, self.radius2, i, self.enter, listed)
+            self.n_fluid_nbr[i] = ti.min(listed.n, self.slots)
+            if self.lists_walls(i):
+                self.cells.around(pos_i, BOUNDARY_GROUP, self.radius2, i, self.enter, listed)
+            if listed.n > self.slots:
                 self.overflow[None] = 1
-            self.n_nbr[i] = ti.min(n, self.slots)
+            self.n_nbr[i] = ti.min(listed.n, self.slots)
+
+    @ti.func
+    def lists_walls(self, i):
+        """Whether particle i lists its boundary neighbours: fluid and floating particles do."""
+        walls = i < self.state.n_fluid[None]
+        if ti.static(self.has_floating):
+            walls = walls or self.floating.body_of(i) >= 0
+        return walls
+
+    @ti.func
+    def enter(self, group: ti.template(), i, j, r, r2, listed: ti.template()):
+        """Slot j into particle i's list (counted past the end, so that an overflow shows)."""
+        if listed.n < self.slots:
+            self.nbr[listed.base + listed.n] = j
+        listed.n += 1

@@ -3,8 +3,8 @@
 omega_a = (curl v)_a = sum_b V_b grad_a W_ab x (v_b - v_a) over fluid and boundary neighbours
 (Monaghan 1992, "Smoothed particle hydrodynamics", the SPH curl), with V_b = m_b / rho_b; walls
 take part at rest, so the no-slip shear at a wall shows. In 2D omega is the scalar out-of-plane
-component; in 3D a vector. Walks the current cell rows (the neighbour list must be current, as at
-any output time).
+component; in 3D a vector. Walks the current neighbour list (which must be current, as at any
+output time).
 """
 import taichi as ti
 
@@ -13,9 +13,9 @@ from .cells import BOUNDARY_GROUP, FLUID_GROUP
 
 @ti.data_oriented
 class Vorticity:
-    def __init__(self, state, grid, interaction):
-        self.state, self.grid = state, grid
-        self.kernel, self.support2 = interaction.kernel, interaction.support2
+    def __init__(self, state, interaction):
+        self.state = state
+        self.kernel, self.neighbours = interaction.kernel, interaction.neighbours
         self.components = 1 if state.dim == 2 else 3
         self.omega = (ti.field(state.real, state.capacity) if self.components == 1
                       else ti.Vector.field(3, state.real, state.capacity))
@@ -36,21 +36,19 @@ class Vorticity:
 
     @ti.kernel
     def _compute(self):
-        s, grid = self.state, self.grid
+        s = self.state
         for i in range(s.n_live[None]):
-            omega = ti.Vector.zero(s.real, self.components)
+            sums = ti.Struct(vel=s.vel[i], omega=ti.Vector.zero(s.real, self.components))
             if i < s.n_fluid[None]:
-                cell = grid.cell_coord(s.pos[i])
                 for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
-                    for row in range(grid.n_rows):
-                        begin, end = grid.row_range(group, cell, row)
-                        for j in range(begin, end):
-                            r = grid.separation(s.pos[i], s.pos[j])
-                            r2 = r.dot(r)
-                            if r2 < self.support2 and j != i:
-                                grad = self.kernel.grad_factor(r2) * r
-                                omega += s.mass[j] / s.rho[j] * self.cross(grad, s.vel[j] - s.vel[i])
+                    self.neighbours.of_particle(i, group, self.pair, sums)
             if ti.static(self.components == 1):
-                self.omega[i] = omega[0]
+                self.omega[i] = sums.omega[0]
             else:
-                self.omega[i] = omega
+                self.omega[i] = sums.omega
+
+    @ti.func
+    def pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        s = self.state
+        grad = self.kernel.grad_factor(r2) * r
+        sums.omega += s.mass[j] / s.rho[j] * self.cross(grad, s.vel[j] - sums.vel)
