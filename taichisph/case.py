@@ -12,7 +12,6 @@ import os
 
 import yaml
 
-from .bodies import moves
 from .output.frames import FIELDS as FRAME_FIELDS
 from .case_floating import BODY_KEYS, FLOATING, check_floating
 from .case_mesh import MeshEntry, TerrainEntry, check_closed
@@ -356,6 +355,25 @@ def _check_wall_normal(gauge, path, ctx):
     gauge.wall_normal = [v / length for v in normal]
 
 
+def _check_inside_domain(body, lo, hi):
+    """A geometry entry's shape against the domain: the fluid and a floating body wholly inside
+    (the run stops when a floating body leaves it), a boundary at least touching it (walls may
+    stand outside the fluid's domain, and the ground extend past the part of it modelled)."""
+    dim = len(lo)
+    if body.role == "boundary":
+        if any(body.shape.max[a] < lo[a] or body.shape.min[a] > hi[a] for a in range(dim)):
+            key, value = ((f"boundary.{body.kind}.file", body.shape.file) if body.kind in ("mesh", "terrain")
+                          else (f"boundary.{body.kind}", {"min": body.shape.min, "max": body.shape.max}))
+            raise CaseError(_join(body.path, key), value,
+                            f"a {body.kind} that reaches into the domain {lo} - {hi} (its bounding box is "
+                            f"{body.shape.min} - {body.shape.max})")
+        return
+    if any(body.shape.min[a] < lo[a] or body.shape.max[a] > hi[a] for a in range(dim)):
+        what = "mesh whose bounding box lies" if body.kind == "mesh" else body.kind
+        raise CaseError(_join(body.path, f"{body.role}.{body.kind}"), {"min": body.shape.min, "max": body.shape.max},
+                        f"a {body.role} {what} inside the domain {lo} - {hi}")
+
+
 def _check_consistency(case):
     if case.physics.wall_velocity != "body" and case.physics.boundary != "mdbc":
         raise CaseError("physics.wall_velocity", case.physics.wall_velocity,
@@ -377,24 +395,9 @@ def _check_consistency(case):
                             f"periodic axes at least 3 kernel supports long ({name}: {hi[a] - lo[a]:g} m "
                             f"< {3 * support:g} m)")
     for body in case.geometry:
-        if body.role != "fluid":
-            if body.kind in ("mesh", "terrain") and any(body.shape.max[a] < lo[a] or body.shape.min[a] > hi[a]
-                                                        for a in range(case.dim)):
-                raise CaseError(_join(body.path, f"{body.role}.{body.kind}.file"), body.shape.file,
-                                f"a {body.kind} that reaches into the domain {lo} - {hi} (its bounding box is "
-                                f"{body.shape.min} - {body.shape.max})")
-            continue
-        for axis in range(case.dim):
-            if body.shape.min[axis] < lo[axis] or body.shape.max[axis] > hi[axis]:
-                raise CaseError(_join(body.path, f"fluid.{body.kind}"),
-                                {"min": body.shape.min, "max": body.shape.max},
-                                f"a fluid {body.kind} inside the domain {lo} - {hi}")
+        _check_inside_domain(body, lo, hi)
     if case.parallel.axis != "auto" and "xyz".index(case.parallel.axis) >= case.dim:
         raise CaseError("parallel.axis", case.parallel.axis, f"auto or an axis of a {case.dim}D case")
-    placed = [b for b in case.geometry if moves(b)]
-    if placed and case.solver.neighbour_list == "verlet":
-        raise CaseError("solver.neighbour_list", "verlet",
-                        f"cells with moving bodies ({placed[0].path}: prescribed or floating)")
     moving = [b for b in case.geometry if b.motion]
     fluids = [b for b in case.geometry if b.role == "fluid"]
     for body in moving:
@@ -407,8 +410,6 @@ def _check_consistency(case):
     for k, zone in enumerate(case.damping):
         if zone.to == getattr(zone, "from"):
             raise CaseError(f"damping[{k}].to", zone.to, "a point other than 'from'")
-    if case.solver.neighbour_list == "verlet" and case.solver.pairs == "symmetric":
-        raise CaseError("solver.pairs", "symmetric", "gather with solver.neighbour_list: verlet")
     if not any(b.role == "fluid" for b in case.geometry):
         raise CaseError("geometry", "no fluid", "at least one fluid entry")
     g = math.sqrt(sum(x * x for x in case.physics.gravity))

@@ -204,12 +204,24 @@ class Solver:
             raise UnstableRun(f"{failed} boundary particle density updates were not finite or above "
                               f"{self.params.rho_max:g} kg/m^3 {when}; e.g. boundary particle id "
                               f"{example[0]} at {example[1]}")
+        self._check_floating_in_domain(when)
         limit = self.case.solver.max_excluded * self.n_fluid0
         if excluded > limit:
             raise UnstableRun(f"{excluded} fluid particles excluded {when}, more than "
                               f"solver.max_excluded = {self.case.solver.max_excluded:g} of the fluid "
                               f"(out of the domain, not finite, density out of "
                               f"{self.params.rho_min:g}-{self.params.rho_max:g} kg/m^3, or too fast)")
+
+    def _check_floating_in_domain(self, when):
+        """Stop (UnstableRun) when a floating body's centre has left the domain along an axis
+        that does not wrap: nothing would bring it back (its water is excluded there)."""
+        lo, hi, periodic = self.case.domain.min, self.case.domain.max, self.params.periodic
+        for index, (centre, *_rest) in self.floating.states().items():
+            out = [a for a in range(self.case.dim) if not periodic[a] and not lo[a] <= centre[a] <= hi[a]]
+            if out:
+                raise UnstableRun(f"floating body '{self.body_names[index]}' left the domain {when}: its centre "
+                                  f"{np.round(centre, 4).tolist()} is past the domain's {'xyz'[out[0]]} range "
+                                  f"[{lo[out[0]]:g}, {hi[out[0]]:g}]")
 
     # ------------------------------------------------------------------ internals
     def _advance(self):

@@ -108,6 +108,25 @@ def test_bad_floating_input_names_the_key(key, value, expected):
     assert f"geometry[2].{key}" in str(err.value) and expected in str(err.value)
 
 
+def test_a_floating_box_outside_the_domain_is_refused():
+    with pytest.raises(CaseError, match=r"geometry\[2\]\.floating\.box.*inside the domain"):
+        aloft_case(2, {"floating": {"box": {"min": [3.2, 0.3], "max": [3.5, 0.5]}}, "density": 500})
+
+
+def test_a_floating_body_that_leaves_the_domain_stops_the_run():
+    """A block let go 4 cm above the domain's floor, with nothing under it, falls out of the
+    domain at t = 0.14 s: the run stops there (within a health check) naming it, as it does when
+    too much fluid is excluded."""
+    from taichisph.sph.integrate import UnstableRun
+
+    case = aloft_case(2, {"floating": {"box": {"min": [1.9, 0.04], "max": [2.1, 0.16]}}, "density": 700})
+    case.output.progress_every = 0
+    sim = ts.Simulation(case, outputs=False)
+    with pytest.raises(UnstableRun, match=r"floating body 'block' left the domain .* y range \[0, 3\]"):
+        sim.run(until=1.0)
+    assert 0.1 < sim.time < 0.3
+
+
 def test_constraints_on_axes_a_2d_case_lacks_are_refused():
     with pytest.raises(CaseError, match=r"geometry\[2\]\.constraints\.rotate.*z"):
         aloft_case(2, {"floating": block_box(2, [0.2, 0.2]), "density": 500, "constraints": {"rotate": ["y"]}})

@@ -1,9 +1,10 @@
 """The variants of NL and PI give the forces of the default (cell rows, gather) up to the order of
 the sums: `solver.pairs: symmetric` (each pair once, the partner's share by atomics) and
-`solver.neighbour_list: verlet` (lists kept over steps). In f64 within 1e-9 of the largest value
-(seen: 1e-11; a missing or mis-signed pair term, or a missed neighbour, is off by percent), for
-every term the physics has: cubic and Wendland kernels, Molteni and Fourtakas diffusion, laminar
-viscosity with and without the sub-particle stress, shifting sums, periodic neighbours."""
+`solver.neighbour_list: verlet` (lists kept over steps), alone and together. In f64 within 1e-9
+of the largest value (seen: 1e-11; a missing or mis-signed pair term, or a missed neighbour, is
+off by percent), for every term the physics has: cubic and Wendland kernels, Molteni and
+Fourtakas diffusion, laminar viscosity with and without the sub-particle stress, shifting sums,
+periodic neighbours, mDBC walls, a wavemaker and a floating body."""
 import numpy as np
 import pytest
 
@@ -32,7 +33,8 @@ def taylor_green(sim):
 
 VARIANTS = {"symmetric": {"solver.pairs": "symmetric"},
             "verlet": {"solver.neighbour_list": "verlet"},
-            "classic verlet": {"solver.neighbour_list": "verlet", "solver.verlet.rebuild_every": 3}}
+            "classic verlet": {"solver.neighbour_list": "verlet", "solver.verlet.rebuild_every": 3},
+            "symmetric verlet": {"solver.neighbour_list": "verlet", "solver.pairs": "symmetric"}}
 
 
 @pytest.mark.parametrize("variant", VARIANTS)
@@ -41,6 +43,8 @@ VARIANTS = {"symmetric": {"solver.pairs": "symmetric"},
     ("dambreak2d.yaml", {"dp": 0.04, "physics.density_diffusion.type": "fourtakas",
                          "physics.viscosity.type": "laminar_sps"}, None, 100),
     ("validation/poiseuille.yaml", {}, None, 100),
+    # a piston ramping up and a free box: mDBC, laminar viscosity, Fourtakas' diffusion
+    ("floating_box2d.yaml", {"dp": 0.04}, None, 100),
     # strong shifting (A = -50) amplifies rounding differences: 1e-13 at step 10 grew to 1e-6 by
     # step 70 (Verlet lists against cells, measured): compare at step 20
     ("validation/taylor_green.yaml", {"dp": 0.04}, taylor_green, 20),
@@ -69,10 +73,32 @@ def test_verlet_lists_are_rebuilt_when_particles_move(quiet):
     assert builds[7] == 1 + 300 // 7
 
 
-def test_verlet_lists_with_symmetric_pairs_are_refused():
-    from taichisph.case import CaseError, load_case
-    with pytest.raises(CaseError, match="solver.pairs"):
-        load_case(case_path("dambreak2d.yaml"), {"solver.neighbour_list": "verlet", "solver.pairs": "symmetric"})
+def test_improved_verlet_lists_watch_a_moving_body(quiet):
+    """A plate pushed at 2 m/s through still water (no gravity) moves half the skin in a few
+    steps while the water has hardly moved: the improved lists must be rebuilt for the plate's
+    motion, or the water it reaches is missed. Forces as the cell rows give them at step 60."""
+    plate = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 1.0},
+             "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 20.0}, "solver": {"precision": "f64"},
+             "geometry": [{"fluid": {"box": {"min": [0.3, 0.2], "max": [0.9, 0.8]}}},
+                          {"boundary": {"box": {"min": [0.2, 0.3], "max": [0.26, 0.7]}}, "name": "plate",
+                           "motion": {"type": "linear", "velocity": [2.0, 0.0]}}]}
+    from taichisph.case import case_from_dict
+
+    forces, builds = {}, {}
+    for name, variant in (("cells", {}), ("verlet", {"neighbour_list": "verlet"})):
+        raw = {**plate, "solver": {**plate["solver"], **variant}}
+        sim = ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+        sim.advance(60)
+        sim.forces.compute()
+        n_live = sim.state.counts()[0]
+        order = np.argsort(sim.state.pid.to_numpy()[:n_live])
+        forces[name] = sim.state.acc.to_numpy()[:n_live][order]
+        builds[name] = sim.verlet.builds if sim.verlet else 0
+        speed = np.abs(sim.state.vel.to_numpy()[:sim.state.counts()[1]]).max()
+    assert builds["verlet"] > 2
+    assert speed > 0.1  # the plate has reached the water
+    scale = np.abs(forces["cells"]).max()
+    np.testing.assert_allclose(forces["verlet"], forces["cells"], rtol=0, atol=1e-9 * scale)
 
 
 def test_verlet_lists_past_32_bit_indices_are_refused_with_the_limit():

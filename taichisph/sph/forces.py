@@ -257,10 +257,7 @@ class Interaction:
         gives (sph/mdbc.py)."""
         s = self.state
         sums = ti.Struct(vel=s.vel[i], rho=s.rho[i], drho=0.0)
-        walks = True
-        if ti.static(s.has_walls):
-            walks = not s.has_mirror(i)
-        if walks:
+        if self.takes_continuity(i, False):
             self.neighbours.of_particle(i, FLUID_GROUP, self.wall_continuity_pair, sums)
         s.drho[i] = sums.drho
 
@@ -355,6 +352,15 @@ class Interaction:
         ti.atomic_max(self.stats[MU], sums.mu_max)
 
     @ti.func
+    def takes_continuity(self, j, fluid: ti.template()):
+        """Whether particle j's density follows the continuity equation: not a wall particle
+        whose density its mirror node gives (sph/mdbc.py)."""
+        takes = True
+        if ti.static(not fluid and self.state.has_walls):
+            takes = not self.state.has_mirror(j)
+        return takes
+
+    @ti.func
     def symmetric_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
         """The pair (i, j) once: i's terms into `sums`, j's share (a fluid j) by atomics."""
         s = self.state
@@ -374,7 +380,9 @@ class Interaction:
         sums.acc += dv
         sums.mu_max = ti.max(sums.mu_max, ti.abs(mu))
         sums.drho += self.continuity_pair(sums.rho, rho_j, volume_j, fac, v_ab, r, r2, fluid_pair)
-        ti.atomic_add(s.drho[j], self.continuity_pair(rho_j, sums.rho, sums.volume, fac, -v_ab, -r, r2, fluid_pair))
+        if self.takes_continuity(j, fluid_pair):
+            ti.atomic_add(s.drho[j], self.continuity_pair(rho_j, sums.rho, sums.volume, fac, -v_ab, -r, r2,
+                                                          fluid_pair))
         if ti.static(fluid_pair):
             ti.atomic_add(s.acc[j], -dv * (sums.mass / s.mass[j]))
         if ti.static(self.shifting):
