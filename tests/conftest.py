@@ -1,10 +1,37 @@
 import os
 import sys
+import time
 
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASES = os.path.join(ROOT, "cases")
+
+
+# The fast tier (pytest -m "not slow") is every test not marked slow: one that takes longer than
+# this (its setup or its call, compilation included) fails, so that the tier stays fast; mark it
+# @pytest.mark.slow or make it cheaper. TAICHISPH_FAST_LIMIT=0 turns the guard off.
+FAST_LIMIT = float(os.environ.get("TAICHISPH_FAST_LIMIT", "10"))
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_setup(item):
+    return (yield from _within_fast_limit(item, "setup"))
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_call(item):
+    return (yield from _within_fast_limit(item, "call"))
+
+
+def _within_fast_limit(item, phase):
+    start = time.perf_counter()
+    result = yield
+    took = time.perf_counter() - start
+    if FAST_LIMIT and took > FAST_LIMIT and item.get_closest_marker("slow") is None:
+        pytest.fail(f"unmarked test's {phase} took {took:.1f} s, more than the fast tier's {FAST_LIMIT:g} s: "
+                    "mark it @pytest.mark.slow or make it cheaper", pytrace=False)
+    return result
 
 
 def case_path(name):
