@@ -8,8 +8,8 @@
 """
 __version__ = "0.1.0"
 
-from .case import CaseError, load_case  # noqa: E402
-from .simulation import Simulation  # noqa: E402
+from .config.case import CaseError, load_case  # noqa: E402
+from .driver.simulation import Simulation  # noqa: E402
 from .sph.integrate import UnstableRun  # noqa: E402
 
 __all__ = ["load_case", "Simulation", "CaseError", "UnstableRun", "__version__"]

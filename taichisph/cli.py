@@ -17,7 +17,7 @@ import subprocess
 import sys
 
 from . import __version__
-from .case import CaseError, load_case, parse_override
+from .config.case import CaseError, load_case, parse_override
 
 log = logging.getLogger("taichisph")
 
@@ -33,7 +33,7 @@ def _load(args):
 
 
 def cmd_run(args):
-    from .simulation import Simulation
+    from .driver.simulation import Simulation
 
     case = _load(args)
     sim = Simulation(case, resume=args.resume, overwrite=args.overwrite)
@@ -68,7 +68,7 @@ def _is_ranks_option(argv, i):
 
 
 def cmd_check(args):
-    from .geometry import build_particles, default_layers, outward_normals, smoothing_length, sound_speed
+    from .geometry.particles import (build_particles, default_layers, outward_normals, smoothing_length, sound_speed)
 
     case = _load(args)
     p = build_particles(case)
@@ -96,7 +96,7 @@ def cmd_movie(args):
 
 
 def cmd_info(args):
-    from .backend import cuda_available
+    from .driver.backend import cuda_available
 
     import taichi as ti
 
@@ -148,7 +148,7 @@ def main(argv=None):
     from .output.checkpoint import CheckpointError
     from .output.movie import MovieError
     from .parallel.comm import world
-    from .simulation import DiskFull, OutputDirInUse, RunInterrupted
+    from .driver.simulation import DiskFull, OutputDirInUse, RunInterrupted
     from .sph.integrate import UnstableRun
 
     comm = world() if args.command == "run" else None

@@ -91,7 +91,7 @@ def fluid_block(quiet, box_min=(0.0, 0.0), box_max=(1.0, 1.0), physics=None, sol
     """A 2D block of fluid at rest in the unit domain, no gravity, f64, dp = 0.02, no outputs:
     the set-up of the operator tests (one PI evaluation on a known field)."""
     import taichisph as ts
-    from taichisph.case import case_from_dict
+    from taichisph.config.case import case_from_dict
 
     raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [1, 1]}, "time": {"end": 0.1},
            "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 10.0, **(physics or {})},

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.geometry import build_particles
-from taichisph.shapes import TankShape
+from taichisph.geometry.particles import build_particles
+from taichisph.geometry.shapes import TankShape
 
 from conftest import case_path
 
@@ -54,7 +54,8 @@ def test_filling_the_fields_keeps_no_copy_of_the_particles(precision, monkeypatc
     host side afterwards (Taichi keeps the arguments of the call that compiled a kernel, and
     compiling leaves its own objects) does not grow with the particle count: from 13,436 to
     63,680 particles by less than a block. And the fields hold the particles, fluid first."""
-    from taichisph import backend, state as state_module
+    from taichisph.driver import backend
+    from taichisph.sph import state as state_module
 
     monkeypatch.setattr(state_module, "FILL_ROWS", 4096)
     held = []

@@ -7,7 +7,7 @@ import sys
 import pytest
 import yaml
 
-from taichisph.case import CaseError, case_from_dict, load_case
+from taichisph.config.case import CaseError, case_from_dict, load_case
 from conftest import CASES, case_path
 
 BASE = yaml.safe_load(open(case_path("dambreak2d.yaml")))
@@ -111,7 +111,7 @@ def test_cli_reports_a_bad_case_without_starting_a_run(tmp_path):
 
 
 def test_command_line_overrides_read_yaml_values():
-    from taichisph.case import parse_override
+    from taichisph.config.case import parse_override
 
     assert parse_override("dp=1e-3") == ("dp", 0.001)  # YAML 1.1 alone would give the text '1e-3'
     assert parse_override("output.vtk=false") == ("output.vtk", False)
@@ -122,7 +122,7 @@ def test_command_line_overrides_read_yaml_values():
 @pytest.mark.parametrize("name", sorted(p for p in os.listdir(CASES) if p.endswith(".yaml")))
 def test_every_bundled_case_is_valid(name):
     """A case we ship loads and makes its particles (no kernel is compiled)."""
-    from taichisph.geometry import build_particles
+    from taichisph.geometry.particles import build_particles
 
     case = load_case(os.path.join(CASES, name))
     particles = build_particles(case)

@@ -9,8 +9,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from taichisph import backend
-from taichisph.case import CaseError, case_from_dict
+from taichisph.driver import backend
+from taichisph.config.case import CaseError, case_from_dict
 from conftest import case_path
 
 VALID = [yaml.safe_load(open(case_path(name)))

@@ -15,7 +15,7 @@ import pytest
 
 import taichisph as ts
 from taichisph.output import checkpoint
-from taichisph.simulation import OutputDirInUse
+from taichisph.driver.simulation import OutputDirInUse
 from conftest import case_path
 
 CASE = case_path("dambreak2d.yaml")
@@ -171,7 +171,7 @@ def test_a_full_disk_stops_cleanly_and_keeps_complete_files(tmp_path, monkeypatc
     import errno
 
     from taichisph.output import vtk
-    from taichisph.simulation import DiskFull
+    from taichisph.driver.simulation import DiskFull
 
     case, sim = short_run(tmp_path)
     real_write = vtk.meshio.write

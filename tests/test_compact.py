@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import taichi as ti
 
-from taichisph import backend
+from taichisph.driver import backend
 from taichisph.parallel.compact import COMPACT_BLOCK, Compactor
 
 

@@ -14,8 +14,8 @@ import pytest
 import yaml
 
 import taichisph as ts
-from taichisph.case import case_from_dict
-from taichisph.references import front_error, read_csv
+from taichisph.config.case import case_from_dict
+from taichisph.validation.references import front_error, read_csv
 from conftest import case_path
 
 G = 9.81

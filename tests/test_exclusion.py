@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 import taichisph as ts
-from taichisph.case import case_from_dict
+from taichisph.config.case import case_from_dict
 from taichisph.output import checkpoint
 
 

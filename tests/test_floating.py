@@ -1,11 +1,11 @@
-"""Floating bodies (floating.py, case_floating.py): the rigid-body steps are exact where the
+"""Floating bodies (bodies/floating.py, config/floating.py): the rigid-body steps are exact where the
 answer is known in closed form (free fall, torque-free rotation), the particles stay rigid on
 their body, and bad floating input is refused with the key named."""
 import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.case import CaseError, case_from_dict, load_case
+from taichisph.config.case import CaseError, case_from_dict, load_case
 from conftest import case_path
 
 G = 9.81

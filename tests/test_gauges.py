@@ -9,7 +9,7 @@ import pytest
 
 import taichisph as ts
 from conftest import fluid_block
-from taichisph.case import case_from_dict
+from taichisph.config.case import case_from_dict
 
 
 def block(quiet, gauges):
@@ -78,10 +78,10 @@ def test_force_gauges_and_bodies_csv_read_one_pass_over_the_boundary(tmp_path, m
 
 @pytest.mark.parametrize("dim", [2, 3])
 def test_body_loads_are_the_sums_of_their_particles_forces(quiet, monkeypatch, dim):
-    """sph/body_loads.py: the force and torque on each body, summed on the device in blocks (7
+    """measure/body_loads.py: the force and torque on each body, summed on the device in blocks (7
     boundary slots a block here, so many blocks and a short last one), are numpy's f64 sums of
     m a over the body's particles and of (x - c) x (m a) about the centre given."""
-    from taichisph.sph import body_loads
+    from taichisph.measure import body_loads
 
     monkeypatch.setattr(body_loads, "LOAD_BLOCK", 7)
     lo, hi = [0.0] * dim, [0.6] + [0.4] * (dim - 1)

@@ -2,9 +2,9 @@
 the case puts them, hollow obstacles, fluid carved out of solids."""
 import numpy as np
 
-from taichisph.case import case_from_dict
-from taichisph.geometry import build_particles
-from taichisph.shapes import BoxShape, TankShape
+from taichisph.config.case import case_from_dict
+from taichisph.geometry.particles import build_particles
+from taichisph.geometry.shapes import BoxShape, TankShape
 
 
 def test_tank_walls_are_whole_when_the_tank_is_not_a_multiple_of_dp():

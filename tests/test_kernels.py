@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import taichi as ti
 
-from taichisph import backend
+from taichisph.driver import backend
 from taichisph.sph.kernels import make_kernel
 
 

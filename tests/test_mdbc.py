@@ -1,4 +1,4 @@
-"""Modified dynamic boundaries (walls.py, sph/mdbc.py; English et al. 2022): where the mirror
+"""Modified dynamic boundaries (geometry/walls.py, sph/mdbc.py; English et al. 2022): where the mirror
 nodes lie, that the wall density is the fluid's extrapolated to the wall particle (exact for a
 linear field, the first-order consistency of the interpolation), and that a run with it resumes
 to the same bits (1 vs 2 ranks: test_mpi.py; still water: test_hydrostatic.py)."""
@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 import yaml
 import taichisph as ts
-from taichisph.gauges import offset_along_face
-from taichisph.geometry import build_particles
+from taichisph.measure.gauges import offset_along_face
+from taichisph.geometry.particles import build_particles
 from conftest import WALL_SENSORS, case_path
 
 FLUME = case_path("wave_flume2d.yaml")
@@ -84,10 +84,10 @@ def test_the_floor_at_a_box_on_it_reads_the_water_wherever_the_face_cuts_its_row
 
 
 def test_a_shape_holds_the_points_inside_its_solid_and_on_its_faces():
-    """shapes.py's `holds`, which walls.py asks whether a mirror node lies inside another body: a
+    """geometry/shapes.py's `holds`, which geometry/walls.py asks whether a mirror node lies inside another body: a
     box holds its inside and its faces, not a point a hundredth of a dp beyond a face; a tank
     holds what lies beyond its closed sides, not its interior nor what is above its open top."""
-    from taichisph.shapes import BoxShape, TankShape
+    from taichisph.geometry.shapes import BoxShape, TankShape
     dp = 0.02
     box = BoxShape([0.3, 0.0], [0.5, 0.1])
     held = box.holds(np.array([[0.4, 0.05], [0.5, 0.05], [0.5 + 0.01 * dp, 0.05], [0.4, 0.1 + 0.01 * dp]]), dp)

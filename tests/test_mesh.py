@@ -8,10 +8,10 @@ import meshio
 import numpy as np
 import pytest
 
-from taichisph.case import CaseError, case_from_dict
-from taichisph.geometry import FLUID, build_particles
-from taichisph.mesh import rotation_matrix
-from taichisph.primitives import box_surface, cylinder_surface, icosphere
+from taichisph.config.case import CaseError, case_from_dict
+from taichisph.geometry.particles import FLUID, build_particles
+from taichisph.geometry.mesh import rotation_matrix
+from taichisph.geometry.primitives import box_surface, cylinder_surface, icosphere
 
 
 def write(path, surface, binary=True):
@@ -71,7 +71,7 @@ def test_a_box_written_as_stl_gets_the_mirror_nodes_of_the_same_box_entry(tmp_pa
     STL, standing on a tank's floor in water, gets the offsets of the box entry to the file's
     float32 rounding, those on an edge's diagonal through the edge; through the bottom face (it
     rests on the floor) only a few of the bottom row, whose other faces within the kernel's reach
-    are blocked too (walls.py: then the nearest face stands). (Deep inside a solid block, where
+    are blocked too (geometry/walls.py: then the nearest face stands). (Deep inside a solid block, where
     two faces are equally near and the way through their edge is beyond the kernel's reach,
     either face is as good: the two entries may choose differently there.)"""
     lo, hi = [0.2, 0.1, 0.0], [0.6, 0.45, 0.3]
@@ -183,7 +183,7 @@ def test_water_poured_around_a_mesh_pier_stays_out_of_it(tmp_path):
     # The lattice points next to the surface start up to dp/10 outside it, and the water settles
     # against the pier's particles by about dp/40: none may be inside by dp/4 or more, nor closer
     # than dp/2 to a particle of the pier.
-    from taichisph.shapes import MeshShape
+    from taichisph.geometry.shapes import MeshShape
     inner = MeshShape(*cylinder_surface([0.45, 0.3, -0.01], [0.45, 0.3, 0.49], 0.12 - 0.01, 40), case.domain.min, layers=1)
     assert not inner.covers(fluid, case.dp).any()
     pier_particles = end["pos"][end["body"] == 2]
@@ -238,7 +238,7 @@ def test_a_floating_mesh_is_a_filled_body(tmp_path):
 
 
 def test_a_ray_through_an_edge_or_a_vertex_crosses_the_surface_once():
-    from taichisph.mesh import _crossings
+    from taichisph.geometry.mesh import _crossings
 
     vertices, triangles = box_surface([0, 0, 0], [1, 1, 1])  # each face split along a diagonal
     s = np.linspace(0.0, 1.0, 11)[1:-1]
@@ -295,7 +295,7 @@ def test_the_bundled_jacket_is_what_its_script_writes(tmp_path):
 
 
 def test_the_lattice_path_and_the_point_path_count_the_same_winding_numbers():
-    from taichisph.mesh import winding_numbers, winding_on_lattice
+    from taichisph.geometry.mesh import winding_numbers, winding_on_lattice
 
     vertices, triangles = icosphere(3, 0.2, (0.5, 0.5, 0.5))
     triangles = np.delete(triangles, [3, 100, 700], axis=0)          # holes: the counts disagree near them

@@ -320,7 +320,7 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
 
 def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
     """A box dropped into a tank (test_floating.dropped_box) on 1 and 2 ranks, the slab face
-    through the box: its loads are sums of whole quanta (floating.py), so the two ranks' partial
+    through the box: its loads are sums of whole quanta (bodies/floating.py), so the two ranks' partial
     sums add up to one rank's exactly, and the box and every particle move to the same bits; under
     mDBC, so the box's mirror nodes turn with it on both ranks."""
     import yaml

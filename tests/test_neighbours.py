@@ -4,7 +4,7 @@ import taichi as ti
 import pytest
 
 import taichisph as ts
-from taichisph.case import case_from_dict
+from taichisph.config.case import case_from_dict
 
 
 def random_cloud_case(dim, cell, quiet):

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph import references as ref
+from taichisph.validation import references as ref
 from conftest import case_path
 
 
@@ -82,7 +82,7 @@ def test_improved_verlet_lists_watch_a_moving_body(quiet):
              "geometry": [{"fluid": {"box": {"min": [0.3, 0.2], "max": [0.9, 0.8]}}},
                           {"boundary": {"box": {"min": [0.2, 0.3], "max": [0.26, 0.7]}}, "name": "plate",
                            "motion": {"type": "linear", "velocity": [2.0, 0.0]}}]}
-    from taichisph.case import case_from_dict
+    from taichisph.config.case import case_from_dict
 
     forces, builds = {}, {}
     for name, variant in (("cells", {}), ("verlet", {"neighbour_list": "verlet"})):
@@ -105,8 +105,8 @@ def test_verlet_lists_past_32_bit_indices_are_refused_with_the_limit():
     """A 3D list of 479 slots a particle (h = sqrt(3) dp, skin 0.1 of 2h) for 4.5 million particles
     indexes past 2^31: refused before anything is allocated, naming the key and the most particles
     it can take; 4 million fit."""
-    from taichisph.case import CaseError
-    from taichisph.sph.verlet import check_list_size
+    from taichisph.config.case import CaseError
+    from taichisph.sph.verlet_lists import check_list_size
 
     with pytest.raises(CaseError, match=r"solver.neighbour_list.*at most 4,483,\d{3} particles"):
         check_list_size(4_500_000, 479)

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.references import poiseuille_velocity
+from taichisph.validation.references import poiseuille_velocity
 from conftest import case_path
 
 NU, F, L = 1e-6, 2e-4, 1e-3

@@ -1,11 +1,12 @@
-"""Linear potential theory of a heaving box (radiation.py), the reference for a floating body's
+"""Linear potential theory of a heaving box (validation/radiation.py), the reference for a floating body's
 heave decay (tools/validate.py heave_decay2d), against its known limits and its own consistency."""
 import math
 
 import numpy as np
 import pytest
 
-from taichisph import radiation, waves
+from taichisph.validation import radiation
+from taichisph.bodies import waves
 
 RHO, G = 1000.0, 9.81
 BOX = (0.15, 0.1, 0.4)  # half-width, draft, depth of the validation's box

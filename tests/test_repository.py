@@ -57,7 +57,7 @@ def test_the_check_catches_a_reference_beside_the_clone(tmp_path):
 
 
 def test_the_case_reference_is_current():
-    """docs/cases.md is what tools/gen_case_docs.py writes from the schema in taichisph/case.py;
+    """docs/cases.md is what tools/gen_case_docs.py writes from the schema in taichisph/config/case.py;
     after a change to the schema, run `python tools/gen_case_docs.py`."""
     result = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "gen_case_docs.py"), "--check"],
                             capture_output=True, text=True, timeout=120)

@@ -66,7 +66,7 @@ def test_the_slab_axis_is_the_longest_non_periodic_one():
 # ---------------------------------------------------------------------------- what a slab run refuses
 def _plan(overrides, ranks=2, name="dambreak2d.yaml"):
     import taichisph as ts
-    from taichisph.geometry import FLUID, build_particles, smoothing_length
+    from taichisph.geometry.particles import FLUID, build_particles, smoothing_length
     from taichisph.sph.params import grid_bounds
 
     case = ts.load_case(case_path(name), {"dp": 0.04, **overrides})
@@ -83,14 +83,14 @@ def _plan(overrides, ranks=2, name="dambreak2d.yaml"):
     ({"parallel.axis": "y", "domain.periodic": ["y"]}, "parallel.axis"),
 ])
 def test_a_slab_run_refuses_what_it_cannot_cut(overrides, key):
-    from taichisph.case import CaseError
+    from taichisph.config.case import CaseError
 
     with pytest.raises(CaseError, match=f"'{key}'"):
         _plan(overrides)
 
 
 def test_too_many_ranks_for_the_domain_is_a_case_error():
-    from taichisph.case import CaseError
+    from taichisph.config.case import CaseError
 
     with pytest.raises(CaseError, match="parallel.axis.*slabs at least"):
         _plan({}, ranks=40)  # 4 m of tank, halo 0.12 m: 33 slabs at most
@@ -100,7 +100,7 @@ def test_too_many_ranks_for_the_domain_is_a_case_error():
 
 def test_the_slab_axis_of_a_2d_case_is_checked():
     import taichisph as ts
-    from taichisph.case import CaseError
+    from taichisph.config.case import CaseError
 
     with pytest.raises(CaseError, match="parallel.axis"):
         ts.load_case(CASE, {"parallel.axis": "z"})
@@ -123,7 +123,7 @@ def test_each_rank_on_a_machine_takes_its_own_gpu(monkeypatch):
     alone; here (no GPU) choose_gpu sets nothing."""
     import os
 
-    from taichisph import backend
+    from taichisph.driver import backend
 
     assert [backend.gpu_for_rank(k, 4, {}) for k in range(6)] == ["0", "1", "2", "3", "0", "1"]
     assert backend.gpu_for_rank(1, 1, {}) is None and backend.gpu_for_rank(0, 0, {}) is None
@@ -147,8 +147,8 @@ def test_the_ranks_shares_of_the_build_are_the_particles_of_one_process(name, ov
     import copy
 
     import taichisph as ts
-    from taichisph import geometry
-    from taichisph.geometry import build_particles
+    from taichisph.geometry import particles as geometry
+    from taichisph.geometry.particles import build_particles
     from taichisph.parallel.build import BuildSummary, Census
 
     made = [0]  # fluid lattice points made: by one process's build, the census, each rank
@@ -195,8 +195,8 @@ def test_a_ranks_build_never_holds_every_particle(monkeypatch):
     of what one process's build of all particles does: the census's coordinate and flag per
     particle (9 bytes), the walls whole, a piece of the block, the share."""
     import taichisph as ts
-    from taichisph import shapes
-    from taichisph.geometry import build_particles
+    from taichisph.geometry import shapes
+    from taichisph.geometry.particles import build_particles
     from taichisph.parallel.build import Census
     from test_build_memory import traced
 

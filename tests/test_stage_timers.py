@@ -4,8 +4,8 @@ import itertools
 
 import pytest
 
-from taichisph import simulation
-from taichisph.timers import StageTimers
+from taichisph.driver import simulation
+from taichisph.driver.timers import StageTimers
 
 
 @pytest.fixture

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.references import taylor_green_pressure, taylor_green_velocity
+from taichisph.validation.references import taylor_green_pressure, taylor_green_velocity
 from conftest import case_path, fluid_block
 
 U, RE = 1.0, 100.0

@@ -4,8 +4,8 @@ files get key-named errors."""
 import numpy as np
 import pytest
 
-from taichisph.case import CaseError, case_from_dict
-from taichisph.geometry import FLUID, build_particles
+from taichisph.config.case import CaseError, case_from_dict
+from taichisph.geometry.particles import FLUID, build_particles
 
 
 def case2d(terrain, fluid_top=0.3, dp=0.02, layers=3, physics=None, **entry):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.case import case_from_dict
+from taichisph.config.case import case_from_dict
 from taichisph.output.frames import BLUE_RED, VIRIDIS, FrameField
 from conftest import case_path, fluid_block
 

@@ -38,8 +38,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 import taichisph as ts  # noqa: E402
-from taichisph.case import parse_override  # noqa: E402
-from taichisph.geometry import build_particles, still_water_height  # noqa: E402
+from taichisph.config.case import parse_override  # noqa: E402
+from taichisph.geometry.particles import build_particles, still_water_height  # noqa: E402
 
 CASE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cases", "dambreak3d.yaml")
 
@@ -271,8 +271,8 @@ def geometry(level, nodes):
     """Sample a sphere of 20 * 4^level triangles (taichisph.primitives.icosphere) onto about
     `nodes` lattice nodes over its bounding box, as a fluid fill and as a 3-layer boundary shell;
     print the seconds each takes and the filled volume against the sphere's."""
-    from taichisph.primitives import icosphere
-    from taichisph.shapes import MeshShape
+    from taichisph.geometry.primitives import icosphere
+    from taichisph.geometry.shapes import MeshShape
 
     t0 = time.perf_counter()
     vertices, triangles = icosphere(level)

@@ -1,4 +1,4 @@
-"""Write docs/cases.md, the case-file reference, from the schema in taichisph/case.py.
+"""Write docs/cases.md, the case-file reference, from the schema in taichisph/config/case.py.
 
 The schema is the one source of truth: every key, what it takes, its default and its meaning
 come from the Spec objects that also check a case. After changing the schema, run
@@ -14,14 +14,15 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from taichisph import case, schema  # noqa: E402
+from taichisph.config import case
+from taichisph.config import schema
 
 TARGET = os.path.join(ROOT, "docs", "cases.md")
 
 INTRO = """# Case file reference
 
 A case is one YAML file. This page lists every key it may hold, as the schema in
-`taichisph/case.py` defines it (the page is generated from it by `python tools/gen_case_docs.py`:
+`taichisph/config/case.py` defines it (the page is generated from it by `python tools/gen_case_docs.py`:
 edit the schema, not this page). Units are SI; a vector has `dim` entries. A key that is not
 listed is an error, and so is a value out of range: `taichisph check case.yaml` reports the key,
 the value and what was expected before any work starts. Any key can be set from the command line,

@@ -27,7 +27,7 @@ sys.path.insert(0, os.path.dirname(TOOLS))
 
 import bench  # noqa: E402
 import taichisph as ts  # noqa: E402
-from taichisph.backend import cuda_available  # noqa: E402
+from taichisph.driver.backend import cuda_available  # noqa: E402
 
 CASE = os.path.join(os.path.dirname(TOOLS), "cases", "bench", "dambreak3d_dsph.yaml")
 

@@ -18,7 +18,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from taichisph.primitives import cylinder_surface, merge  # noqa: E402
+from taichisph.geometry.primitives import cylinder_surface, merge  # noqa: E402
 
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cases", "structures", "jacket.stl")
 BASE, TOP, HEIGHT = 0.15, 0.10, 0.60          # half-widths of the leg squares, height [m]

@@ -49,8 +49,8 @@ GPU_RATE = 1.015e9 * 237_055 / (79.1 * 3600) / 64  # Domínguez et al. 2015's 10
 def worker(args):
     """One configuration, in this process (one of the ranks, or the single process)."""
     import taichisph as ts
-    from taichisph.case import parse_override
-    from taichisph.geometry import still_water_height
+    from taichisph.config.case import parse_override
+    from taichisph.geometry.particles import still_water_height
 
     overrides = {"solver.arch": "cpu", "solver.threads": args.threads, "output.progress_every": 0,
                  "parallel.balance_every": BALANCE_EVERY, "dp": args.dp,

@@ -41,8 +41,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 import taichisph as ts  # noqa: E402
-from taichisph import references as ref  # noqa: E402
-from taichisph.case import case_from_dict  # noqa: E402
+from taichisph.validation import references as ref
+from taichisph.config.case import case_from_dict  # noqa: E402
 from taichisph.output import checkpoint  # noqa: E402
 
 CASES = os.path.join(ROOT, "cases")
@@ -246,7 +246,7 @@ def lobovsky2d(quick, out):
                "the run-up after the impact. Sensor 2 (z = 15 mm) has no shipped data. With dynamic "
                "boundaries (DBC) the sensors read the fluid 1.5 h off the wall; with modified ones (mDBC, the "
                "walls showing the water their own velocity, or free-slip ones) the wall face itself "
-               "(taichisph/gauges.py).")
+               "(taichisph/measure/gauges.py).")
     height, g = 0.3, 9.81
     for run, (spelling, folder, physics) in enumerate(LOBOVSKY_WALLS):
         case, sim = run_case(os.path.join(CASES, "validation", "lobovsky2d.yaml"), os.path.join(out, folder),
@@ -339,7 +339,7 @@ def spheric2_arrivals(t, series):
     """{"<gauge> arrival": the first time it reaches its level} for those of SPHERIC2_ARRIVALS the
     record has; for a run with the case's volume gauges (H1_volume, ...), also "<gauge> arrival
     (volume)": the first time the water's volume per unit area there exceeds the same level
-    (gauges.py). "H4 drawdown": the first time the reservoir's water at H4 stands
+    (measure/gauges.py). "H4 drawdown": the first time the reservoir's water at H4 stands
     SPHERIC2_DRAWDOWN's fall below its first sample (the record's is 0.5503 m, the column's depth
     0.55), a clock far from the front and from any wall's drag."""
     names = series_names(series)
@@ -593,7 +593,7 @@ def flume_measures(t, series):
     `t`): the mean height of the whole waves (zero up-crossing) at one wavelength for t >= 5.5 s and
     at two for t >= 8 s, and twice their first harmonic's amplitude, the mean zero up-crossing
     period at one, and the reflection coefficient from H_a and H_b for t >= 6 s."""
-    from taichisph import waves
+    from taichisph.bodies import waves
 
     out = {}
     for name, start in (("H_1L", 5.5), ("H_2L", 8.0)):
@@ -615,7 +615,7 @@ SEA = {"type": "piston_spectrum", "significant_height": 0.08, "peak_period": 1.4
 
 
 def irregular_flume2d(quick, out):
-    from taichisph import waves
+    from taichisph.bodies import waves
 
     omega, amplitude, phase = waves.sea_components(SEA["significant_height"], SEA["peak_period"], SEA["gamma"],
                                                    SEA["components"], SEA["frequency_range"], SEA["seed"])
@@ -707,7 +707,7 @@ def heave_measures(t, y):
 
 
 def heave_decay2d(quick, out):
-    from taichisph import radiation
+    from taichisph.validation import radiation
 
     r = Result("heave_decay2d", "A box's heave decay in open water (cases/validation/heave_decay2d.yaml)",
                "the box let go from rest 2.4 cm above its floating position; period: the time of its first "
@@ -715,7 +715,7 @@ def heave_decay2d(quick, out):
                "each against the one before (the decay per half period); with dynamic boundaries (DBC) and "
                "modified ones (mDBC) on the tank and the box, and with mDBC let go 4.8 cm above (release / draft "
                "0.48, the heave amplitude of floating_box2d's box in its waves); against linear potential theory "
-               "(taichisph/radiation.py: added mass and damping by matched eigenfunctions, Cummins' "
+               "(taichisph/validation/radiation.py: added mass and damping by matched eigenfunctions, Cummins' "
                "equation in time) from the same height above the still-water level, which leaves out the "
                "water's viscosity, the flow's separation at the box's corners and the motion's "
                "nonlinearity (release height / draft = 0.24 and 0.48)")
@@ -772,7 +772,8 @@ def floating_box2d_runs(dp):
 
 
 def floating_box2d(quick, out):
-    from taichisph import radiation, waves
+    from taichisph.validation import radiation
+    from taichisph.bodies import waves
 
     period, target = BOX_WAVE
     omega = 2 * math.pi / period
@@ -784,7 +785,7 @@ def floating_box2d(quick, out):
                "up-crossings) and twice its first harmonic's amplitude (least squares with the second and "
                "third); the box's heave, surge (less its drift, a straight line) and roll: their first "
                "harmonic's amplitude, the heave against "
-               "linear potential theory's response to the incident first harmonic (taichisph/radiation.py: "
+               "linear potential theory's response to the incident first harmonic (taichisph/validation/radiation.py: "
                "added mass, damping and, by Haskind's relation, the exciting force of the box at its draft; "
                f"{radiation.heave_response(omega, *LIGHT_BOX):.3f} of the wave's amplitude at T = {period:g} s), "
                "which leaves out the wave's steepness (H / L = 0.05) and the box's large motion; drift: the "
@@ -824,7 +825,7 @@ def floating_box2d(quick, out):
 
 
 def standing_wave(quick, out):
-    from taichisph import waves
+    from taichisph.bodies import waves
 
     amplitude, length, depth, g = 0.05, 2.4, 0.4, 9.81
     k = 2 * math.pi / length
@@ -868,7 +869,7 @@ def first_harmonic(t, eta, omega):
     half a period apart: least squares on 1, cos, sin of omega t and 2 omega t, so that the mean
     level and the second harmonic (a steep standing wave's crests are higher than its troughs are
     deep) do not enter the amplitude."""
-    from taichisph import waves
+    from taichisph.bodies import waves
 
     period = 2 * math.pi / omega
     centres, amplitudes = [], []

@@ -4,7 +4,7 @@
 # displaces). The waves it makes travel 1.5 m each way and die out in damping zones 1.5 m long
 # (more than the wavelength at the heave period), so the box heaves as in open water for the 3 s
 # of the run: tools/validate.py compares bodies.csv's box_y with linear potential theory
-# (taichisph/radiation.py), with dynamic boundaries (the default) and with physics.boundary: mdbc.
+# (taichisph/validation/radiation.py), with dynamic boundaries (the default) and with physics.boundary: mdbc.
 # The box's faces lie on the fluid's lattice at dp 0.025 and its halves.
 name: heave_decay2d
 dim: 2

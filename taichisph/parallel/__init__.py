@@ -15,10 +15,10 @@ def partition(comm, case, params, real):
     (build.py)."""
     import numpy as np
 
-    from ..bodies import moves
-    from ..geometry import build_particles
+    from ..bodies.report import moves
+    from ..geometry.particles import build_particles
     from ..sph.params import grid_bounds
-    from ..state import ParticleState
+    from ..sph.state import ParticleState
     from .build import BuildSummary, Census
 
     shifting = params.shift_coef != 0

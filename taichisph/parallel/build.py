@@ -17,9 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bodies import FLOATING_ROLE
-from ..geometry import FLUID, joined_particles, particle_parts, smoothing_length
-from ..walls import mirror_offsets
+from ..bodies.report import FLOATING_ROLE
+from ..geometry.particles import FLUID, joined_particles, particle_parts, smoothing_length
+from ..geometry.walls import mirror_offsets
 
 
 @dataclass

@@ -2,7 +2,7 @@
 
 Domínguez et al. 2015, "Optimisation and SPH tricks", section 5, on MPI (mpi4py). Rank r owns the
 particles in its slab (slabs.py) and holds, as ghosts, the particles of its two neighbours within
-HALO_WIDTH of the faces; ghosts take part in PI as neighbours and are not integrated (state.py's
+HALO_WIDTH of the faces; ghosts take part in PI as neighbours and are not integrated (sph/state.py's
 role bits).
 
 - NL, once a step (`redistribute`): owned particles that left the slab migrate to their new owner
@@ -41,7 +41,7 @@ import taichi as ti
 
 from ..output import atomic_path
 from ..sph.forces import ALL, FACE, INTERIOR
-from ..state import GHOST, GHOST_LOWER, GHOST_UPPER, ROLE_BOUNDARY, SEND, SEND_LOWER, SEND_UPPER
+from ..sph.state import GHOST, GHOST_LOWER, GHOST_UPPER, ROLE_BOUNDARY, SEND, SEND_LOWER, SEND_UPPER
 from . import slabs
 from .compact import Compactor
 

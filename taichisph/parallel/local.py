@@ -1,5 +1,5 @@
 """The domain of a run in one process: the interface of SlabDomain (domain.py) with nothing to
-exchange. Every reduction and gather returns its argument, so the driver (simulation.py) has one
+exchange. Every reduction and gather returns its argument, so the driver (driver/simulation.py) has one
 code path for one rank and for R."""
 
 import numpy as np

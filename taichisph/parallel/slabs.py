@@ -39,7 +39,7 @@ class SlabPlan:
 def slab_axis(case):
     """The axis a case's slabs are cut along (`parallel.axis`, or the longest non-periodic one);
     CaseError naming the key where the case cannot be cut so."""
-    from ..case import CaseError
+    from ..config.case import CaseError
 
     if case.solver.neighbour_list != "cells":
         raise CaseError("solver.neighbour_list", case.solver.neighbour_list, "cells in a multi-process run")
@@ -66,7 +66,7 @@ def plan_slabs(case, h, n_ranks, axis, coords, fluid, grid_lo, ncell, cell_sizes
     `mirror_reach`: the largest wall offset to a mirror node (sph/mdbc.py), 0 without: a ghost
     wall particle within 2h of the face takes its density from the fluid within 2h of its node,
     so the halo reaches 2h + mirror_reach further."""
-    from ..case import CaseError
+    from ..config.case import CaseError
 
     lo = float(grid_lo[axis])
     hi = lo + float(cell_sizes[axis]) * int(ncell[axis])

@@ -29,7 +29,7 @@ The kernels also reduce max |dv/dt|^2, max |mu_ab| and max |v|^2 for the time st
 
 import taichi as ti
 
-from ..state import GHOST, SEND
+from .state import GHOST, SEND
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .kernels import make_kernel
 from .neighbours import Neighbours
@@ -42,8 +42,8 @@ ALL, INTERIOR, FACE = 0, 1, 2  # which owned particles `compute` evaluates (para
 @ti.data_oriented
 class Interaction:
     def __init__(self, state, grid, params, verlet=None, floating=None):
-        """`verlet`: a VerletList to walk instead of the cell rows (sph/verlet.py), or None;
-        `floating`: the floating bodies (floating.py), whose particles get forces every PI."""
+        """`verlet`: a VerletList to walk instead of the cell rows (sph/verlet_lists.py), or None;
+        `floating`: the floating bodies (bodies/floating.py), whose particles get forces every PI."""
         self.state, self.grid, self.p = state, grid, params
         self.floating = floating
         self.has_floating = floating is not None and floating.active

@@ -14,8 +14,8 @@
   et al. 2015, "Optimisation and SPH tricks", section 4: no host round trip per step); the host
   reads them when it needs to.
 - Optional particle shifting (Lind et al. 2012): dr = A h |v| dt grad C added to the position update.
-- Boundary particles do not move unless their body does (a prescribed motion, motion.py, or a
-  floating body, floating.py: the bodies step first, then their particles are placed); their
+- Boundary particles do not move unless their body does (a prescribed motion, bodies/motion.py, or a
+  floating body, bodies/floating.py: the bodies step first, then their particles are placed); their
   density follows continuity, kept >= rho0 (DBC), or with `physics.boundary: mdbc` the fluid at
   their mirror nodes (sph/mdbc.py, before the step's first PI).
 - Ghosts (copies of another rank's particles, parallel/domain.py) are left to their owner.
@@ -48,7 +48,7 @@ class Integrator:
     """What both schemes share: gravity, the exclusion test, the boundary density rule, dt."""
 
     def __init__(self, state, params, domain_lo, domain_hi, motions, floating, damping=()):
-        """`motions`: the moving bodies (motion.py); `floating`: the floating bodies (floating.py);
+        """`motions`: the moving bodies (bodies/motion.py); `floating`: the floating bodies (bodies/floating.py);
         `damping`: the case's damping zones."""
         self.state, self.p = state, params
         self.motions, self.floating = motions, floating

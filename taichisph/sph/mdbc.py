@@ -1,7 +1,7 @@
 """Modified dynamic boundaries: wall densities from the fluid at mirror nodes (part of PI).
 
 English et al. 2022 ("Modified dynamic boundary conditions (mDBC) for general-purpose smoothed
-particle hydrodynamics (SPH)", Computational Particle Mechanics 9; walls.py places the nodes). At
+particle hydrodynamics (SPH)", Computational Particle Mechanics 9; geometry/walls.py places the nodes). At
 the start of each step, before the step's first PI, each wall particle b with a mirror node g
 (its image across the wall face) takes the density the fluid has at g, extrapolated back to b:
 

@@ -15,7 +15,7 @@ Verlet lists hold the cell rows' slots in that order too).
 - `around(x, group, radius2, i, pair, acc)`: the slots of `group` in the cell rows round the point
   x with r2 < radius2, i left out: probes, mirror nodes, the Verlet lists' build, diagnostics.
 - `of_particle(i, group, pair, acc)`: particle i's neighbours within 2h, from its Verlet list when
-  the run keeps them (sph/verlet.py), else from the cell rows round it.
+  the run keeps them (sph/verlet_lists.py), else from the cell rows round it.
 - `of_particle(i, group, pair, acc, later=True)`: those in slots after i's only, for the fluid
   group (the symmetric pair loop of sph/forces.py: each fluid-fluid pair once). The cell rows cut
   their slot ranges at i + 1; a Verlet list skips the earlier slots.

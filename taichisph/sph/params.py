@@ -4,7 +4,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import geometry
+from ..geometry import particles as geometry
 
 
 @dataclass(frozen=True)

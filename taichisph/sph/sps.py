@@ -23,7 +23,7 @@ A symmetric tensor is stored as its independent components, SYM_COMPONENTS[dim]:
 """
 import taichi as ti
 
-from ..state import GHOST
+from .state import GHOST
 
 SYM_COMPONENTS = {2: ((0, 0), (0, 1), (1, 1)), 3: ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))}
 

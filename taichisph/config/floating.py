@@ -2,7 +2,7 @@
 constraints beside it (`density` or `mass`, `centre`, `inertia`, `constraints`).
 
 A floating body is a rigid block of boundary particles that the water and gravity move
-(floating.py). Its mass is `mass`, or `density` times the volume its particles stand for (a filled
+(bodies/floating.py). Its mass is `mass`, or `density` times the volume its particles stand for (a filled
 box's own, dp^dim each otherwise); its centre of mass and inertia come from its particles unless
 given. Every check names the key, the value and what was expected.
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .case_mesh import MeshEntry
+from .mesh import MeshEntry
 from .schema import Axes, Box, CaseError, Number, OneOf, Raw, Section, Vector, _join
 
 FLOATING = OneOf(

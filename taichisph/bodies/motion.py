@@ -3,7 +3,7 @@
 A moving body's particle sits at
     x(t) = c + D(t) + R(theta(t)) (x_ref - c),     v(t) = D'(t) + theta'(t) a x (x(t) - c - D(t)),
 x_ref its place at t = 0, c the centre of the body's rotations, a their unit axis (z in 2D), D the
-sum of the body's translations and theta the sum of its rotation angles (case_motion.py: each
+sum of the body's translations and theta the sum of its rotation angles (config/motion.py: each
 motion acts during [start, stop) and holds what it did afterwards). Positions follow the law
 exactly (to the rounding of the run's precision: its constants are of that precision, the clock and
 the law's arithmetic f64), never integrated from forces; velocities are the law's derivative, so the
@@ -11,7 +11,7 @@ pair terms see v_a - v_wall. SU places the particles at the times of its stages 
 t + dt/2, then t + dt); nothing is read back from the device.
 
 Wavemakers make first-order regular waves: the paddle's surface displacement is
-X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from waves.py, r(t) = (1 - cos(pi t / T_r)) / 2
+X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from bodies/waves.py, r(t) = (1 - cos(pi t / T_r)) / 2
 for t < T_r = ramp x period (then 1), plus Madsen's second harmonic for `order: 2` (piston); for
 an irregular sea (`piston_spectrum`, `flap_spectrum`) X is the sum of such motions over the
 spectrum's components, T_r in peak periods. A flap turns about its hinge by atan(X / l), l the

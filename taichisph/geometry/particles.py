@@ -1,6 +1,6 @@
 """Geometry entries of a case -> initial particles as numpy arrays (no Taichi).
 
-Each entry's shape (shapes.py) says which lattice points it holds: a fluid box its inside, a
+Each entry's shape (geometry/shapes.py) says which lattice points it holds: a fluid box its inside, a
 boundary box (an obstacle) or a floating box the same, filled, so its faces lie on the box faces; a
 tank the layers outside its interior box, so a fluid box that touches a tank wall sits dp from the
 first wall layer, as the particles inside the fluid do. Fluid points that a solid covers are
@@ -33,7 +33,7 @@ class Particles:
     mass: np.ndarray    # (N,)
     kind: np.ndarray    # (N,) 0 fluid, 1 boundary
     body: np.ndarray    # (N,) index of the geometry entry that made the particle
-    wall: np.ndarray | None = None  # (N, dim) mirror node - position (walls.py), with mDBC only
+    wall: np.ndarray | None = None  # (N, dim) mirror node - position (geometry/walls.py), with mDBC only
 
     @property
     def n(self):

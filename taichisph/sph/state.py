@@ -21,7 +21,7 @@ import numpy as np
 import taichi as ti
 from taichi.lang.util import to_numpy_type
 
-from .geometry import BOUNDARY, FLUID
+from ..geometry.particles import BOUNDARY, FLUID
 
 ROLE_BOUNDARY = 1                       # the kind: fluid 0, boundary 1
 GHOST_LOWER, GHOST_UPPER = 2, 4         # a ghost received from the lower / upper neighbour rank
@@ -51,7 +51,7 @@ class ParticleState:
         'packed' interleaves (position, density) and (velocity, mass) per particle, the
         4-vectors of Domínguez et al. 2015 (section 4; pressure and sound speed are derived from
         the density, not stored), 'separate' gives each its own array. `reference`: keep every
-        particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; motion.py).
+        particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; bodies/motion.py).
         `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/mdbc.py).
         `sps`: keep each fluid particle's sub-particle stress over rho^2 (`sps_tau`, carried: the
         next PI reads it) and the strain rate PI measures (`strain`); both are symmetric tensors,
@@ -92,7 +92,7 @@ class ParticleState:
             self.pos_ref = ti.Vector.field(dim, real, cap)
             self.carried["pos_ref"] = self.pos_ref
         self.has_walls = particles.wall is not None
-        if self.has_walls:  # modified dynamic boundaries: mirror node - position (walls.py, sph/mdbc.py)
+        if self.has_walls:  # modified dynamic boundaries: mirror node - position (geometry/walls.py, sph/mdbc.py)
             self.wall = ti.Vector.field(dim, real, cap)
             self.carried["wall"] = self.wall
             if reference:  # a moving body's offsets turn with it from these
@@ -104,7 +104,7 @@ class ParticleState:
             self.carried["wall_vel"] = self.wall_vel
         self.has_sps = sps
         if sps:
-            from .sph.sps import sym_size
+            from .sps import sym_size
             self.sps_tau = ti.Vector.field(sym_size(dim), real, cap)
             self.strain = ti.Vector.field(sym_size(dim), real, cap)
             self.carried["sps_tau"] = self.sps_tau

@@ -23,7 +23,7 @@ import math
 
 import taichi as ti
 
-from ..schema import CaseError
+from ..config.schema import CaseError
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .neighbours import Neighbours
 

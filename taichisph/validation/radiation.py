@@ -40,7 +40,7 @@ import math
 
 import numpy as np
 
-from . import waves
+from ..bodies import waves
 
 
 def evanescent_wavenumbers(omega, depth, n, g=waves.G):

@@ -9,7 +9,7 @@ import warnings
 import numpy as np
 from types import SimpleNamespace
 
-from .mesh import MeshFileError, open_edges, read_triangles, signed_volume, transform
+from ..geometry.mesh import MeshFileError, open_edges, read_triangles, signed_volume, transform
 from .schema import CaseError, Number, Raw, Section, Spec, Text, Vector, _join
 
 

@@ -12,13 +12,13 @@ import os
 
 import yaml
 
-from .output.frames import FIELDS as FRAME_FIELDS
-from .case_floating import BODY_KEYS, FLOATING, check_floating
-from .case_mesh import MeshEntry, TerrainEntry, check_closed
-from .case_motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
-from .geometry import default_layers
-from .shapes import make_shape
-from .schema import Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join
+from ..output.frames import FIELDS as FRAME_FIELDS
+from .floating import BODY_KEYS, FLOATING, check_floating
+from .mesh import MeshEntry, TerrainEntry, check_closed
+from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
+from ..geometry.particles import default_layers
+from ..geometry.shapes import make_shape
+from .schema import (Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join)
 
 # ---------------------------------------------------------------------------- the schema
 def _default_gravity(ctx):
@@ -209,7 +209,7 @@ SCHEMA = Section({
     }, default={}, doc="what a run writes"),
 })
 
-MAX_PARTICLES = 2 ** 31 - 1  # lattice nodes over the domain: particle slots are 32-bit (sph/verlet.py)
+MAX_PARTICLES = 2 ** 31 - 1  # lattice nodes over the domain: particle slots are 32-bit (sph/verlet_lists.py)
 
 
 # ---------------------------------------------------------------------------- loading

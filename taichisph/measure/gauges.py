@@ -36,9 +36,9 @@ from functools import cached_property
 import numpy as np
 import taichi as ti
 
-from .geometry import smoothing_length
-from .sph.cells import BOUNDARY_GROUP, FLUID_GROUP
-from .sph.mdbc import DET_LIMIT, FirstOrderFit
+from ..geometry.particles import smoothing_length
+from ..sph.cells import BOUNDARY_GROUP, FLUID_GROUP
+from ..sph.mdbc import DET_LIMIT, FirstOrderFit
 
 WALL_PROBE_OFFSET = 1.5  # probe distance from a wall face, in h: where DBC keeps the fluid
 FACE_WET_REACH = 0.75  # in h: how far along a face the water in front of a sensor may be centred from it

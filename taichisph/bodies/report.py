@@ -5,7 +5,7 @@ now; a floating body's centre of mass), the velocity of that point, its rotation
 a 3x3 matrix in 3D), its angular velocity (a number in 2D, a vector in 3D), and the fluid's force
 on it and torque about its centre (the momentum equation's pressure and viscous terms on each of
 its particles, sph/forces.py, times the particle's mass; the torque sums (x - centre) x f over the
-particles; both summed on the device, sph/body_loads.py).
+particles; both summed on the device, measure/body_loads.py).
 """
 import numpy as np
 
@@ -14,7 +14,7 @@ FLUID_ROLE, FLOATING_ROLE = "fluid", "floating"
 
 def moves(body):
     """Whether a geometry entry's particles are placed from their places at t = 0 as the run goes
-    (a prescribed motion, motion.py, or a floating body, floating.py)."""
+    (a prescribed motion, bodies/motion.py, or a floating body, bodies/floating.py)."""
     return bool(body.motion) or body.role == FLOATING_ROLE
 
 

@@ -7,14 +7,14 @@ Computational Particle Mechanics 9) give a wall particle the density that the fl
 ghost node, the particle's mirror image across the wall face, extrapolated back to the particle
 (sph/mdbc.py); here it is the mirror node ("ghost" names a copy of another rank's particle).
 The wall face lies dp/2 beyond the outermost layer of particles, where a shape's faces are
-(shapes.py): a box's faces, a tank's interior box; a terrain's or a mesh's face is its surface
+(geometry/shapes.py): a box's faces, a tank's interior box; a terrain's or a mesh's face is its surface
 itself, which the lattice cuts anywhere (its outer particles stand between 0 and dp behind it, the
-water's first row as far in front). A floating body's offsets turn with it (floating.py), as a
-rotating moving body's do (motion.py).
+water's first row as far in front). A floating body's offsets turn with it (bodies/floating.py), as a
+rotating moving body's do (bodies/motion.py).
 
 A shape offers the mirrors across each of its faces (`wall_mirrors`), nearest first; a particle
 takes the nearest face that is free: one whose mirror image does not fall inside another body's
-solid (`holds`, shapes.py, its faces included: a paddle resting on the floor meets no water
+solid (`holds`, geometry/shapes.py, its faces included: a paddle resting on the floor meets no water
 through its bottom face, nor the floor under it through its top). The test is the shapes' own, not
 the distance to the other body's particles: the floor's row just in front of a box on it stands
 anywhere between 0 and dp from the box's face, as near to its particles as a point inside it may
@@ -43,7 +43,7 @@ TIE = 1e-4
 def mirror_offsets(case, particles, reach):
     """(N, dim) mirror node - particle position for every particle of `particles` (0 where it has
     none); `reach`: the kernel support 2h, beyond which a face's fluid cannot reach the particle."""
-    from .bodies import FLOATING_ROLE
+    from ..bodies.report import FLOATING_ROLE
 
     dp = case.dp
     offsets = np.zeros_like(particles.pos, dtype=np.float64)

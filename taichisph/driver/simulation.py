@@ -1,5 +1,5 @@
 """The driver of a run: the step loop with its events (outputs, gauges, health checks,
-checkpoints, signals) around the steps that solver.py makes.
+checkpoints, signals) around the steps that driver/solver.py makes.
 
 `Simulation.run` advances in batches of steps that end at the next event, reading nothing back
 from the device in between; at an output time the gauges are read and the writers (VTK, HDF5,
@@ -23,16 +23,16 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from . import __version__
-from . import bodies as body_report
-from .geometry import still_water_height
-from .output import atomic_path, checkpoint, remove_partials
-from .output.frames import FrameField, FrameWriter
-from .output.hdf5 import HDF5Writer
-from .output.table import GaugeTable
-from .output.vtk import VTKWriter
+from .. import __version__
+from ..bodies import report as body_report
+from ..geometry.particles import still_water_height
+from ..output import atomic_path, checkpoint, remove_partials
+from ..output.frames import FrameField, FrameWriter
+from ..output.hdf5 import HDF5Writer
+from ..output.table import GaugeTable
+from ..output.vtk import VTKWriter
 from .solver import Solver
-from .sph.integrate import UnstableRun
+from ..sph.integrate import UnstableRun
 
 log = logging.getLogger("taichisph")
 HEALTH_EVERY = 50  # steps between checks of boundary failures and the excluded count

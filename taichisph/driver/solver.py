@@ -2,7 +2,7 @@
 
 A `Solver` builds the particles, the Taichi runtime and every stage at once, and advances them;
 what happens around the steps (outputs, gauges, checkpoints, signals) is the driver's, in
-simulation.py. The stages receive the state and return nothing but dt; PI is handed to the
+driver/simulation.py. The stages receive the state and return nothing but dt; PI is handed to the
 integrator as the `evaluate` callable, the seam where a multi-process run refreshes its halo
 before each PI. The domain (parallel/local.py for one process, parallel/domain.py for a slab of an
 MPI run) does what differs between one rank and many: NL's migration and halos, the reductions
@@ -15,20 +15,20 @@ import logging
 import numpy as np
 
 from . import backend
-from . import bodies as body_report
-from .floating import FloatingBodies
-from .gauges import Probes, Readings, make_gauges
-from .motion import Motions
-from .parallel import comm as mpi
-from .parallel import make_domain, partition
-from .sph.body_loads import BodyLoads
-from .sph.cells import CellGrid
-from .sph.forces import Interaction
-from .sph.integrate import UnstableRun, make_integrator
-from .sph.mdbc import WallDensity
-from .sph.params import params_from_case
-from .sph.verlet import VerletList
-from .sph.vorticity import Vorticity
+from ..bodies import report as body_report
+from ..bodies.floating import FloatingBodies
+from ..measure.gauges import Probes, Readings, make_gauges
+from ..bodies.motion import Motions
+from ..parallel import comm as mpi
+from ..parallel import make_domain, partition
+from ..measure.body_loads import BodyLoads
+from ..sph.cells import CellGrid
+from ..sph.forces import Interaction
+from ..sph.integrate import UnstableRun, make_integrator
+from ..sph.mdbc import WallDensity
+from ..sph.params import params_from_case
+from ..sph.verlet_lists import VerletList
+from ..sph.vorticity import Vorticity
 from .timers import STAGE_SAMPLE_EVERY, StageTimers
 
 log = logging.getLogger("taichisph")
@@ -140,7 +140,7 @@ class Solver:
 
     def bodies(self):
         """{name: {centre, velocity, rotation, omega, force, torque}} of every boundary and floating
-        body now, as numpy (bodies.py; over ranks: every rank must call it)."""
+        body now, as numpy (bodies/report.py; over ranks: every rank must call it)."""
         dim, indices = self.case.dim, list(self.body_names)
         moving = {**self.motions.states(self.time), **self.floating.states()}
         still = (np.zeros(dim), 0.0, 0.0) if dim == 2 else (np.zeros(3), np.eye(3), np.zeros(3))
@@ -155,7 +155,7 @@ class Solver:
 
     def _body_loads(self, centres):
         """(force, torque about `centres`) of the fluid on every boundary and floating body, in
-        body_names' order, summed on the device (sph/body_loads.py), then over ranks."""
+        body_names' order, summed on the device (measure/body_loads.py), then over ranks."""
         self.forces.boundary_forces()
         force, torque = self.body_loads.loads(centres)
         return self.domain.sum_array(force), self.domain.sum_array(torque)
@@ -183,7 +183,7 @@ class Solver:
 
     def update_neighbours(self, step=True, force=False):
         """NL: the cell sort (with migration and halos over ranks), or with Verlet lists a rebuild
-        when due (sph/verlet.py) or forced (a checkpoint saves a freshly sorted state). Between
+        when due (sph/verlet_lists.py) or forced (a checkpoint saves a freshly sorted state). Between
         steps (`step` False) the cells are fit for probes either way: Verlet-list cells cover
         2h + skin, and no particle has moved half the skin since the last sort."""
         self.domain.update_neighbours(self.steps, step, force)

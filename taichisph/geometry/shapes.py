@@ -1,6 +1,6 @@
 """The shapes of geometry entries: each one says which points of the dp lattice it holds.
 
-Every shape offers the same five things, so geometry.py builds particles without knowing which
+Every shape offers the same five things, so geometry/particles.py builds particles without knowing which
 shape it has, and a new shape touches nothing but this module and the schema:
 - `min`, `max`: its bounding box (a tank's is its interior, where the water goes);
 - `fill(dp)`: the lattice points inside it (a fluid, or a solid block);
@@ -8,7 +8,7 @@ shape it has, and a new shape touches nothing but this module and the schema:
   number each shape is made with);
 - `covers(points, dp)`: which fluid points it takes away (a solid; a tank takes none);
 - `holds(points, dp)`: which points lie inside the solid it makes as a wall, its faces included (a
-  tank's: beyond its closed sides), where another body's mirror node meets no water (walls.py);
+  tank's: beyond its closed sides), where another body's mirror node meets no water (geometry/walls.py);
 - `wall_mirrors(points, reach)`: for each of its boundary points, the offsets to the point's mirror
   images across the faces the fluid meets, nearest face first ((N, K, dim)), where modified
   dynamic boundaries (sph/mdbc.py) read the fluid; a face farther than `reach` (the kernel's
@@ -128,7 +128,7 @@ class BoxShape:
 
     def wall_mirrors(self, points, reach):
         """Across each of the 2 dim faces, nearest first: a point inside a block meets the fluid
-        through whichever face is free (walls.py leaves out faces that rest on other solids)."""
+        through whichever face is free (geometry/walls.py leaves out faces that rest on other solids)."""
         points = np.asarray(points, dtype=np.float64)
         n, dim = points.shape
         offsets = np.zeros((n, 2 * dim, dim))
@@ -216,7 +216,7 @@ class TankShape:
 
 
 class MeshShape:
-    """A triangle surface read from a file (mesh.py), on the lattice origin + (i + 1/2) dp of the
+    """A triangle surface read from a file (geometry/mesh.py), on the lattice origin + (i + 1/2) dp of the
     whole case (origin: the domain's lower corner), so meshes, and boxes whose corners lie on that
     lattice, share one lattice and keep dp from each other. Inside is a winding number above 1/2.
     As a boundary, a closed surface makes the solid's shell (the lattice points inside within
@@ -293,7 +293,7 @@ class MeshShape:
         """Across the surface, nearest first (N, 3, 3): twice the way from each point to the
         surface's three nearest distinct points within `reach` (on a triangle, an edge or a
         vertex), zero beyond it. A point inside a box made of triangles gets the mirrors a box
-        entry gives across its nearest faces (walls.py then mirrors one equally near two faces
+        entry gives across its nearest faces (geometry/walls.py then mirrors one equally near two faces
         through their edge). For a sheet, the sheet itself: its slab's back and sides meet no water."""
         points = np.asarray(points, dtype=np.float64)
         return 2.0 * (closest_points(self.vertices, self.triangles, points, reach) - points[:, None, :])

@@ -1,6 +1,6 @@
 """The pieces case files are checked with: one Spec per kind of value, each with its default, its
 meaning and `describe()`, the values it takes in words (docs/cases.md is generated from them).
-No Taichi here; the schema itself is in case.py.
+No Taichi here; the schema itself is in config/case.py.
 """
 from __future__ import annotations
 
