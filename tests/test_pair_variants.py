@@ -103,11 +103,10 @@ def test_improved_verlet_lists_watch_a_moving_body(quiet):
 
 def test_verlet_lists_past_32_bit_indices_are_refused_with_the_limit():
     """A 3D list of 479 slots a particle (h = sqrt(3) dp, skin 0.1 of 2h) for 4.5 million particles
-    indexes past 2^31: refused before anything is allocated, naming the key and the most particles
-    it can take; 4 million fit."""
-    from taichisph.config.case import CaseError
-    from taichisph.sph.verlet_lists import check_list_size
+    indexes past 2^31: refused before anything is allocated, naming the most particles it can take
+    (the driver names the key, solver.neighbour_list); 4 million fit."""
+    from taichisph.sph.verlet_lists import ListTooLarge, check_list_size
 
-    with pytest.raises(CaseError, match=r"solver.neighbour_list.*at most 4,483,\d{3} particles"):
+    with pytest.raises(ListTooLarge, match=r"at most 4,483,\d{3} particles"):
         check_list_size(4_500_000, 479)
     check_list_size(4_000_000, 479)

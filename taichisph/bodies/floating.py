@@ -30,7 +30,7 @@ import math
 import numpy as np
 import taichi as ti
 
-from .report import FLOATING_ROLE
+from ..geometry.roles import FLOATING_ROLE
 QUANTUM_BITS = 30  # a load quantum is 2^-30 of a particle's weight
 
 

@@ -9,18 +9,7 @@ particles; both summed on the device, measure/body_loads.py).
 """
 import numpy as np
 
-FLUID_ROLE, FLOATING_ROLE = "fluid", "floating"
-
-
-def moves(body):
-    """Whether a geometry entry's particles are placed from their places at t = 0 as the run goes
-    (a prescribed motion, bodies/motion.py, or a floating body, bodies/floating.py)."""
-    return bool(body.motion) or body.role == FLOATING_ROLE
-
-
-def names(case):
-    """{geometry index: name} of the boundary bodies (an unnamed one is 'body<index>')."""
-    return {k: b.name or f"body{k}" for k, b in enumerate(case.geometry) if b.role != FLUID_ROLE}
+from ..geometry.roles import names
 
 
 def columns(case):

@@ -12,13 +12,14 @@ import os
 
 import yaml
 
-from ..output.frames import FIELDS as FRAME_FIELDS
 from .floating import BODY_KEYS, FLOATING, check_floating
 from .mesh import MeshEntry, TerrainEntry, check_closed
 from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from ..geometry.particles import default_layers
 from ..geometry.shapes import make_shape
 from .schema import (Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join)
+
+FRAME_FIELDS = ("speed", "pressure", "vorticity")  # what can colour the frames (output/frames.py)
 
 # ---------------------------------------------------------------------------- the schema
 def _default_gravity(ctx):

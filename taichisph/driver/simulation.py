@@ -26,6 +26,7 @@ import numpy as np
 from .. import __version__
 from ..bodies import report as body_report
 from ..geometry.particles import still_water_height
+from ..geometry.roles import moves
 from ..output import atomic_path, checkpoint, remove_partials
 from ..output.frames import FrameField, FrameWriter
 from ..output.hdf5 import HDF5Writer
@@ -175,7 +176,7 @@ class Simulation(Solver):
         case, out = self.case, self.case.output
         return FrameWriter(out.dir, case.name, self.view_lo, self.view_hi, case.dim, case.dp, self.frame_field,
                            out.frame_width, depth_range=(case.domain.min[1], case.domain.max[1]),
-                           moving=[k for k, b in enumerate(case.geometry) if body_report.moves(b)])
+                           moving=[k for k, b in enumerate(case.geometry) if moves(b)])
 
     def _all_writers(self):
         return self.writers + ([self.frame_writer] if self.frame_writer else [])

@@ -15,20 +15,22 @@ import logging
 import numpy as np
 
 from . import backend
-from ..bodies import report as body_report
+from ..geometry.roles import names
 from ..bodies.floating import FloatingBodies
+from ..config.schema import CaseError
 from ..measure.gauges import Probes, Readings, make_gauges
 from ..bodies.motion import Motions
 from ..parallel import comm as mpi
-from ..parallel import make_domain, partition
+from ..parallel import make_domain
 from ..measure.body_loads import BodyLoads
 from ..sph.cells import CellGrid
 from ..sph.forces import Interaction
 from ..sph.integrate import UnstableRun, make_integrator
 from ..sph.mdbc import WallDensity
 from ..sph.params import params_from_case
-from ..sph.verlet_lists import VerletList
+from ..sph.verlet_lists import ListTooLarge, VerletList
 from ..sph.vorticity import Vorticity
+from .particles import partition
 from .timers import STAGE_SAMPLE_EVERY, StageTimers
 
 log = logging.getLogger("taichisph")
@@ -51,7 +53,7 @@ class Solver:
         self.state, self.plan, summary, (lo, ncell, cell_sizes) = partition(self.comm, case, self.params, self.real)
         self.n_initial, self.n_fluid0 = summary.n, summary.n_fluid
         self.grid_lo = lo
-        self.body_names = body_report.names(case)
+        self.body_names = names(case)
         self.centroids = {k: summary.centroids[k] for k in self.body_names}
         self.motions = Motions(case, self.state, self.centroids)
         if self.motions.active:
@@ -61,8 +63,7 @@ class Solver:
             self.floating.place_all()  # their initial velocities
         self.integrator = make_integrator(case, self.state, self.params, self.motions, self.floating)
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
-        self.verlet = (VerletList(self.state, self.grid, self.params, self.integrator.n_excluded, self.floating)
-                       if self.params.verlet_skin > 0 else None)
+        self.verlet = self._verlet_lists() if self.params.verlet_skin > 0 else None
         self.forces = Interaction(self.state, self.grid, self.params, self.verlet, self.floating)
         self.body_loads = BodyLoads(self.state, list(self.body_names), len(case.geometry))
         self.walls = WallDensity(self.state, self.forces, self.integrator) if self.state.has_walls else None
@@ -224,6 +225,12 @@ class Solver:
                                   f"[{lo[out[0]]:g}, {hi[out[0]]:g}]")
 
     # ------------------------------------------------------------------ internals
+    def _verlet_lists(self):
+        try:
+            return VerletList(self.state, self.grid, self.params, self.integrator.n_excluded, self.floating)
+        except ListTooLarge as error:
+            raise CaseError("solver.neighbour_list", "verlet", str(error)) from None
+
     def _advance(self):
         """One step, queued on the device: nothing is read back."""
         self.timers.begin_step()

@@ -43,7 +43,7 @@ TIE = 1e-4
 def mirror_offsets(case, particles, reach):
     """(N, dim) mirror node - particle position for every particle of `particles` (0 where it has
     none); `reach`: the kernel support 2h, beyond which a face's fluid cannot reach the particle."""
-    from ..bodies.report import FLOATING_ROLE
+    from .roles import FLOATING_ROLE
 
     dp = case.dp
     offsets = np.zeros_like(particles.pos, dtype=np.float64)

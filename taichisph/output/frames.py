@@ -19,6 +19,7 @@ import os
 
 import numpy as np
 
+from ..config.case import FRAME_FIELDS
 from . import atomic_path, remove_partials
 
 # Colour maps as evenly spaced anchors, interpolated linearly (sampled from the published maps).
@@ -29,7 +30,6 @@ BLUE_RED = np.array([[5, 48, 97], [42, 113, 178], [107, 172, 209], [194, 221, 23
 BOUNDARY_GREY = 0x9A9A9A
 MOVING_GREY = 0x4A4A4A  # bodies with a prescribed motion, darker than the fixed walls
 MARGIN = 0.12  # right-hand share of the image kept for the colour bar
-FIELDS = ("speed", "pressure", "vorticity")
 
 
 def colours(values, lo, hi, ramp=VIRIDIS):
@@ -58,7 +58,7 @@ class FrameField:
             top = 4 * speed / water_height
             self.lo, self.hi, self.label = -top, top, "w_z 1/s" if dim == 2 else "w_y 1/s"
         else:
-            raise ValueError(f"unknown frame field {name!r}; expected one of {', '.join(FIELDS)}")
+            raise ValueError(f"unknown frame field {name!r}; expected one of {', '.join(FRAME_FIELDS)}")
         if value_range is not None:
             self.lo, self.hi = (float(v) for v in value_range)
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bodies.report import FLOATING_ROLE
+from ..geometry.roles import FLOATING_ROLE
 from ..geometry.particles import FLUID, joined_particles, particle_parts, smoothing_length
 from ..geometry.walls import mirror_offsets
 

@@ -33,7 +33,8 @@ from .state import GHOST, SEND
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .kernels import make_kernel
 from .neighbours import Neighbours
-from .sps import SubParticleStress, sym_dot, sym_outer, sym_size
+from .sps import SubParticleStress
+from .tensors import sym_dot, sym_outer, sym_size
 
 ACC2, MU, VEL2 = 0, 1, 2  # slots of Interaction.stats
 ALL, INTERIOR, FACE = 0, 1, 2  # which owned particles `compute` evaluates (parallel/domain.py)

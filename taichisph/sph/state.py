@@ -22,6 +22,7 @@ import taichi as ti
 from taichi.lang.util import to_numpy_type
 
 from ..geometry.particles import BOUNDARY, FLUID
+from .tensors import sym_size
 
 ROLE_BOUNDARY = 1                       # the kind: fluid 0, boundary 1
 GHOST_LOWER, GHOST_UPPER = 2, 4         # a ghost received from the lower / upper neighbour rank
@@ -55,7 +56,7 @@ class ParticleState:
         `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/mdbc.py).
         `sps`: keep each fluid particle's sub-particle stress over rho^2 (`sps_tau`, carried: the
         next PI reads it) and the strain rate PI measures (`strain`); both are symmetric tensors,
-        stored as their SYM_COMPONENTS (sph/sps.py)."""
+        stored as their SYM_COMPONENTS (sph/tensors.py)."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real
@@ -104,7 +105,6 @@ class ParticleState:
             self.carried["wall_vel"] = self.wall_vel
         self.has_sps = sps
         if sps:
-            from .sps import sym_size
             self.sps_tau = ti.Vector.field(sym_size(dim), real, cap)
             self.strain = ti.Vector.field(sym_size(dim), real, cap)
             self.carried["sps_tau"] = self.sps_tau

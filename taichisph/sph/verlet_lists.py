@@ -23,7 +23,6 @@ import math
 
 import taichi as ti
 
-from ..config.schema import CaseError
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .neighbours import Neighbours
 
@@ -38,13 +37,17 @@ def list_capacity(params, skin):
     return int(2 * volume) + 16
 
 
+class ListTooLarge(ValueError):
+    """A Verlet list whose indices 32-bit integers cannot hold (the driver reports it as the case key
+    solver.neighbour_list)."""
+
+
 def check_list_size(capacity, slots):
-    """Refuse, naming the key, a list whose last index (capacity x slots) a 32-bit integer cannot hold."""
+    """Refuse a list whose last index (capacity x slots) a 32-bit integer cannot hold."""
     if capacity * slots > INDEX_LIMIT:
-        raise CaseError("solver.neighbour_list", "verlet",
-                        f"cells for {capacity:,} particle slots: a Verlet list of {slots} slots each indexes "
-                        f"{capacity * slots:,} entries, more than 32-bit indices reach ({INDEX_LIMIT:,}); "
-                        f"lists hold at most {INDEX_LIMIT // slots:,} particles here")
+        raise ListTooLarge(f"cells for {capacity:,} particle slots: a Verlet list of {slots} slots each indexes "
+                           f"{capacity * slots:,} entries, more than 32-bit indices reach ({INDEX_LIMIT:,}); "
+                           f"lists hold at most {INDEX_LIMIT // slots:,} particles here")
 
 
 @ti.data_oriented

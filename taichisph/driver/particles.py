@@ -1,0 +1,35 @@
+"""This process's particles and state: every particle in one process, or over several ranks this
+rank's slab of them, built without holding the others (parallel/build.py, parallel/slabs.py)."""
+import numpy as np
+
+from ..geometry.particles import build_particles
+from ..geometry.roles import moves
+from ..parallel.build import BuildSummary, Census
+from ..parallel.slabs import plan_slabs, slab_axis
+from ..sph.params import grid_bounds
+from ..sph.state import ParticleState
+
+
+def partition(comm, case, params, real):
+    """(this process's ParticleState, the slab plan or None, the build's summary, the cell grid
+    (lo, cells per axis, cell sizes)): every particle in one process; over several ranks, this
+    rank's slab of them (with room for migrants and ghosts), built without holding the others
+    (parallel/build.py)."""
+    shifting = params.shift_coef != 0
+    options = dict(shifting=shifting, layout=case.solver.layout,
+                   reference=any(moves(b) for b in case.geometry), slip=params.wall_velocity != "body",
+                   sps=params.viscosity == "laminar_sps")
+    if comm is None:
+        particles = build_particles(case)
+        summary = BuildSummary.of(case, particles)
+        grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
+        return ParticleState(particles, real, **options), None, summary, grid
+    census = Census(case, slab_axis(case))
+    summary, walls = census.summary, census.wall_offsets
+    grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
+    mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
+    plan = plan_slabs(case, params.h, comm.Get_size(), census.axis, census.coords, census.fluid, *grid,
+                      mirror_reach=mirrors)
+    particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))
+    state = ParticleState(particles, real, capacity=plan.capacity, ids=ids, roles=True, **options)
+    return state, plan, summary, grid
