@@ -1,6 +1,6 @@
 import os
 import sys
-import time
+from time import monotonic as wall_clock  # bound here: tests may patch time.perf_counter
 
 import pytest
 
@@ -25,9 +25,9 @@ def pytest_runtest_call(item):
 
 
 def _within_fast_limit(item, phase):
-    start = time.perf_counter()
+    start = wall_clock()
     result = yield
-    took = time.perf_counter() - start
+    took = wall_clock() - start
     if FAST_LIMIT and took > FAST_LIMIT and item.get_closest_marker("slow") is None:
         pytest.fail(f"unmarked test's {phase} took {took:.1f} s, more than the fast tier's {FAST_LIMIT:g} s: "
                     "mark it @pytest.mark.slow or make it cheaper", pytrace=False)

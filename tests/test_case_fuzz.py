@@ -59,6 +59,7 @@ def no_taichi(monkeypatch):
     monkeypatch.setattr(backend, "init", refuse)
 
 
+@pytest.mark.slow
 @settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(data=st.data(), value=BAD_VALUES, delete=st.booleans())
 def test_mutated_cases_load_or_fail_with_a_key_path(data, value, delete):

@@ -58,6 +58,7 @@ def newest_step(out_dir):
     return int(os.path.basename(files[0])[11:21]) if files else -1
 
 
+@pytest.mark.slow
 def test_killed_runs_resume_to_identical_bits(uninterrupted, tmp_path):
     out = str(tmp_path / "killed")
     total_steps = newest_step(uninterrupted)  # the uninterrupted run ends with a checkpoint
@@ -99,6 +100,7 @@ def short_run(tmp_path, **overrides):
     return case, ts.Simulation(case)
 
 
+@pytest.mark.slow
 def test_truncated_corrupt_and_foreign_checkpoints_are_refused(tmp_path):
     case, sim = short_run(tmp_path)
     sim.run(until=0.01)
@@ -158,6 +160,7 @@ def test_the_fingerprint_holds_what_makes_the_simulation_and_not_how_it_is_run()
         assert checkpoint.case_fingerprint(ts.load_case(flume, overrides={key: value})) == base, key
 
 
+@pytest.mark.slow
 def test_output_folder_of_another_case_is_refused_unless_asked(tmp_path):
     case, sim = short_run(tmp_path)
     sim.run(until=0.005)
@@ -167,6 +170,7 @@ def test_output_folder_of_another_case_is_refused_unless_asked(tmp_path):
     ts.Simulation(finer, overwrite=True).run(until=0.005)
 
 
+@pytest.mark.slow
 def test_a_full_disk_stops_cleanly_and_keeps_complete_files(tmp_path, monkeypatch):
     import errno
 
@@ -216,6 +220,7 @@ sys.exit(main(sys.argv[1:]))
 """
 
 
+@pytest.mark.slow
 def test_kill_inside_a_checkpoint_write_resumes_to_identical_bits(uninterrupted, tmp_path):
     """A real SIGKILL halfway through writing a checkpoint (the process kills itself there)."""
     out = str(tmp_path / "torn")

@@ -48,6 +48,7 @@ def dam_break(request, tmp_path_factory):
     return case, sim, start
 
 
+@pytest.mark.slow
 def test_surge_front_follows_martin_and_moyce(dam_break):
     case, sim, _ = dam_break
     data = gauge_table(case)
@@ -55,6 +56,7 @@ def test_surge_front_follows_martin_and_moyce(dam_break):
     assert error < 0.05
 
 
+@pytest.mark.slow
 def test_no_particle_is_lost_and_the_water_keeps_its_volume(dam_break):
     """Every particle is still there, once, and none was excluded; the water's volume, the sum of
     m/rho over the fluid, stays within 1 % (weakly compressible, coefsound 20: Mach about 0.05,
@@ -71,6 +73,7 @@ def test_no_particle_is_lost_and_the_water_keeps_its_volume(dam_break):
     np.testing.assert_array_equal(end["pos"][~fluid1], start["pos"][~fluid0])
 
 
+@pytest.mark.slow
 def test_residual_column_height_falls(dam_break):
     """The column height at the back wall falls with time, as in Martin & Moyce's Table 6 (the
     residual height H = eta/(2L) against tau = t sqrt(g/L)); within 10 % up to tau = 1.5."""
@@ -83,6 +86,7 @@ def test_residual_column_height_falls(dam_break):
     np.testing.assert_allclose(sim_h, ref["Hs"][sel], rtol=0.10)
 
 
+@pytest.mark.slow
 def test_repeat_runs_give_identical_bits(quiet):
     """Same case and arch: bit-identical particles, whatever the output frequency and, on the CPU,
     the thread count (every sum runs in the sorted order; the reductions are maxima)."""

@@ -36,6 +36,7 @@ def test_diffusion_smooths_a_density_bump_and_conserves_mass(quiet, diffusion):
     assert rate[interior].min() < 0 < rate[interior].max()
 
 
+@pytest.mark.slow
 def test_fourtakas_leaves_hydrostatic_density_alone(quiet):
     """The (linearised) hydrostatic density field: Molteni's term diffuses it where the kernel is
     cut by the free surface, Fourtakas' term is zero everywhere (to rounding)."""

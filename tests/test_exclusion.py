@@ -78,6 +78,7 @@ def test_too_large_a_time_step_stops_with_a_diagnosis_and_leaves_state(quiet, tm
     assert "unstable" in log and str(err.value) in log
 
 
+@pytest.mark.slow
 def test_cli_says_once_why_a_run_is_unstable(tmp_path):
     """`taichisph run` on a case whose fixed dt is 20 times the CFL step: exit code 3, the reason
     on the console once (and in run.log)."""

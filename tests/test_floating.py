@@ -32,6 +32,7 @@ def block_box(dim, size):
     return {"box": {"min": [c - s / 2 for c, s in zip(centre, size)], "max": [c + s / 2 for c, s in zip(centre, size)]}}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("integrator", ["symplectic", "verlet"])
 def test_free_fall_is_g_t_squared_over_two_to_rounding(integrator):
     """A block far from water and walls falls as c(t) = c0 - g t^2 / 2 (both schemes integrate a
@@ -55,6 +56,7 @@ def test_free_fall_is_g_t_squared_over_two_to_rounding(integrator):
     assert t > 0.1
 
 
+@pytest.mark.slow
 def test_torque_free_rotation_keeps_angular_momentum_and_energy():
     """An asymmetric block (0.36 x 0.2 x 0.12 m, three different moments of inertia) spinning
     about no principal axis, without gravity or water nearby: over 1,000 steps its angular
@@ -113,6 +115,7 @@ def test_a_floating_box_outside_the_domain_is_refused():
         aloft_case(2, {"floating": {"box": {"min": [3.2, 0.3], "max": [3.5, 0.5]}}, "density": 500})
 
 
+@pytest.mark.slow
 def test_a_floating_body_that_leaves_the_domain_stops_the_run():
     """A block let go 4 cm above the domain's floor, with nothing under it, falls out of the
     domain at t = 0.14 s: the run stops there (within a health check) naming it, as it does when
@@ -157,6 +160,7 @@ def dropped_box(tmp_path, **solver):
     return raw
 
 
+@pytest.mark.slow
 def test_a_resumed_floating_run_repeats_the_uninterrupted_one_bit_for_bit(tmp_path):
     """Stop at t = 0.12 s, resume from the checkpoint to 0.3 s: the box's path in bodies.csv and
     every particle at the end are those of one uninterrupted run, to the bit."""
@@ -177,6 +181,7 @@ def test_a_resumed_floating_run_repeats_the_uninterrupted_one_bit_for_bit(tmp_pa
     assert rows[0]["box_y"][0] - rows[0]["box_y"][-1] > 0.01  # it fell in
 
 
+@pytest.mark.slow
 def test_a_light_box_floats_at_archimedes_draft_and_a_neutral_one_stays_put():
     """cases/validation/floating_still2d.yaml: a 1.5 m tank with 0.4 m of water (dp = 0.025), a
     0.3 m x 0.2 m box of density 500 placed at its Archimedes draft (0.1 m: its weight equals the
@@ -220,6 +225,7 @@ def test_a_box_that_is_not_a_multiple_of_dp_weighs_its_own_volume():
     assert len(rows) == 9
     np.testing.assert_allclose([rows[0] - 0.3, 0.5 - rows[-1]], 0.1 / 9, rtol=1e-6)
 
+@pytest.mark.slow
 def test_a_stable_2d_box_rights_itself():
     """The light box of cases/validation/floating_still2d.yaml set rolling at 0.3 rad/s: stable
     (metacentric height 0.025 m, roll period about 1.3 s), the water's torque turns the roll back
@@ -236,6 +242,7 @@ def test_a_stable_2d_box_rights_itself():
     assert 0 < angle.max() < 0.05
 
 
+@pytest.mark.slow
 def test_a_3d_box_floats_at_its_draft_and_rights_itself():
     """3D: a 0.3 m x 0.3 m x 0.2 m box of density 500 placed at its Archimedes draft (0.1 m) in a
     0.8 m square tank of 0.3 m of water, dp = 0.05 (the draft is 2 dp), set rolling about x at

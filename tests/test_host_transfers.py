@@ -31,6 +31,7 @@ def transfers(monkeypatch):
     return count
 
 
+@pytest.mark.slow
 def test_advance_makes_as_many_host_transfers_for_100_steps_as_for_10(quiet, transfers):
     """Under mDBC, whose walls' update adds a pass a step (sph/mdbc.py): DBC's steps are a subset."""
     case = ts.load_case(case_path("dambreak2d.yaml"), {**quiet, "dp": 0.04, "physics.boundary": "mdbc"})
@@ -45,6 +46,7 @@ def test_advance_makes_as_many_host_transfers_for_100_steps_as_for_10(quiet, tra
     assert 0 < calls[10] <= 5  # the clock, the time step and the failure flag
 
 
+@pytest.mark.slow
 def test_a_gauge_time_reads_back_as_much_whatever_the_particle_count(quiet, transfers):
     """cases/dambreak2d.yaml's gauges (front, wall pressure, height, force on the obstacle) at
     dp 0.04, with the column as it is and twice as long (twice the water, more wall): as many

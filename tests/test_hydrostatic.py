@@ -15,6 +15,7 @@ def tank(request, still_water):
     return still_water(*request.param)
 
 
+@pytest.mark.slow
 def test_pressure_is_rho_g_depth(tank):
     """Tolerance rho0 g dp/2: a probe's kernel sum cannot place the water column better than half a
     particle spacing (98 Pa here, 2 % of the bottom pressure); under mDBC the wall sensors too."""
@@ -27,11 +28,13 @@ def test_pressure_is_rho_g_depth(tank):
         assert np.all(np.abs(measured - RHO0 * G * depth) < RHO0 * G * case.dp / 2), gauge.name
 
 
+@pytest.mark.slow
 def test_free_surface_stays_put(tank):
     case, _, data = tank
     assert np.all(np.abs(data["H"] - DEPTH) < case.dp / 2)
 
 
+@pytest.mark.slow
 def test_net_force_on_the_tank_is_the_weight_of_the_water(tank):
     _, sim, data = tank
     weight = RHO0 * G * DEPTH * WIDTH  # per metre of tank (2D)

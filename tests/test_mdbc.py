@@ -195,6 +195,7 @@ def test_a_sensor_on_a_face_above_the_water_reads_dry_and_one_in_a_corner_reads_
         assert offset_along_face(system[k], walls[k], normal) < 0.05 * h, g["name"]
 
 
+@pytest.mark.slow
 def test_still_water_presses_on_the_wall_face_with_rho_g_depth(still_water):
     """Still water 0.5 m deep under mDBC with Fourtakas' diffusion, after 1 s (conftest.still_water,
     the run test_hydrostatic.py checks too): each sensor on the floor and the side walls reads
@@ -208,6 +209,7 @@ def test_still_water_presses_on_the_wall_face_with_rho_g_depth(still_water):
         assert np.all(np.abs(late[sensor["name"]] / expected - 1) < 0.02), sensor["name"]
 
 
+@pytest.mark.slow
 def test_still_water_stays_in_a_tank_that_is_not_a_multiple_of_dp(quiet):
     """Still water filling cases/still_water.yaml's 1 m tank 0.5 m deep at dp 0.02959 (33.8 dp
     across) under mDBC with free slip, for 1 s: no particle leaves the tank. With the tank's floor
@@ -225,6 +227,7 @@ def test_still_water_stays_in_a_tank_that_is_not_a_multiple_of_dp(quiet):
     assert water[:, 1].min() > 0 and water[:, 0].min() > 0 and water[:, 0].max() < 1.0
 
 
+@pytest.mark.slow
 def test_a_turning_flap_turns_its_mirror_offsets_with_it(quiet):
     """A flap hinged at the floor: after 0.3 s every particle's offset is its first one turned by
     the flap's angle (bodies.csv's rotation), so the mirror nodes stay across its faces."""
@@ -266,6 +269,7 @@ def test_a_symmetric_body_gets_symmetric_mirrors_through_its_corners():
     assert np.all((np.linalg.norm(wall, axis=1) > 0) == (near_face < reach))
 
 
+@pytest.mark.slow
 def test_a_floating_box_under_mdbc_turns_its_mirrors_rights_itself_and_floats_at_its_draft(quiet):
     """The light box of cases/validation/floating_still2d.yaml under mDBC, set rolling at 0.3 rad/s:
     every particle's mirror offset is its first one turned by the box's angle, the water's torque
@@ -300,6 +304,7 @@ def run_cli(*args):
     assert result.returncode == 0, result.stderr[-2000:]
 
 
+@pytest.mark.slow
 def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
     """0 -> 0.3 s against 0 -> 0.15 s and a resume to 0.3 s, with no-slip walls: the wall densities
     and the velocity each wall shows the fluid (part of the checkpoint: a gauge between steps

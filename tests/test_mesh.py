@@ -99,6 +99,7 @@ def test_a_box_written_as_stl_gets_the_mirror_nodes_of_the_same_box_entry(tmp_pa
                                atol=1e-7)
 
 
+@pytest.mark.slow
 def test_a_mesh_spheres_mirror_nodes_lie_across_its_surface_along_the_radius(tmp_path):
     """A sphere's shell under mDBC: each particle within the kernel's reach of the surface has its
     node across the nearest facet, as far outside as it is inside: twice its depth to the facets'
@@ -161,6 +162,7 @@ def test_degenerate_triangles_are_skipped_with_a_warning(tmp_path):
     assert len(body_points(case, 0)) == 8 ** 3
 
 
+@pytest.mark.slow
 def test_water_poured_around_a_mesh_pier_stays_out_of_it(tmp_path):
     import taichisph as ts
 
@@ -360,6 +362,7 @@ def test_flip_only_on_an_open_sheet(tmp_path):
         case3d([water, {"boundary": {"box": {"min": [0.1, 0.1, 0.1], "max": [0.4, 0.4, 0.4]}, "flip": True}}])
 
 
+@pytest.mark.slow
 def test_a_moving_mesh_and_a_floating_mesh_run_like_the_same_boxes(tmp_path):
     """The shape changes only which particles there are: a paddle and a floating block written as
     STL move, step for step, exactly as the same `box` entries do."""

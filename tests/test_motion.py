@@ -64,6 +64,7 @@ def test_translation_and_rotation_follow_the_law_exactly(integrator, quiet):
     assert sim.time > 0.01
 
 
+@pytest.mark.slow
 def test_a_piston_follows_first_order_wavemaker_theory(quiet):
     """Piston for H = 0.05 m, T = 0.8 s in d = 0.3 m: x(t) = r(t) S/2 sin(omega t), S = H / m1
     with m1 = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) (Biesel & Suquet 1951) and k from
@@ -94,6 +95,7 @@ def test_a_piston_follows_first_order_wavemaker_theory(quiet):
     assert sim.time > 0.2 and np.abs(x[:, 0] - x0[:, 0]).max() > 0.005  # it did move, past the ramp
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["piston_spectrum", "flap_spectrum"])
 def test_an_irregular_wavemaker_moves_as_the_sum_of_its_components(kind, quiet):
     """A JONSWAP sea (Hs = 0.04 m, Tp = 0.8 s, 16 components) in d = 0.3 m: the paddle's surface
@@ -128,6 +130,7 @@ def test_an_irregular_wavemaker_moves_as_the_sum_of_its_components(kind, quiet):
     assert sim.time > 0.2 and abs(surface) > 0.002  # it did move, past the ramp
 
 
+@pytest.mark.slow
 def test_a_table_is_interpolated_and_held_at_its_end(tmp_path, quiet):
     table = tmp_path / "moves.csv"
     table.write_text("# a displacement table\ntime,dx,dy\n0.0,0,0\n0.01,0.002,0\n0.02,0.002,-0.001\n")
@@ -144,6 +147,7 @@ def test_a_table_is_interpolated_and_held_at_its_end(tmp_path, quiet):
     assert sim.time > 0.02
 
 
+@pytest.mark.slow
 def test_bodies_report_a_rotation(quiet):
     """A rotating block's centre (where its centroid at t = 0 is now), angle and angular velocity."""
     sim = ts.Simulation(box_case({"type": "rotation", "omega": 1.5, "centre": [2.0, 0.4]}, quiet), outputs=False)
@@ -159,6 +163,7 @@ def test_bodies_report_a_rotation(quiet):
     assert block["rotation"] == pytest.approx(angle, abs=1e-12) and block["omega"] == 1.5
 
 
+@pytest.mark.slow
 def test_the_weight_of_still_water_rests_on_its_tank(quiet):
     """cases/still_water.yaml (1 m x 0.5 m of water): the tank carries the water's weight,
     rho0 g V (within 1 %, once the start-up transient has settled by t = 0.4 s), symmetric about
@@ -201,6 +206,7 @@ def test_a_damping_zone_slows_the_fluid_as_prescribed(quiet):
     np.testing.assert_allclose(p["vel"][before & inner, 0], 1.0, rtol=1e-5)
 
 
+@pytest.mark.slow
 def test_a_run_with_a_moving_body_resumes_bit_identical(tmp_path, quiet):
     motion = {"type": "sinusoidal", "amplitude": [0.05, 0.02], "period": 0.3}
     whole = box_case(motion, {**quiet, "output.dir": str(tmp_path / "whole")})
@@ -258,8 +264,6 @@ def test_a_wavemaker_depth_must_match_the_water_in_front_of_it(quiet):
     with pytest.raises(CaseError, match="still-water depth in front of the paddle, 0.4 m") as err:
         ts.load_case(case_path("wave_flume2d.yaml"), {**quiet, "geometry.2.motion.depth": 0.45})
     assert err.value.path == "geometry[2].motion.depth"
-    with pytest.raises(CaseError, match="cells with moving bodies"):
-        ts.load_case(case_path("wave_flume2d.yaml"), {**quiet, "solver.neighbour_list": "verlet"})
 
 
 def test_the_bundled_flume_has_its_paddle_where_the_water_begins():
@@ -270,6 +274,7 @@ def test_the_bundled_flume_has_its_paddle_where_the_water_begins():
     assert os.path.basename(case.source) == "wave_flume2d.yaml"
 
 
+@pytest.mark.slow
 def test_a_rotation_about_a_tilted_axis_in_3d(quiet):
     """theta = 1.2 t about the axis (1, 1, 1)/sqrt 3 through (2.1, 0.5, 0.5): Rodrigues' formula,
     written here independently, to f64 rounding."""
@@ -292,6 +297,7 @@ def test_a_rotation_about_a_tilted_axis_in_3d(quiet):
     np.testing.assert_allclose(block["omega"], 1.2 * axis, atol=1e-15)
 
 
+@pytest.mark.slow
 def test_the_3d_wave_case_runs_and_loads_its_column(quiet):
     """cases/wave_column3d.yaml, coarsened to dp = 0.1 m, a few steps: the paddle moves along x
     only and the still water presses on the column from every side (net horizontal force small

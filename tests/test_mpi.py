@@ -21,9 +21,11 @@ from taichisph.output import checkpoint
 mpi4py = pytest.importorskip("mpi4py", reason="multi-process runs need pip install 'taichisph[mpi]'")
 
 CASE = case_path("dambreak2d.yaml")
-# dp = 0.04 m: 2,043 particles; the front runs from 1 m to the domain's end at x = 1.5 m (the tank
-# goes on) by about t = 0.24 s, where fluid particles start to leave the domain and are excluded
+# dp = 0.04 m; the front runs from 1 m over the obstacle (moved to x = 1.2-1.4 m, inside the
+# shortened domain) to the domain's end at x = 1.5 m (the tank goes on) by about t = 0.24 s, where
+# fluid particles start to leave the domain and are excluded
 SETTINGS = ["--set", "dp=0.04", "--set", "domain.max=[1.5,3.0]", "--set", "solver.max_excluded=0.5",
+            "--set", "geometry.2.boundary.box.min=[1.2,0]", "--set", "geometry.2.boundary.box.max=[1.4,0.2]",
             "--set", "gauges.1.at=[1.0,0.05]", "--set", "gauges.2.at=[0.5]",  # P1, H1 where the water is
             "--set", "solver.precision=f64", "--set", "time.output_every=0.04",
             "--set", "output.frames=false", "--set", "output.vtk=false",
@@ -105,6 +107,7 @@ def runs(tmp_path_factory):
             "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
 
 
+@pytest.mark.slow
 def test_two_ranks_hold_every_particle_once_and_lose_only_the_excluded(runs):
     """Every id at most once at every output, and the same ids as on one rank; the particles that
     went missing are as many as the run reports excluded, and each was last seen within a frame's
@@ -146,6 +149,7 @@ def vtk_series(out_dir):
     return series
 
 
+@pytest.mark.slow
 def test_each_rank_writes_its_own_particles_and_rank_0_the_files_that_join_them(runs):
     """Two ranks: every HDF5 frame and checkpoint comes in one part per rank, joined by the main
     file (HDF5 virtual datasets; the checkpoint's part count); every VTK output is a .pvtu over
@@ -166,6 +170,7 @@ def test_each_rank_writes_its_own_particles_and_rank_0_the_files_that_join_them(
         np.testing.assert_array_equal(joined["pos"], frame["pos"].astype(np.float32))
 
 
+@pytest.mark.slow
 def test_two_ranks_give_the_bits_of_one(runs):
     for a, b in zip(runs["one"], runs["two"]):
         assert a["time"] == b["time"]
@@ -173,6 +178,7 @@ def test_two_ranks_give_the_bits_of_one(runs):
             np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
 
 
+@pytest.mark.slow
 def test_two_ranks_give_the_gauges_of_one(runs):
     one, two = runs["one_gauges"], runs["two_gauges"]
     one = one[: len(two)]
@@ -185,6 +191,7 @@ def test_two_ranks_give_the_gauges_of_one(runs):
         np.testing.assert_allclose(two[name], one[name], rtol=0, atol=1e-12 * scale)
 
 
+@pytest.mark.slow
 def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
     """The domain (1.5 m x 3 m) is cut along its longest axis, y. Count balancing: as the column
     collapses, the fluid's median height falls and the face with it; each rank keeps about half
@@ -199,6 +206,7 @@ def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
     assert np.all(np.abs(share - 0.5) < 0.1), share
 
 
+@pytest.mark.slow
 def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
     """parallel.balance: time (the default), on three ranks: faces follow the measured PI times
     (they moved), and the particles stay those of one rank."""
@@ -212,6 +220,7 @@ def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
             np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
 
 
+@pytest.mark.slow
 def test_four_ranks_keep_the_bits_of_one(runs):
     """Four ranks (two middle slabs side by side, each with halos and migrants on both sides),
     faces moved by time balancing: the particles of one rank."""
@@ -225,6 +234,7 @@ def test_four_ranks_keep_the_bits_of_one(runs):
             np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
 
 
+@pytest.mark.slow
 def test_a_run_resumes_on_one_rank_from_two_ranks_checkpoint(runs):
     """The checkpoint of 2 ranks is the checkpoint of 1: resumed on 1 rank, the same bits."""
     for a, b in zip(runs["one"], runs["resumed"]):
@@ -240,6 +250,7 @@ def test_a_run_resumes_on_one_rank_from_two_ranks_checkpoint(runs):
         np.testing.assert_array_equal(joined["id"], frame["id"])
 
 
+@pytest.mark.slow
 def test_a_run_resumed_on_as_many_ranks_takes_up_the_faces_where_it_stopped(runs):
     """Two ranks' checkpoint keeps their faces, and two ranks resumed from it start from them, not
     from the build's (0.98 m: by t = 0.28 s the water has sunk and the face with it), so each
@@ -259,6 +270,7 @@ def test_a_run_resumed_on_as_many_ranks_takes_up_the_faces_where_it_stopped(runs
             np.testing.assert_array_equal(frame[key], one[frame["time"]][key], err_msg=f"{key} at {frame['time']}")
 
 
+@pytest.mark.slow
 def test_a_slab_the_water_fills_sheds_particles_before_its_slots_run_out(runs, tmp_path):
     """Two ranks with slots for 1.2 times their largest share at the start and no balancing: the
     collapsing column fills the lower slab (whose rank ran out of slots and stopped the run
@@ -278,6 +290,29 @@ def test_a_slab_the_water_fills_sheds_particles_before_its_slots_run_out(runs, t
             np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
 
 
+def test_a_short_run_on_two_ranks_gives_the_bits_of_one(tmp_path):
+    """The fast tier's multi-process run: 0.02 s of the dam break at dp = 0.08 m on two ranks, the
+    particles bit for bit those of the same run in this process."""
+    import taichisph as ts
+    from taichisph.config.case import parse_override
+
+    coarse = ["--set", "dp=0.08", "--set", "time.output_every=0.02", "--set", "output.hdf5=true"]
+    out = str(tmp_path / "two")
+    run = taichisph("run", CASE, *SETTINGS, *coarse, "--end", "0.02", "--ranks", "2", "--set", f"output.dir={out}",
+                    timeout=120)
+    assert run.returncode == 0, run.stderr
+    two = last_frame(os.path.join(out, "dambreak2d.h5"))
+    args = SETTINGS + coarse
+    overrides = dict(parse_override(value) for flag, value in zip(args, args[1:]) if flag == "--set")
+    overrides.update({"solver.arch": "cpu", "solver.threads": 1, "output.dir": str(tmp_path / "one")})
+    sim = ts.Simulation(ts.load_case(CASE, overrides), outputs=False)
+    sim.run(until=0.02)
+    one = by_id(sim.particles())
+    assert len(one["id"]) > 500
+    for key in ("pos", "vel", "rho", "id"):
+        np.testing.assert_array_equal(two[key], one[key], err_msg=key)
+
+
 def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
     """Rank 0 (the one that writes) cannot write its first frame; rank 1 is already waiting in
     the first gauge reduction: the run must end with rank 0's message, not hang."""
@@ -289,6 +324,7 @@ def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
     assert "rank 0 of 2: error: IsADirectoryError" in result.stderr, result.stderr[-2000:]
 
 
+@pytest.mark.slow
 def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
     """The wave flume's piston on 1 and 2 ranks (slabs along x, the paddle moving on rank 0): the
     same particles to the bit, the same paddle motion in bodies.csv and its
@@ -318,6 +354,7 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
     np.testing.assert_allclose(bodies_two["paddle_Fx"], bodies_one["paddle_Fx"], rtol=0, atol=1e-11 * scale)
 
 
+@pytest.mark.slow
 def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
     """A box dropped into a tank (test_floating.dropped_box) on 1 and 2 ranks, the slab face
     through the box: its loads are sums of whole quanta (bodies/floating.py), so the two ranks' partial

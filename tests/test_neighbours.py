@@ -16,6 +16,7 @@ def random_cloud_case(dim, cell, quiet):
     return case_from_dict(raw, overrides=quiet)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("dim", [2, 3])
 @pytest.mark.parametrize("cell", ["2h", "h"])
 def test_cell_list_matches_brute_force(dim, cell, quiet):
@@ -122,6 +123,7 @@ def test_periodic_neighbours_match_minimum_image_brute_force(dim, periodic, cell
     np.testing.assert_array_equal(id_sum.to_numpy()[:n_live], (near * pid[None, :]).sum(1))
 
 
+@pytest.mark.slow
 def test_particles_wrap_through_periodic_faces(quiet):
     raw = {"dim": 2, "dp": 0.05, "domain": {"min": [0, 0], "max": [1, 1], "periodic": ["x"]},
            "physics": {"gravity": [0.0, 0.0], "speed_of_sound": 10.0}, "time": {"end": 0.1},

@@ -24,6 +24,7 @@ def finished_run(tmp_path_factory):
     return case, sim, out
 
 
+@pytest.mark.slow
 def test_vtk_series_opens_as_one_dataset(finished_run):
     case, sim, out = finished_run
     root = ET.parse(out / f"{case.name}.pvd").getroot()

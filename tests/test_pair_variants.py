@@ -37,17 +37,21 @@ VARIANTS = {"symmetric": {"solver.pairs": "symmetric"},
             "symmetric verlet": {"solver.neighbour_list": "verlet", "solver.pairs": "symmetric"}}
 
 
-@pytest.mark.parametrize("variant", VARIANTS)
+SLOW = pytest.mark.slow  # the fast tier keeps symmetric pairs and Verlet lists on the first case
+
+
+@pytest.mark.parametrize("variant", ["symmetric", "verlet", pytest.param("classic verlet", marks=SLOW),
+                                     pytest.param("symmetric verlet", marks=SLOW)])
 @pytest.mark.parametrize("path, overrides, setup, steps", [
     ("dambreak2d.yaml", {"dp": 0.04, "physics.kernel": "cubic"}, None, 100),
-    ("dambreak2d.yaml", {"dp": 0.04, "physics.density_diffusion.type": "fourtakas",
-                         "physics.viscosity.type": "laminar_sps"}, None, 100),
-    ("validation/poiseuille.yaml", {}, None, 100),
+    pytest.param("dambreak2d.yaml", {"dp": 0.04, "physics.density_diffusion.type": "fourtakas",
+                                     "physics.viscosity.type": "laminar_sps"}, None, 100, marks=SLOW),
+    pytest.param("validation/poiseuille.yaml", {}, None, 100, marks=SLOW),
     # a piston ramping up and a free box: mDBC, laminar viscosity, Fourtakas' diffusion
-    ("floating_box2d.yaml", {"dp": 0.04}, None, 100),
+    pytest.param("floating_box2d.yaml", {"dp": 0.04}, None, 100, marks=SLOW),
     # strong shifting (A = -50) amplifies rounding differences: 1e-13 at step 10 grew to 1e-6 by
     # step 70 (Verlet lists against cells, measured): compare at step 20
-    ("validation/taylor_green.yaml", {"dp": 0.04}, taylor_green, 20),
+    pytest.param("validation/taylor_green.yaml", {"dp": 0.04}, taylor_green, 20, marks=SLOW),
 ])
 def test_variants_give_the_default_forces(quiet, path, overrides, setup, steps, variant):
     default = forces_after(path, overrides, quiet, {}, steps, setup)
@@ -58,6 +62,7 @@ def test_variants_give_the_default_forces(quiet, path, overrides, setup, steps, 
         np.testing.assert_allclose(other[name], value, rtol=0, atol=1e-9 * scale, err_msg=name)
 
 
+@pytest.mark.slow
 def test_verlet_lists_are_rebuilt_when_particles_move(quiet):
     """Improved lists: rebuilt once some particle has moved half the skin (a falling column moves,
     so more than the first build within 300 steps, far fewer than 300); classic: every C steps."""

@@ -26,6 +26,7 @@ WALLS = {"dbc": ({}, 0.5, 0.05),
          "mdbc-no_slip": ({"physics.boundary": "mdbc", "physics.wall_velocity": "no_slip"}, 0.0, 0.03)}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("walls", list(WALLS))
 def test_poiseuille_profile_follows_the_series_solution(quiet, walls):
     physics, outside, tolerance = WALLS[walls]
@@ -45,6 +46,7 @@ def test_poiseuille_profile_follows_the_series_solution(quiet, walls):
     assert u.max() == pytest.approx(u_steady, rel=tolerance)
 
 
+@pytest.mark.slow
 def test_free_slip_plates_let_the_water_slide_as_a_plug(quiet):
     """mDBC with free-slip wall velocities: the plates exert no shear, so the body force
     accelerates all the water alike, u = F t (no-slip plates would hold the middle to half of

@@ -24,6 +24,7 @@ def test_every_run_matches_its_committed_hash():
     assert "all hashes equal" in run.stdout
 
 
+@pytest.mark.slow
 def test_a_run_whose_state_changed_is_reported(tmp_path):
     with open(os.path.join(ROOT, "tools", "regression_hashes.json")) as f:
         committed = json.load(f)

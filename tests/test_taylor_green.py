@@ -15,6 +15,7 @@ from conftest import case_path, fluid_block
 U, RE = 1.0, 100.0
 
 
+@pytest.mark.slow
 def test_taylor_green_vortex_decays_at_the_viscous_rate(quiet):
     case = ts.load_case(case_path("validation/taylor_green.yaml"), overrides=quiet)
     sim = ts.Simulation(case, outputs=False)

@@ -125,6 +125,7 @@ def test_under_mdbc_the_ground_mirrors_across_its_surface(tmp_path):
 
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("wall_velocity", ["free_slip", "body"])
 def test_water_slides_over_free_slip_ground(tmp_path, wall_velocity):
     """A layer of water 0.2 m deep set sliding at 1 m/s over flat ground under mDBC (artificial

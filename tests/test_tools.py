@@ -10,6 +10,7 @@ import pytest
 from conftest import ROOT
 
 
+@pytest.mark.slow
 def test_validate_writes_a_report(tmp_path):
     run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "validate.py"), "--quick", "--no-plots",
                           "poiseuille", "--out", str(tmp_path)], capture_output=True, text=True, timeout=600)
@@ -19,6 +20,7 @@ def test_validate_writes_a_report(tmp_path):
     assert "error =" in report
 
 
+@pytest.mark.slow
 def test_bench_prints_particle_steps_per_second():
     run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "bench.py"), "--sizes", "8000",
                           "--threads", "1", "--steps", "2"], capture_output=True, text=True, timeout=600)
@@ -30,6 +32,7 @@ def test_bench_prints_particle_steps_per_second():
     assert 0 <= steal <= 100 and cpu_rate > 0
 
 
+@pytest.mark.slow
 def test_bench_study_writes_every_variant(tmp_path):
     """The study at one small size, one round: a CSV row per variant, speedups relative to the
     unoptimised version (1 for itself, by wall and by CPU time)."""
@@ -58,6 +61,7 @@ print(f"Run took: {{0.01 * steps:.5f}} secs")
 """
 
 
+@pytest.mark.slow
 def test_versus_pysph_reads_the_reference_rate(tmp_path):
     """tools/versus_pysph.py against a stand-in for `pysph` that reports 1,000 particles and 0.01 s
     a step: its wall rate is 1000 x (25 - 5) / (0.25 - 0.05) = 100,000 particle-steps/s."""
@@ -165,6 +169,7 @@ def test_record_means_average_a_run_as_the_spheric2_record_is_averaged():
     assert np.array_equal(kept["ramp"], coarse["ramp"][1:])  # t = 0 is before the first bin
 
 
+@pytest.mark.slow
 def test_gpu_check_script_runs_smoke_test_only(tmp_path):
     """A smoke test of tools/gpu_check.py, not a GPU check: with no GPU here its dry run compares
     the CPU with itself, which proves only that every line of the script runs and that it says so."""

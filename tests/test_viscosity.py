@@ -45,6 +45,7 @@ def sps_lattice(quiet):
                                        "density_diffusion": {"type": "none"}})
 
 
+@pytest.mark.slow
 def test_sub_particle_stress_of_a_shear_and_of_an_expansion(quiet):
     """Dalrymple & Rogers' closure (sph/sps.py) on linear velocity fields, where the SPH velocity
     gradient is exact on a lattice away from its edges: a shear u = (g y, 0) has S_xy = g/2, |S| = g,

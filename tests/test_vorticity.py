@@ -68,6 +68,7 @@ def test_colour_maps_run_from_end_to_end():
     assert vort.values({"vorticity": np.array([[1.0, 2.0, 3.0]])})[0] == 2.0  # the side view's axis
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("field", ["pressure", "vorticity"])
 def test_frames_of_other_fields_are_written(field, quiet):
     case = ts.load_case(case_path("dambreak2d.yaml"),

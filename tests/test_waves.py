@@ -102,6 +102,7 @@ def flume(tmp_path_factory):
         out / "bodies.csv", delimiter=",", names=True)
 
 
+@pytest.mark.slow
 def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(flume):
     """At one wavelength, once the ramp's front has passed (t >= 4.2 s): the mean period over the
     last two within 1 % of the paddle's 1.4 s (single periods jitter by 1.5 % at this coarse
@@ -120,6 +121,7 @@ def test_waves_one_wavelength_away_have_the_paddles_period_and_about_its_height(
     assert 0.088 < height < 0.105, height
 
 
+@pytest.mark.slow
 def test_the_paddle_moves_with_the_wavemakers_stroke(flume):
     """After the ramp the paddle swings by the stroke S = H / m1 of first-order theory."""
     _, bodies = flume
