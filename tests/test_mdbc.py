@@ -308,7 +308,7 @@ def run_cli(*args):
 def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
     """0 -> 0.3 s against 0 -> 0.15 s and a resume to 0.3 s, with no-slip walls: the wall densities
     and the velocity each wall shows the fluid (part of the checkpoint: a gauge between steps
-    reads it); with laminar + SPS viscosity, whose stresses the next PI reads (sph/sps.py), so
+    reads it); with laminar + SPS viscosity, whose stresses the next PI reads (sph/viscosity/laminar_sps.py), so
     they are in the checkpoint too. C_s = 1 (not 0.12) makes the stresses move the water by more
     than f32 rounding in one step, so that a resume that lost them would show."""
     sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",

@@ -331,7 +331,7 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
     force to rounding (partial sums over ranks). Under mDBC the walls' copies near the face take
     their densities and, with no-slip walls, the velocities they show from their mirror nodes'
     fluid, within the wider halo; the sub-particle stresses of laminar + SPS viscosity come to
-    the ghosts with every halo refresh (sph/sps.py). (The dam break above has DBC walls.)"""
+    the ghosts with every halo refresh (sph/viscosity/laminar_sps.py). (The dam break above has DBC walls.)"""
     flume = case_path("wave_flume2d.yaml")
     sets = ["--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",
             "--set", "physics.viscosity.type=laminar_sps",

@@ -47,7 +47,7 @@ def sps_lattice(quiet):
 
 @pytest.mark.slow
 def test_sub_particle_stress_of_a_shear_and_of_an_expansion(quiet):
-    """Dalrymple & Rogers' closure (sph/sps.py) on linear velocity fields, where the SPH velocity
+    """Dalrymple & Rogers' closure (sph/viscosity/laminar_sps.py) on linear velocity fields, where the SPH velocity
     gradient is exact on a lattice away from its edges: a shear u = (g y, 0) has S_xy = g/2, |S| = g,
     so tau_xy/rho = (C_s dp)^2 g^2 and tau_xx/rho = tau_yy/rho = -2/3 C_I dp^2 g^2; an expansion
     u = e (x, y) has S = e I, |S| = 2 e, tau_xx/rho = nu_t (2 e - 4/3 e) - 2/3 C_I dp^2 4 e^2.

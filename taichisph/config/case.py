@@ -14,6 +14,7 @@ import yaml
 
 from .floating import BODY_KEYS, FLOATING, check_floating
 from .mesh import MeshEntry, TerrainEntry, check_closed
+from .models import VISCOSITY
 from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from ..geometry.particles import default_layers
 from ..geometry.shapes import make_shape
@@ -115,18 +116,7 @@ SCHEMA = Section({
                                     "face, its normal part mirrored: no shear, no flow through the wall)"),
         "kernel": Choice(["wendland", "cubic"], "wendland",
                          doc="Wendland C2 (1995) or the cubic B-spline with Monaghan's (2000) tensile correction"),
-        "viscosity": Section({
-            "type": Choice(["artificial", "laminar", "laminar_sps"], "artificial",
-                           doc="Monaghan (1992) artificial viscosity, Morris et al. (1997) laminar, or laminar "
-                               "with the sub-particle scale turbulence of Dalrymple & Rogers (2006)"),
-            "alpha": Number(0.1, low=0, doc="artificial viscosity coefficient"),
-            "nu": Number(1e-6, low=0, doc="kinematic viscosity [m^2/s] (laminar, laminar_sps)"),
-            "smagorinsky": Number(0.12, low=0, doc="Smagorinsky constant C_s: eddy viscosity (C_s dp)^2 |S| "
-                                                   "(laminar_sps)"),
-            "blin": Number(0.0066, low=0, doc="Blin et al.'s constant C_I of the isotropic stress "
-                                              "(2/3) C_I dp^2 |S|^2 (laminar_sps)"),
-            "boundary_factor": Number(1.0, low=0, doc="viscosity on fluid-wall pairs, x this"),
-        }, default={}, doc="the viscous term of the momentum equation"),
+        "viscosity": VISCOSITY,
         "density_diffusion": Section({
             "type": Choice(["molteni", "fourtakas", "none"], "molteni",
                            doc="delta-SPH of Molteni & Colagrossi (2009), or Fourtakas et al. (2019) "

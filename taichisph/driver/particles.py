@@ -8,6 +8,7 @@ from ..parallel.build import BuildSummary, Census
 from ..parallel.slabs import plan_slabs, slab_axis
 from ..sph.params import grid_bounds
 from ..sph.state import ParticleState
+from ..sph.viscosity import MODELS as VISCOSITY_MODELS
 
 
 def partition(comm, case, params, real):
@@ -18,7 +19,7 @@ def partition(comm, case, params, real):
     shifting = params.shift_coef != 0
     options = dict(shifting=shifting, layout=case.solver.layout,
                    reference=any(moves(b) for b in case.geometry), slip=params.wall_velocity != "body",
-                   sps=params.viscosity == "laminar_sps")
+                   sps=VISCOSITY_MODELS[params.viscosity].stress)
     if comm is None:
         particles = build_particles(case)
         summary = BuildSummary.of(case, particles)

@@ -91,7 +91,7 @@ class Probes:
         s, f = self.state, self.forces
         vw = s.mass[j] / s.rho[j] * f.kernel.w(r2)
         sums.weight += vw
-        sums.press += vw * f.pressure(s.rho[j])
+        sums.press += vw * f.eos.pressure(s.rho[j])
         sums.vel += vw * s.vel[j]
 
     @ti.func

@@ -14,7 +14,7 @@ role bits).
   particle-id order, so a refresh sends only the moving fields, slot to slot, with no ids.
 - PI (`interact`): the first PI after NL sees fresh ghosts; any later one in the step (the
   symplectic corrector's) refreshes positions, velocities and densities (and sub-particle
-  stresses, sph/sps.py) first, overlapped with the interior particles' PI: post the exchange,
+  stresses, sph/viscosity/laminar_sps.py) first, overlapped with the interior particles' PI: post the exchange,
   evaluate the particles with no ghost in reach, wait, evaluate the particles next to the faces.
 - The time step is the global minimum (the PI maxima are reduced over ranks), exclusions and
   boundary failures are counted globally, gauges are summed over ranks (each probe point is

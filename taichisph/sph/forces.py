@@ -13,11 +13,10 @@ order, so not bit-reproducible.
 
 - Momentum: dv_a/dt = -sum_b m_b ((P_a + P_b)/(rho_a rho_b) + Pi_ab) grad_a W_ab
   (+ the tensile correction of Monaghan 2000 for the cubic spline)
-- Artificial viscosity (Monaghan 1992): Pi_ab = -alpha cbar mu_ab / rhobar for v_ab.r_ab < 0,
-  mu_ab = h v_ab.r_ab / (r^2 + eta^2); or laminar viscosity (Morris et al. 1997):
-  + sum_b m_b 4 nu (r_ab . grad_a W_ab) v_ab / ((rho_a + rho_b)(r^2 + eta^2)),
-  and with `laminar_sps` the sub-particle stress + sum_b m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . grad_a W_ab
-  (sph/sps.py, which also says what the strain rate each PI measures is)
+- The viscous term: the viscosity model's (sph/viscosity/: Monaghan's artificial viscosity Pi_ab in
+  the bracket above, or Morris et al.'s laminar term); a model that carries a sub-particle stress
+  adds + sum_b m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . grad_a W_ab, and PI measures the strain rate it
+  needs (sph/viscosity/laminar_sps.py says which)
 - Continuity: drho_a/dt = rho_a sum_b (m_b/rho_b) v_ab . grad_a W_ab
   + 2 delta h c0 sum_b (rho_a - rho_b) (r_ab . grad_a W_ab)/(r^2 + eta^2) m_b/rho_b (Molteni &
   Colagrossi 2009; fluid-fluid pairs only), optionally less its hydrostatic part (Fourtakas et al. 2019)
@@ -33,7 +32,7 @@ from .state import GHOST, SEND
 from .cells import BOUNDARY_GROUP, FLUID_GROUP
 from .kernels import make_kernel
 from .neighbours import Neighbours
-from .sps import SubParticleStress
+from .eos import Tait
 from .tensors import sym_dot, sym_outer, sym_size
 
 ACC2, MU, VEL2 = 0, 1, 2  # slots of Interaction.stats
@@ -42,9 +41,10 @@ ALL, INTERIOR, FACE = 0, 1, 2  # which owned particles `compute` evaluates (para
 
 @ti.data_oriented
 class Interaction:
-    def __init__(self, state, grid, params, verlet=None, floating=None):
-        """`verlet`: a VerletList to walk instead of the cell rows (sph/verlet_lists.py), or None;
-        `floating`: the floating bodies (bodies/floating.py), whose particles get forces every PI."""
+    def __init__(self, state, grid, params, viscosity, verlet=None, floating=None):
+        """`viscosity`: the viscosity model (sph/viscosity/); `verlet`: a VerletList to walk instead
+        of the cell rows (sph/verlet_lists.py), or None; `floating`: the floating bodies
+        (bodies/floating.py), whose particles get forces every PI."""
         self.state, self.grid, self.p = state, grid, params
         self.floating = floating
         self.has_floating = floating is not None and floating.active
@@ -53,12 +53,10 @@ class Interaction:
         self.support2 = (2.0 * params.h) ** 2
         self.neighbours = Neighbours(state, grid, self.support2, verlet)
         self.h, self.eta2 = params.h, params.eta2
-        self.rho0, self.inv_rho0, self.gamma = params.rho0, 1.0 / params.rho0, params.gamma
-        self.c0, self.eos_b = params.c0, params.eos_b
-        self.alpha = params.alpha if params.viscosity == "artificial" else 0.0
-        self.laminar_4nu = 4.0 * params.nu if params.viscosity in ("laminar", "laminar_sps") else 0.0
-        self.sps = params.viscosity == "laminar_sps"
-        self.stress = SubParticleStress(state, params) if self.sps else None
+        self.rho0 = params.rho0
+        self.eos = Tait(params)
+        self.viscosity = viscosity
+        self.sps = viscosity.stress  # PI measures the strain rate and applies the model's stress
         self.n_sym = sym_size(params.dim)
         self.visc_boundary = params.visc_boundary
         self.shifting = params.shift_coef != 0
@@ -83,26 +81,7 @@ class Interaction:
     def _eval_w(self, r2: float, out: ti.template()):
         out[None] = self.kernel.w(r2)
 
-    # ------------------------------------------------------------------ equation of state
-    @ti.func
-    def density_ratio_power(self, rho, exponent: ti.template()):
-        x = rho * self.inv_rho0
-        value = 0.0
-        if ti.static(self.gamma == 7.0):  # (rho/rho0)^7 and ^3 by multiplication
-            x2 = x * x
-            value = x2 * x if ti.static(exponent == 3) else x2 * x2 * x2 * x
-        else:
-            value = ti.pow(x, (self.gamma - 1.0) * 0.5 if ti.static(exponent == 3) else self.gamma)
-        return value
-
-    @ti.func
-    def pressure(self, rho):
-        return self.eos_b * (self.density_ratio_power(rho, 7) - 1.0)
-
-    @ti.func
-    def sound_speed(self, rho):
-        return self.c0 * self.density_ratio_power(rho, 3)
-
+    # ------------------------------------------------------------------ pair terms
     @ti.func
     def density_jump(self, rho_a, rho_b, r):
         """rho_a - rho_b for Molteni's diffusion; Fourtakas et al. (2019) subtract the hydrostatic
@@ -122,14 +101,15 @@ class Interaction:
     # ------------------------------------------------------------------ one pair
     @ti.func
     def momentum_pair(self, r, r2, fac, v_ab, rho_a, press_a, c_a, j, visc_scale: ti.template()):
-        """dv_a/dt from neighbour j, and mu_ab (for the time step); `visc_scale` multiplies the
-        viscous term (DualSPHysics' ViscoBoundFactor for fluid-boundary pairs). 1/rho_b is taken
+        """dv_a/dt from neighbour j (the pressure term, and the viscosity model's), and mu_ab (for
+        the time step); `visc_scale` multiplies the viscous term (DualSPHysics' ViscoBoundFactor for
+        fluid-boundary pairs). 1/rho_b is taken
         once: the divisions by rho_a rho_b and rho_b^2 become products (and the caller's m_b/rho_b
         shares it), a few percent of PI on the comparison case."""
         s = self.state
         rho_b = s.rho[j]
         inv_rho_a, inv_rho_b = 1.0 / rho_a, 1.0 / rho_b
-        press_b = self.pressure(rho_b)
+        press_b = self.eos.pressure(rho_b)
         vr = v_ab.dot(r)
         mu = self.h * vr / (r2 + self.eta2)
         prs = (press_a + press_b) * inv_rho_a * inv_rho_b
@@ -137,13 +117,7 @@ class Interaction:
             fab = self.kernel.w(r2) * self.inv_w_dp
             fab = fab * fab
             prs += fab * fab * (self.tensile_term(press_a, inv_rho_a) + self.tensile_term(press_b, inv_rho_b))
-        visc = 0.0
-        if ti.static(self.alpha > 0):
-            c_b = self.sound_speed(rho_b)
-            visc = -visc_scale * self.alpha * (c_a + c_b) * ti.min(mu, 0.0) / (rho_a + rho_b)  # /2 over /2
-        dv = -s.mass[j] * (prs + visc) * fac * r
-        if ti.static(self.laminar_4nu > 0):
-            dv += visc_scale * s.mass[j] * self.laminar_4nu * fac * r2 / ((rho_a + rho_b) * (r2 + self.eta2)) * v_ab
+        dv = self.viscosity.momentum(prs, r, r2, fac, v_ab, rho_a, rho_b, c_a, mu, s.mass[j], visc_scale)
         return dv, mu
 
     # ------------------------------------------------------------------ kernels
@@ -159,7 +133,7 @@ class Interaction:
     @ti.func
     def stress_term(self, tau, j, fac, r):
         """dv_a/dt from neighbour j's side of the sub-particle stress: m_b tau . grad_a W_ab, with
-        tau the pair's sum of tau/rho^2 (sph/sps.py)."""
+        tau the pair's sum of tau/rho^2 (sph/viscosity/laminar_sps.py)."""
         return self.state.mass[j] * sym_dot(tau, fac * r, self.dim)
 
     def compute(self, part=ALL):
@@ -172,8 +146,8 @@ class Interaction:
                 self._floating_particles()
         else:
             self._compute(part)
-        if self.sps and part != INTERIOR:  # after every part: the stresses this PI read stay as they were
-            self.stress.update()
+        if part != INTERIOR:  # after every part: the stresses this PI read stay as they were
+            self.viscosity.after_interaction()
 
     @ti.func
     def takes(self, i, part):
@@ -215,7 +189,7 @@ class Interaction:
     def fluid_particle(self, i):
         s = self.state
         vel_i, rho_i = s.vel[i], s.rho[i]
-        sums = ti.Struct(vel=vel_i, rho=rho_i, press=self.pressure(rho_i), c=self.sound_speed(rho_i),
+        sums = ti.Struct(vel=vel_i, rho=rho_i, press=self.eos.pressure(rho_i), c=self.eos.sound_speed(rho_i),
                          acc=ti.Vector.zero(s.real, self.dim), grad_c=ti.Vector.zero(s.real, self.dim),
                          strain=ti.Vector.zero(s.real, self.n_sym), drho=0.0, mu_max=0.0, div_r=0.0)
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
@@ -280,7 +254,7 @@ class Interaction:
         relaxes towards the water's). Its own body's particles move with it and are left out."""
         s = self.state
         vel_i, rho_i = s.vel[i], s.rho[i]
-        sums = ti.Struct(vel=vel_i, rho=rho_i, press=self.pressure(rho_i), c=self.sound_speed(rho_i),
+        sums = ti.Struct(vel=vel_i, rho=rho_i, press=self.eos.pressure(rho_i), c=self.eos.sound_speed(rho_i),
                          body=s.body[i], acc=ti.Vector.zero(s.real, self.dim), drho=0.0)
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
             self.neighbours.of_particle(i, group, self.floating_pair, sums)
@@ -340,7 +314,7 @@ class Interaction:
     def fluid_particle_symmetric(self, i):
         s = self.state
         vel_i, rho_i, mass_i = s.vel[i], s.rho[i], s.mass[i]
-        sums = ti.Struct(vel=vel_i, rho=rho_i, mass=mass_i, press=self.pressure(rho_i), c=self.sound_speed(rho_i),
+        sums = ti.Struct(vel=vel_i, rho=rho_i, mass=mass_i, press=self.eos.pressure(rho_i), c=self.eos.sound_speed(rho_i),
                          volume=mass_i / rho_i, acc=ti.Vector.zero(s.real, self.dim),
                          grad_c=ti.Vector.zero(s.real, self.dim), drho=0.0, mu_max=0.0, div_r=0.0)
         for group in ti.static((FLUID_GROUP, BOUNDARY_GROUP)):
@@ -401,8 +375,8 @@ class Interaction:
         s = self.state
         for i in range(s.n_fluid[None], s.n_live[None]):
             rho_i = s.rho[i]
-            sums = ti.Struct(vel=s.viscous_velocity(i), rho=rho_i, press=self.pressure(rho_i),
-                             c=self.sound_speed(rho_i), acc=ti.Vector.zero(s.real, self.dim))
+            sums = ti.Struct(vel=s.viscous_velocity(i), rho=rho_i, press=self.eos.pressure(rho_i),
+                             c=self.eos.sound_speed(rho_i), acc=ti.Vector.zero(s.real, self.dim))
             self.neighbours.of_particle(i, FLUID_GROUP, self.wall_load_pair, sums)
             s.acc[i] = sums.acc
 

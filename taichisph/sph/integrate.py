@@ -9,7 +9,7 @@
   v^{n+1} = v^{n-1} + 2 dt a^n, rho^{n+1} = rho^{n-1} + 2 dt drho^n; every N_s steps the Euler step
   v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt drho^n keeps the two sequences coupled.
 - Time step (Monaghan & Kos 1999): dt = CFL min(sqrt(h/max|a|), h/(c + max|mu_ab|)),
-  c = max(c0, 10 v_max), and with laminar viscosity at most 0.125 h^2/nu (Morris et al. 1997);
+  c = max(c0, 10 v_max), and at most the viscosity model's limit (laminar: 0.125 h^2/nu, Morris et al. 1997);
   below dt_min = 0.05 h/c0 the run is unstable. dt and the clock live on the device (Domínguez
   et al. 2015, "Optimisation and SPH tricks", section 4: no host round trip per step); the host
   reads them when it needs to.
@@ -47,7 +47,7 @@ FAIL_NOT_FINITE, FAIL_DT = 1, 2  # Integrator.failure codes
 class Integrator:
     """What both schemes share: gravity, the exclusion test, the boundary density rule, dt."""
 
-    def __init__(self, state, params, domain_lo, domain_hi, motions, floating, damping=()):
+    def __init__(self, state, params, viscosity, domain_lo, domain_hi, motions, floating, damping=()):
         """`motions`: the moving bodies (bodies/motion.py); `floating`: the floating bodies (bodies/floating.py);
         `damping`: the case's damping zones."""
         self.state, self.p = state, params
@@ -67,7 +67,7 @@ class Integrator:
         self.n_boundary_failed = ti.field(ti.i32, ())
         self.failed_id = ti.field(ti.i32, ())  # id of one failed boundary particle (for the message)
         self.fixed_dt = params.dt_fixed is not None
-        self.viscous_limit = params.viscosity in ("laminar", "laminar_sps") and params.nu > 0
+        self.viscosity = viscosity  # its time-step limit (sph/viscosity/)
         self.dt = ti.field(state.real, ())      # this step's dt, set on the device
         self.clock = ti.field(ti.f64, ())       # simulated time, summed on the device
         self.failure = ti.field(ti.i32, ())     # 0, or what froze the run (FAIL_*)
@@ -104,8 +104,7 @@ class Integrator:
                 if acc2 > 0:
                     dt_force = ti.sqrt(self.p.h / ti.sqrt(acc2))
                 dt = self.p.cfl * ti.min(dt_force, self.p.h / (c + mu_max))
-                if ti.static(self.viscous_limit):
-                    dt = ti.min(dt, 0.125 * self.p.h * self.p.h / self.p.nu)  # Morris et al. 1997
+                dt = self.viscosity.limit_dt(dt)
                 if dt < self.p.dt_min:
                     self.record_failure(FAIL_DT, step, acc2, vel2, dt)
         self.dt[None] = dt
@@ -214,8 +213,8 @@ class Integrator:
 
 @ti.data_oriented
 class Symplectic(Integrator):
-    def __init__(self, state, params, domain_lo, domain_hi, motions, floating, damping=()):
-        super().__init__(state, params, domain_lo, domain_hi, motions, floating, damping)
+    def __init__(self, state, params, viscosity, domain_lo, domain_hi, motions, floating, damping=()):
+        super().__init__(state, params, viscosity, domain_lo, domain_hi, motions, floating, damping)
         n, dim, real = state.capacity, params.dim, state.real
         self.pos_n = ti.Vector.field(dim, real, n)   # values at t^n, set in the predictor
         self.vel_n = ti.Vector.field(dim, real, n)
@@ -279,8 +278,8 @@ class Symplectic(Integrator):
 
 @ti.data_oriented
 class Verlet(Integrator):
-    def __init__(self, state, params, domain_lo, domain_hi, motions, floating, damping=(), euler_every=40):
-        super().__init__(state, params, domain_lo, domain_hi, motions, floating, damping)
+    def __init__(self, state, params, viscosity, domain_lo, domain_hi, motions, floating, damping=(), euler_every=40):
+        super().__init__(state, params, viscosity, domain_lo, domain_hi, motions, floating, damping)
         n, dim, real = state.capacity, params.dim, state.real
         self.euler_every = euler_every
         self.vel_prev = ti.Vector.field(dim, real, n)   # v^{n-1}
@@ -327,11 +326,11 @@ class Verlet(Integrator):
         self.advance_clock()
 
 
-def make_integrator(case, state, params, motions, floating):
+def make_integrator(case, state, params, viscosity, motions, floating):
     lo, hi = case.domain.min, case.domain.max
     if case.solver.integrator == "verlet":
-        return Verlet(state, params, lo, hi, motions, floating, case.damping, case.solver.verlet_euler_every)
-    return Symplectic(state, params, lo, hi, motions, floating, case.damping)
+        return Verlet(state, params, viscosity, lo, hi, motions, floating, case.damping, case.solver.verlet_euler_every)
+    return Symplectic(state, params, viscosity, lo, hi, motions, floating, case.damping)
 
 
 def _zone(spec):

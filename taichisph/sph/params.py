@@ -5,6 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry import particles as geometry
+from .viscosity import MODELS as VISCOSITY_MODELS
 
 
 @dataclass(frozen=True)
@@ -18,11 +19,8 @@ class SPHParams:
     eos_b: float            # Tait B = c0^2 rho0 / gamma
     gravity: tuple
     kernel: str
-    viscosity: str          # 'artificial' | 'laminar' | 'laminar_sps'
-    alpha: float
-    nu: float
-    smagorinsky: float      # C_s of the SPS eddy viscosity (laminar_sps)
-    blin: float             # C_I of the SPS isotropic stress (laminar_sps)
+    viscosity: str          # the viscosity model's name (sph/viscosity/)
+    viscous_dt: float       # the largest time step the viscosity model allows (inf: no limit)
     visc_boundary: float    # viscosity factor on fluid-boundary pairs (ViscoBoundFactor)
     delta: float            # delta-SPH coefficient (0: off)
     diffusion: str          # 'molteni' | 'fourtakas' | 'none'
@@ -49,12 +47,9 @@ class SPHParams:
 
     @property
     def dt_min(self):
-        """Below this time step the run is unstable (docs/formulation.md: 0.05 h / c0; with laminar
-        viscosity, at most 0.05 of the viscous limit 0.125 h^2/nu too)."""
-        dt = 0.05 * self.h / self.c0
-        if self.viscosity in ("laminar", "laminar_sps") and self.nu > 0:
-            dt = min(dt, 0.05 * 0.125 * self.h * self.h / self.nu)
-        return dt
+        """Below this time step the run is unstable (docs/formulation.md: 0.05 h / c0, and at most
+        0.05 of the viscosity model's limit, laminar viscosity's 0.125 h^2/nu)."""
+        return min(0.05 * self.h / self.c0, 0.05 * self.viscous_dt)
 
     def pressure(self, rho):
         """Tait equation of state, P = B ((rho/rho0)^gamma - 1), on numpy arrays."""
@@ -70,8 +65,7 @@ def params_from_case(case):
         dim=case.dim, dp=case.dp, h=h, rho0=phys.rho0, gamma=phys.gamma,
         c0=geometry.sound_speed(case), eos_b=geometry.eos_stiffness(case),
         gravity=tuple(phys.gravity), kernel=phys.kernel,
-        viscosity=phys.viscosity.type, alpha=phys.viscosity.alpha, nu=phys.viscosity.nu,
-        smagorinsky=phys.viscosity.smagorinsky, blin=phys.viscosity.blin,
+        viscosity=phys.viscosity.type, viscous_dt=VISCOSITY_MODELS[phys.viscosity.type].time_step_limit(phys.viscosity, h),
         visc_boundary=phys.viscosity.boundary_factor,
         delta=delta, diffusion=phys.density_diffusion.type, boundary=phys.boundary,
         wall_velocity=phys.wall_velocity,

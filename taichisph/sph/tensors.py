@@ -1,5 +1,5 @@
 """Symmetric tensors stored as their independent components, SYM_COMPONENTS[dim]: (xx, xy, yy) in
-2D, (xx, xy, xz, yy, yz, zz) in 3D (the strain rate and the sub-particle stress, sph/sps.py)."""
+2D, (xx, xy, xz, yy, yz, zz) in 3D (the strain rate and the sub-particle stress, sph/viscosity/laminar_sps.py)."""
 import taichi as ti
 
 SYM_COMPONENTS = {2: ((0, 0), (0, 1), (1, 1)), 3: ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))}

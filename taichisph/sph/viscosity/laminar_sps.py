@@ -22,15 +22,36 @@ A symmetric tensor is stored as its independent components (sph/tensors.py).
 """
 import taichi as ti
 
-from .state import GHOST
-from .tensors import SYM_COMPONENTS
+from ...config.schema import Number
+from ..state import GHOST
+from ..tensors import SYM_COMPONENTS
+from .laminar import Laminar
+
+
+@ti.data_oriented
+class LaminarSPS(Laminar):
+    name = "laminar_sps"
+    doc = "laminar with the sub-particle scale turbulence of Dalrymple & Rogers (2006)"
+    keys = {**Laminar.keys,
+            "smagorinsky": Number(0.12, low=0, doc="Smagorinsky constant C_s: eddy viscosity (C_s dp)^2 |S|"),
+            "blin": Number(0.0066, low=0, doc="Blin et al.'s constant C_I of the isotropic stress (2/3) C_I dp^2 |S|^2")}
+    stress = True
+
+    def __init__(self, section, params, state):
+        super().__init__(section, params, state)
+        self.closure = SubParticleStress(state, params.dim, params.dp, section.smagorinsky, section.blin)
+
+    def after_interaction(self):
+        """The stress from the strain rate the PI just measured."""
+        self.closure.update()
+
 
 @ti.data_oriented
 class SubParticleStress:
-    def __init__(self, state, params):
-        self.state, self.dim = state, params.dim
-        self.smagorinsky2 = (params.smagorinsky * params.dp) ** 2
-        self.blin = 2.0 / 3.0 * params.blin * params.dp ** 2  # the isotropic stress over |S|^2
+    def __init__(self, state, dim, dp, smagorinsky, blin):
+        self.state, self.dim = state, dim
+        self.smagorinsky2 = (smagorinsky * dp) ** 2
+        self.blin = 2.0 / 3.0 * blin * dp ** 2  # the isotropic stress over |S|^2
 
     @ti.kernel
     def update(self):

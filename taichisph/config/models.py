@@ -1,0 +1,63 @@
+"""Families of models in a case: a section whose `type` names one model of the family, beside the
+keys each model reads (`physics.viscosity`, `physics.density_diffusion`).
+
+A family is a Section whose keys come from the models registered in it: the numerics register
+each model (its name, its keys, a line of documentation) when they are imported (sph/viscosity/,
+sph/diffusion/), so the case checks and docs/cases.md know every model while this package
+imports no numerics. A key that several models read is declared once and documented with the
+models that read it.
+"""
+from __future__ import annotations
+
+import copy
+
+from .schema import Choice, Number, Section
+
+
+class ModelFamily(Section):
+    def __init__(self, default_model, common=None, doc=""):
+        """`default_model`: the `type` when the case gives none; `common`: keys every model of the
+        family takes (after the models' own)."""
+        super().__init__({}, default={}, doc=doc)
+        self.default_model = default_model
+        self.common = dict(common or {})
+        self.models = {}  # name -> (keys, doc), in registration order
+
+    def register(self, name, keys, doc):
+        """Make `name` a choice of `type`, with its `keys` ({key: Spec})."""
+        for key, spec in keys.items():
+            known = self._spec_of(key)
+            if known is not None and known is not spec:
+                raise ValueError(f"model {name!r} declares key {key!r} anew: take the Spec of the model that has it")
+        self.models[name] = (dict(keys), doc)
+
+    def _spec_of(self, key):
+        return next((keys[key] for keys, _ in self.models.values() if key in keys), None)
+
+    @property
+    def fields(self):
+        """type, then every model's keys (each once, documented with the models that read it),
+        then the common keys."""
+        choices = ", ".join(f"{name}: {doc}" for name, (_, doc) in self.models.items())
+        out = {"type": Choice(list(self.models), self.default_model, doc=choices)}
+        for keys, _ in self.models.values():
+            for key, spec in keys.items():
+                if key not in out:
+                    readers = ", ".join(n for n, (k, _) in self.models.items() if key in k)
+                    out[key] = _documented(spec, f"{spec.doc} ({readers})")
+        return {**out, **self.common}
+
+    @fields.setter
+    def fields(self, value):
+        """Section.__init__ sets the fields; a family's come from its models."""
+
+
+def _documented(spec, doc):
+    """`spec` with another doc (the Spec itself stays the models')."""
+    shown = copy.copy(spec)
+    shown.doc = doc
+    return shown
+
+
+VISCOSITY = ModelFamily("artificial", doc="the viscous term of the momentum equation", common={
+    "boundary_factor": Number(1.0, low=0, doc="viscosity on fluid-wall pairs, x this")})
