@@ -14,7 +14,7 @@ import yaml
 
 from .floating import BODY_KEYS, FLOATING, check_floating
 from .mesh import MeshEntry, TerrainEntry, check_closed
-from .models import VISCOSITY
+from .models import DIFFUSION, VISCOSITY
 from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from ..geometry.particles import default_layers
 from ..geometry.shapes import make_shape
@@ -117,12 +117,7 @@ SCHEMA = Section({
         "kernel": Choice(["wendland", "cubic"], "wendland",
                          doc="Wendland C2 (1995) or the cubic B-spline with Monaghan's (2000) tensile correction"),
         "viscosity": VISCOSITY,
-        "density_diffusion": Section({
-            "type": Choice(["molteni", "fourtakas", "none"], "molteni",
-                           doc="delta-SPH of Molteni & Colagrossi (2009), or Fourtakas et al. (2019) "
-                               "without its hydrostatic part"),
-            "delta": Number(0.1, low=0, high=1, doc="diffusion coefficient delta"),
-        }, default={}, doc="a diffusive term in the continuity equation"),
+        "density_diffusion": DIFFUSION,
     }, default={}, doc="the formulation; docs/formulation.md gives each equation"),
     "solver": Section({
         "integrator": Choice(["symplectic", "verlet"], "symplectic", doc="time integration"),

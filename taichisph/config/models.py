@@ -59,5 +59,6 @@ def _documented(spec, doc):
     return shown
 
 
+DIFFUSION = ModelFamily("molteni", doc="a diffusive term in the continuity equation")
 VISCOSITY = ModelFamily("artificial", doc="the viscous term of the momentum equation", common={
     "boundary_factor": Number(1.0, low=0, doc="viscosity on fluid-wall pairs, x this")})

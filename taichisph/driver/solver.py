@@ -29,6 +29,7 @@ from ..sph.integrate import UnstableRun, make_integrator
 from ..sph.mdbc import WallDensity
 from ..sph.params import params_from_case
 from ..sph.verlet_lists import ListTooLarge, VerletList
+from ..sph.diffusion import make_diffusion
 from ..sph.viscosity import make_viscosity
 from ..sph.vorticity import Vorticity
 from .particles import partition
@@ -66,7 +67,9 @@ class Solver:
         self.integrator = make_integrator(case, self.state, self.params, self.viscosity, self.motions, self.floating)
         self.grid = CellGrid(self.state, self.params, lo, ncell, cell_sizes)
         self.verlet = self._verlet_lists() if self.params.verlet_skin > 0 else None
-        self.forces = Interaction(self.state, self.grid, self.params, self.viscosity, self.verlet, self.floating)
+        self.forces = Interaction(self.state, self.grid, self.params, self.viscosity,
+                                  make_diffusion(case.physics.density_diffusion, self.params, self.real),
+                                  self.verlet, self.floating)
         self.body_loads = BodyLoads(self.state, list(self.body_names), len(case.geometry))
         self.walls = WallDensity(self.state, self.forces, self.integrator) if self.state.has_walls else None
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,

@@ -41,8 +41,9 @@ ALL, INTERIOR, FACE = 0, 1, 2  # which owned particles `compute` evaluates (para
 
 @ti.data_oriented
 class Interaction:
-    def __init__(self, state, grid, params, viscosity, verlet=None, floating=None):
-        """`viscosity`: the viscosity model (sph/viscosity/); `verlet`: a VerletList to walk instead
+    def __init__(self, state, grid, params, viscosity, diffusion, verlet=None, floating=None):
+        """`viscosity`, `diffusion`: the viscosity and density diffusion models (sph/viscosity/,
+        sph/diffusion/); `verlet`: a VerletList to walk instead
         of the cell rows (sph/verlet_lists.py), or None; `floating`: the floating bodies
         (bodies/floating.py), whose particles get forces every PI."""
         self.state, self.grid, self.p = state, grid, params
@@ -60,10 +61,7 @@ class Interaction:
         self.n_sym = sym_size(params.dim)
         self.visc_boundary = params.visc_boundary
         self.shifting = params.shift_coef != 0
-        self.diffusion = 2.0 * params.delta * params.h * params.c0
-        self.fourtakas = params.diffusion == "fourtakas"
-        self.rho0_over_c02 = params.rho0 / params.c0 ** 2
-        self.gravity = ti.Vector(list(params.gravity), dt=state.real)
+        self.diffusion = diffusion
         self.tensile = params.kernel == "cubic"
         self.inv_w_dp = 1.0
         if self.tensile:
@@ -82,17 +80,6 @@ class Interaction:
         out[None] = self.kernel.w(r2)
 
     # ------------------------------------------------------------------ pair terms
-    @ti.func
-    def density_jump(self, rho_a, rho_b, r):
-        """rho_a - rho_b for Molteni's diffusion; Fourtakas et al. (2019) subtract the hydrostatic
-        part rho^H_a - rho^H_b = rho0 (g . r_ab) / c0^2, the Tait difference to first order in
-        rho0 |g| |r_ab| / B (below 1e-3 at any resolution of a water case), so that still water
-        under gravity gets no spurious flux."""
-        jump = rho_a - rho_b
-        if ti.static(self.fourtakas):
-            jump -= self.rho0_over_c02 * self.gravity.dot(r)
-        return jump
-
     @ti.func
     def tensile_term(self, press, inv_rho):
         """Monaghan (2000) R_a: 0.2|P|/rho^2 in tension, 0.01 P/rho^2 in compression."""
@@ -126,8 +113,8 @@ class Interaction:
         """drho_a/dt from neighbour b: rho_a V_b v_ab . grad W, plus the density diffusion term
         on fluid-fluid pairs."""
         drho = rho_a * volume_b * fac * v_ab.dot(r)
-        if ti.static(diffusion and self.diffusion > 0):
-            drho += self.diffusion * self.density_jump(rho_a, rho_b, r) * fac * r2 / (r2 + self.eta2) * volume_b
+        if ti.static(diffusion and self.diffusion.active):
+            drho += self.diffusion.continuity(rho_a, rho_b, r, r2, fac, volume_b)
         return drho
 
     @ti.func

@@ -22,8 +22,6 @@ class SPHParams:
     viscosity: str          # the viscosity model's name (sph/viscosity/)
     viscous_dt: float       # the largest time step the viscosity model allows (inf: no limit)
     visc_boundary: float    # viscosity factor on fluid-boundary pairs (ViscoBoundFactor)
-    delta: float            # delta-SPH coefficient (0: off)
-    diffusion: str          # 'molteni' | 'fourtakas' | 'none'
     boundary: str           # 'dbc' | 'mdbc' (sph/mdbc.py)
     wall_velocity: str      # 'body' | 'no_slip' | 'free_slip': what mDBC walls show the fluid
     cell_size: float        # 2h or h (times 1 + skin with Verlet lists: the cells cover the list radius)
@@ -59,7 +57,6 @@ class SPHParams:
 def params_from_case(case):
     phys, solver = case.physics, case.solver
     h = geometry.smoothing_length(case)
-    delta = phys.density_diffusion.delta if phys.density_diffusion.type != "none" else 0.0
     skin = solver.verlet.skin if solver.neighbour_list == "verlet" else 0.0  # a fraction of 2h
     return SPHParams(
         dim=case.dim, dp=case.dp, h=h, rho0=phys.rho0, gamma=phys.gamma,
@@ -67,7 +64,7 @@ def params_from_case(case):
         gravity=tuple(phys.gravity), kernel=phys.kernel,
         viscosity=phys.viscosity.type, viscous_dt=VISCOSITY_MODELS[phys.viscosity.type].time_step_limit(phys.viscosity, h),
         visc_boundary=phys.viscosity.boundary_factor,
-        delta=delta, diffusion=phys.density_diffusion.type, boundary=phys.boundary,
+        boundary=phys.boundary,
         wall_velocity=phys.wall_velocity,
         cell_size=(2.0 * h if solver.cell == "2h" else h) * (1 + skin),
         cell_reach=1 if solver.cell == "2h" else 2,
