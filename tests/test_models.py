@@ -8,7 +8,6 @@ import taichi as ti
 
 import taichisph as ts
 from taichisph.config.case import CaseError
-from taichisph.config.models import VISCOSITY
 from taichisph.config.schema import Number
 from taichisph.sph import viscosity
 from taichisph.sph.eos import Tait
@@ -34,10 +33,9 @@ class BulkViscosity(viscosity.ViscosityModel):
 
 @pytest.fixture
 def bulk_model():
-    viscosity.register(BulkViscosity)
+    viscosity.MODELS.register(BulkViscosity)
     yield BulkViscosity
-    VISCOSITY.models.pop(BulkViscosity.name)
-    viscosity.MODELS.pop(BulkViscosity.name)
+    viscosity.MODELS.unregister(BulkViscosity.name)
 
 
 def state_after(overrides, quiet, steps=40):

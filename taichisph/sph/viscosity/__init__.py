@@ -1,30 +1,19 @@
 """Viscosity models, one module each (model.py says what a model declares), and their registry:
-the case's `physics.viscosity.type` -> the model. A new model is a module and one entry in
-REGISTERED (or, from a script or a test, `register(Model)`)."""
+the case's `physics.viscosity.type` -> the model. A new model is a module and one name in
+the line below (or, from a script or a test, `MODELS.register(Model)`)."""
 from ...config.models import VISCOSITY
+from ..registry import Registry
 from .artificial import Artificial
 from .laminar import Laminar
 from .laminar_sps import LaminarSPS
 from .model import ViscosityModel
 
-MODELS = {}
+MODELS = Registry(VISCOSITY, Artificial, Laminar, LaminarSPS)
 
 
-def register(model):
-    """Make `model` (a ViscosityModel subclass) a choice of physics.viscosity.type, with its keys."""
-    VISCOSITY.register(model.name, model.keys, model.doc)
-    MODELS[model.name] = model
-    return model
+def make_viscosity(section, *args):
+    """The viscosity model the case's `physics.viscosity` section names, built for this run."""
+    return MODELS.make(section, *args)
 
 
-REGISTERED = (Artificial, Laminar, LaminarSPS)
-for _model in REGISTERED:
-    register(_model)
-
-
-def make_viscosity(section, params, state):
-    """The model the case's `physics.viscosity` section names, built for this run."""
-    return MODELS[section.type](section, params, state)
-
-
-__all__ = ["MODELS", "ViscosityModel", "make_viscosity", "register"]
+__all__ = ["ViscosityModel", "MODELS", "make_viscosity"]
