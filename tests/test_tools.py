@@ -84,8 +84,7 @@ def test_lobovsky_measures_on_a_known_signal():
     """The wall-pressure measures of tools/validate.py on a signal with known answers: a ramp keeps
     its value under the running mean away from the ends, a spike one sample wide is averaged over
     the window, the impact is the first sample at P* >= 0.2."""
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
-    import validate
+    from taichisph.validation import measures as validate
 
     t = np.linspace(0, 7, 7001)  # dT* = 0.001
     ramp = 0.1 * t
@@ -102,8 +101,7 @@ def test_heave_measures_on_a_damped_oscillation_let_go_at_rest():
     """y = c + e^{-s t} (cos w t + s / w sin w t) starts at rest, has its extrema at t = n pi / w
     with values c + (-1)^n e^{-s n pi / w}: the first crest at 2 pi / w, each swing e^{-s pi / w}
     of the one before, whatever c is."""
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
-    import validate
+    from taichisph.validation import measures as validate
 
     s, w = 0.8, 7.0
     t = np.arange(0.0, 3.0, 1e-4)
@@ -120,8 +118,7 @@ def test_spheric2_measures_on_the_experiment_itself_and_late():
     positions), measured against itself no height difference, and the same record 30 ms late the
     arrivals and the reservoir's drawdown 30 ms later and a difference on the rising H2 and the
     falling H4; a volume gauge's column (H3_volume) gives its own arrival."""
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
-    import validate
+    from taichisph.validation import measures as validate
 
     experiment, arrivals = validate.spheric2_experiment()
     assert arrivals["H3 arrival"] == pytest.approx(0.22, abs=0.003)
@@ -150,8 +147,7 @@ def test_record_means_average_a_run_as_the_spheric2_record_is_averaged():
     spike of one sample counts for a fifth of its height, a constant stays itself, a ramp's mean is
     its value at the bin's centre less the samples' lag, and a run sampled every 5 ms keeps its
     samples; a bin past the run's end is left out."""
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
-    import validate
+    from taichisph.validation import measures as validate
 
     centres = np.arange(1, 201) * 0.005  # the record's times, 0.005-1.0 s
     t = np.arange(0, 901) * 0.001 + 0.0001  # to 0.9 s, 0.1 ms late

@@ -62,7 +62,7 @@ def dualsphysics_surface(folder, name):
 
 
 def flume(args):
-    from validate import FLUME_H, flume_measures
+    from taichisph.validation.measures import FLUME_H, flume_measures
 
     ours = np.genfromtxt(os.path.join(args.taichisph, "gauges.csv"), delimiter=",", names=True)
     mine = flume_measures(ours["time"], ours)
