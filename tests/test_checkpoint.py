@@ -111,7 +111,7 @@ def test_truncated_corrupt_and_foreign_checkpoints_are_refused(tmp_path):
     assert newest != older
     with open(newest, "r+b") as f:
         f.truncate(os.path.getsize(newest) // 2)
-    path, arrays = checkpoint.newest_valid(case.output.dir, sim.fingerprint, sim.state.saved_keys)
+    path, arrays = checkpoint.newest_valid(case.output.dir, sim.fingerprint, sim.solver.state.saved_keys)
     assert path == older and int(arrays["steps"]) == steps_older
     resumed = ts.Simulation(case, resume=True)
     assert resumed.steps == steps_older
@@ -121,7 +121,7 @@ def test_truncated_corrupt_and_foreign_checkpoints_are_refused(tmp_path):
         f.seek(os.path.getsize(older) // 2)
         f.write(bytes(b ^ 0xFF for b in chunk))
     with pytest.raises(checkpoint.CheckpointError, match="no valid checkpoint"):
-        checkpoint.newest_valid(case.output.dir, sim.fingerprint, sim.state.saved_keys)
+        checkpoint.newest_valid(case.output.dir, sim.fingerprint, sim.solver.state.saved_keys)
     with pytest.raises(checkpoint.CheckpointError):
         checkpoint.read(newest, sim.fingerprint)
 
@@ -130,14 +130,14 @@ def test_a_share_of_a_checkpoint_larger_than_the_slots_is_refused_before_any_is_
     """A rank resumed on other ranks than wrote the checkpoint may be given more particles than
     its slots (parallel.capacity): refused with the key named, not copied past the fields' end."""
     case, sim = short_run(tmp_path)
-    arrays = sim.state.save()
-    pos_before = sim.state.pos.to_numpy()
+    arrays = sim.solver.state.save()
+    pos_before = sim.solver.state.pos.to_numpy()
     one_more = {k: (np.concatenate([v, v[-1:]]) if np.ndim(v) else v) for k, v in arrays.items()}
     one_more["n_live"] = np.int64(arrays["n_live"] + 1)
-    with pytest.raises(RuntimeError, match=f"{sim.state.capacity + 1} particles, more than its "
-                                           f"{sim.state.capacity} slots; raise parallel.capacity"):
-        sim.state.load(one_more)
-    np.testing.assert_array_equal(sim.state.pos.to_numpy(), pos_before)
+    with pytest.raises(RuntimeError, match=f"{sim.solver.state.capacity + 1} particles, more than its "
+                                           f"{sim.solver.state.capacity} slots; raise parallel.capacity"):
+        sim.solver.state.load(one_more)
+    np.testing.assert_array_equal(sim.solver.state.pos.to_numpy(), pos_before)
 
 
 def test_checkpoint_of_another_case_is_refused(tmp_path):
@@ -145,7 +145,7 @@ def test_checkpoint_of_another_case_is_refused(tmp_path):
     sim.run(until=0.005)
     other = checkpoint.case_fingerprint(ts.load_case(CASE, overrides={**SETTINGS, "dp": 0.1}))
     with pytest.raises(checkpoint.CheckpointError, match="another case"):
-        checkpoint.newest_valid(case.output.dir, other, sim.state.saved_keys)
+        checkpoint.newest_valid(case.output.dir, other, sim.solver.state.saved_keys)
 
 
 def test_the_fingerprint_holds_what_makes_the_simulation_and_not_how_it_is_run():

@@ -26,16 +26,16 @@ def small_tank(quiet, outputs=False, **overrides):
 @pytest.mark.parametrize("precision", ["f32", "f64"])
 def test_particles_leaving_the_domain_or_going_nan_are_excluded(quiet, precision):
     sim = small_tank(quiet, **{"solver.dt": 1e-4, "solver.precision": precision})
-    pos, vel = sim.state.pos.to_numpy(), sim.state.vel.to_numpy()
+    pos, vel = sim.solver.state.pos.to_numpy(), sim.solver.state.vel.to_numpy()
     # three particles set apart, out of reach of the rest (a bad particle spoils its neighbours)
     pos[0] = [0.75, 1.05]           # above the domain
     pos[1], vel[1] = [0.75, 0.90], [np.nan, 0.0]     # not finite
     pos[2], vel[2] = [0.75, 0.70], [2000.0, 0.0]     # 0.2 m in one step: more than 0.9 of a cell
     pos[3] = [1.01, 0.9]  # outside the domain by less than dp/2, before the right wall's first row: kept
-    sim.state.pos.from_numpy(pos.astype(sim.state.np_real))
-    sim.state.vel.from_numpy(vel.astype(sim.state.np_real))
-    ids = sim.state.pid.to_numpy()[:4]
-    n_fluid = sim.state.counts()[1]
+    sim.solver.state.pos.from_numpy(pos.astype(sim.solver.state.np_real))
+    sim.solver.state.vel.from_numpy(vel.astype(sim.solver.state.np_real))
+    ids = sim.solver.state.pid.to_numpy()[:4]
+    n_fluid = sim.solver.state.counts()[1]
     sim.step()
     sim.step()
     p = sim.particles()
@@ -47,20 +47,20 @@ def test_particles_leaving_the_domain_or_going_nan_are_excluded(quiet, precision
 
 def test_time_step_collapse_stops_the_run(quiet):
     sim = small_tank(quiet)
-    vel = sim.state.vel.to_numpy()
+    vel = sim.solver.state.vel.to_numpy()
     vel[:] = 0.0
     vel[5] = [0.0, 1e6]  # a speed no CFL step can follow: dt falls below 0.05 h / c0
-    sim.state.vel.from_numpy(vel.astype(sim.state.np_real))
+    sim.solver.state.vel.from_numpy(vel.astype(sim.solver.state.np_real))
     with pytest.raises(ts.UnstableRun, match=r"dt_min .* at t = 0 s, step 0; largest acceleration at particle id"):
         sim.step()
 
 
 def test_lost_boundary_particle_stops_the_run(quiet):
     sim = small_tank(quiet)
-    n_live, n_fluid = sim.state.counts()
-    rho = sim.state.rho.to_numpy()
+    n_live, n_fluid = sim.solver.state.counts()
+    rho = sim.solver.state.rho.to_numpy()
     rho[n_fluid] = np.nan
-    sim.state.rho.from_numpy(rho.astype(sim.state.np_real))
+    sim.solver.state.rho.from_numpy(rho.astype(sim.solver.state.np_real))
     with pytest.raises(ts.UnstableRun, match=r"boundary particle density .* at t = .* step .* id"):
         sim.run(until=0.001)
 

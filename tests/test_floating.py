@@ -66,7 +66,7 @@ def test_torque_free_rotation_keeps_angular_momentum_and_energy():
                           "density": 600}, dp=0.04, gravity=[0.0, 0.0, 0.0],
                       solver={"precision": "f64", "dt": 1e-3})
     sim = ts.Simulation(case, outputs=False)
-    _, _, inertia = sim.floating.properties[2]
+    _, _, inertia = sim.solver.floating.properties[2]
     assert len(set(np.round(np.linalg.eigvalsh(inertia), 6))) == 3
 
     def momentum_and_energy():
@@ -194,8 +194,8 @@ def test_a_light_box_floats_at_archimedes_draft_and_a_neutral_one_stays_put():
     case = load_case(case_path("validation/floating_still2d.yaml"))
     dp, width = case.dp, case.geometry[0].shape.max[0]
     sim = ts.Simulation(case, outputs=False)
-    displaced = sum(sim.floating.properties[k][0] for k in (2, 3)) / 1000.0
-    level = (sim.n_fluid0 * dp * dp + displaced) / width
+    displaced = sum(sim.solver.floating.properties[k][0] for k in (2, 3)) / 1000.0
+    level = (sim.solver.n_fluid0 * dp * dp + displaced) / width
     light, neutral = [], []
     while sim.time < 1.0:
         sim.advance(100)
@@ -219,7 +219,7 @@ def test_a_box_that_is_not_a_multiple_of_dp_weighs_its_own_volume():
     dp^2 per particle it weighed 27.5 (8 rows of 13) or 31.0 (9 rows)."""
     case = load_case(case_path("validation/floating_still2d.yaml"), {"dp": 0.023})
     sim = ts.Simulation(case, outputs=False)
-    assert sim.floating.properties[2][0] == pytest.approx(500 * 0.3 * 0.2, rel=1e-12)
+    assert sim.solver.floating.properties[2][0] == pytest.approx(500 * 0.3 * 0.2, rel=1e-12)
     pos = sim.particles()["pos"][sim.particles()["body"] == 2]
     rows = np.unique(np.round(pos[:, 1], 9))
     assert len(rows) == 9
@@ -258,7 +258,7 @@ def test_a_3d_box_floats_at_its_draft_and_rights_itself():
                         {"floating": {"box": {"min": [0.25, 0.25, 0.2], "max": [0.55, 0.55, 0.4]},
                                       "omega": [0.2, 0.0, 0.0]}, "name": "box", "density": 500}]}
     sim = ts.Simulation(case_from_dict(raw), outputs=False)
-    level = (sim.n_fluid0 * dp ** 3 + sim.floating.properties[2][0] / 1000.0) / 0.8 ** 2
+    level = (sim.solver.n_fluid0 * dp ** 3 + sim.solver.floating.properties[2][0] / 1000.0) / 0.8 ** 2
     roll = []
     while sim.time < 0.6:
         sim.advance(100)

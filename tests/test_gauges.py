@@ -23,7 +23,7 @@ def test_gauges_read_known_fields(quiet):
               {"type": "height", "name": "H", "at": [0.5]},
               {"type": "front", "name": "front"}]
     sim = block(quiet, gauges)
-    state, params = sim.state, sim.params
+    state, params = sim.solver.state, sim.solver.params
     n_fluid = state.counts()[1]
     pos = state.pos.to_numpy()[:n_fluid]
     # constant velocity, linear pressure p = 100 + 2000 (x - 0.5) + 3000 (y - 0.3)
@@ -45,8 +45,8 @@ def test_wall_sensor_probes_one_and_a_half_h_into_the_fluid(quiet):
     gauges = [{"type": "pressure", "name": "P_wall", "at": [1.0, 0.3], "wall_normal": [-2.0, 0.0]},
               {"type": "pressure", "name": "P_probe", "at": [1.0 - 1.5 * h, 0.3]}]
     sim = block(quiet, gauges)
-    n_fluid = sim.state.counts()[1]
-    pos = sim.state.pos.to_numpy()[:n_fluid]
+    n_fluid = sim.solver.state.counts()[1]
+    pos = sim.solver.state.pos.to_numpy()[:n_fluid]
     sim.set_fluid(pressure=lambda p: 100 + 2000 * pos[:, 0])
     values = sim.gauge_values()
     assert values["P_wall"] == pytest.approx(values["P_probe"], rel=1e-12)
@@ -66,8 +66,8 @@ def test_force_gauges_and_bodies_csv_read_one_pass_over_the_boundary(tmp_path, m
                       "progress_every": 0, "checkpoint_every": 0}}
     sim = ts.Simulation(case_from_dict(raw))
     calls = []
-    kernel = sim.forces.boundary_forces
-    monkeypatch.setattr(sim.forces, "boundary_forces", lambda: calls.append(sim.time) or kernel())
+    kernel = sim.solver.forces.boundary_forces
+    monkeypatch.setattr(sim.solver.forces, "boundary_forces", lambda: calls.append(sim.time) or kernel())
     sim.run()
     gauges = np.genfromtxt(tmp_path / "out" / "gauges.csv", delimiter=",", names=True)
     bodies = np.genfromtxt(tmp_path / "out" / "bodies.csv", delimiter=",", names=True)
@@ -94,10 +94,10 @@ def test_body_loads_are_the_sums_of_their_particles_forces(quiet, monkeypatch, d
                                               "max": [0.35] + [0.2] * (dim - 2) + [0.15]}}, "name": "block"}]}
     sim = ts.Simulation(case_from_dict(raw, {**quiet, "solver.precision": "f64"}), outputs=False)
     sim.advance(30)
-    indices = list(sim.body_names)
+    indices = list(sim.solver.body_names)
     centres = np.array([[0.3] + [0.2] * (dim - 1), [0.1] * dim])
-    force, torque = sim._body_loads(centres)
-    state = sim.state
+    force, torque = sim.solver._body_loads(centres)
+    state = sim.solver.state
     n_live, n_fluid = state.counts()
     pos, body = state.pos.to_numpy()[n_fluid:n_live], state.body.to_numpy()[n_fluid:n_live]
     load = state.acc.to_numpy()[n_fluid:n_live] * state.mass.to_numpy()[n_fluid:n_live, None]

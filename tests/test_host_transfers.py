@@ -58,10 +58,10 @@ def test_a_gauge_time_reads_back_as_much_whatever_the_particle_count(quiet, tran
                             {**quiet, "dp": 0.04, "geometry.0.fluid.box.max": [length, 2]})
         sim = ts.Simulation(case, outputs=False)
         sim.advance(2)
-        sim.update_neighbours(step=False)
+        sim.solver.update_neighbours(step=False)
         sim.gauge_values()  # compiles the gauges' kernels
         transfers["elements"] = 0
         sim.gauge_values()
-        elements[length] = (transfers["elements"], sim.n_initial)
+        elements[length] = (transfers["elements"], sim.solver.n_initial)
     assert elements[2.0][1] > 1.3 * elements[1.0][1]
     assert 0 < elements[1.0][0] == elements[2.0][0]

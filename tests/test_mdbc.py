@@ -107,7 +107,7 @@ def still_water_of_linear_density(quiet, **extra):
     case = ts.load_case(case_path("still_water.yaml"), overrides={
         **quiet, "dp": 0.04, "physics.boundary": "mdbc", "solver.precision": "f64", **extra})
     sim = ts.Simulation(case, outputs=False)
-    sim.set_fluid(pressure=lambda x: sim.params.pressure(linear_density(x)))
+    sim.set_fluid(pressure=lambda x: sim.solver.params.pressure(linear_density(x)))
     return sim
 
 
@@ -117,10 +117,10 @@ def test_a_linear_density_is_extrapolated_to_the_walls_exactly(quiet):
     zeroth-order (Shepard) node value would be off by the gradient times the way to the node, 1e-5
     to 5e-5 of rho here."""
     sim = still_water_of_linear_density(quiet)
-    sim.walls.update()
-    n_live, n_fluid = sim.state.counts()
-    pos = sim.state.pos.to_numpy()[n_fluid:n_live]
-    rho = sim.state.rho.to_numpy()[n_fluid:n_live]
+    sim.solver.walls.update()
+    n_live, n_fluid = sim.solver.state.counts()
+    pos = sim.solver.state.pos.to_numpy()[n_fluid:n_live]
+    rho = sim.solver.state.rho.to_numpy()[n_fluid:n_live]
     floor = (pos[:, 1] < 0) & (pos[:, 0] > 0.2) & (pos[:, 0] < 0.8)
     assert floor.sum() >= 3 * 15
     np.testing.assert_allclose(rho[floor], linear_density(pos[floor]), rtol=1e-11)
@@ -135,9 +135,9 @@ def test_a_pressure_sensor_on_the_wall_reads_the_face_itself(quiet):
     floor, beside a corner and on the side walls; the probe sits on the face, not 1.5 h off it."""
     sim = still_water_of_linear_density(quiet, gauges=WALL_SENSORS)
     at = np.array([g["at"] for g in WALL_SENSORS])
-    np.testing.assert_array_equal(sim.probes.points_np, at)
+    np.testing.assert_array_equal(sim.solver.probes.points_np, at)
     values = sim.gauge_values()
-    expected = sim.params.pressure(linear_density(at))
+    expected = sim.solver.params.pressure(linear_density(at))
     np.testing.assert_allclose([values[g["name"]] for g in WALL_SENSORS], expected, rtol=1e-9)
 
 
@@ -160,7 +160,7 @@ def test_a_sensor_on_a_face_reads_the_water_in_front_of_it_not_round_the_edge(qu
     assert values["dry_top"] == 0.0
     for name in ("side", "wet_top"):
         at = np.array([next(g["at"] for g in sensors if g["name"] == name)])
-        assert values[name] == pytest.approx(float(sim.params.pressure(linear_density(at))[0]), rel=1e-9), name
+        assert values[name] == pytest.approx(float(sim.solver.params.pressure(linear_density(at))[0]), rel=1e-9), name
 
 
 def test_a_sensor_on_a_face_above_the_water_reads_dry_and_one_in_a_corner_reads_the_water(quiet):
@@ -188,7 +188,7 @@ def test_a_sensor_on_a_face_above_the_water_reads_dry_and_one_in_a_corner_reads_
     sim.set_fluid(pressure=lambda x: 1000 * 9.81 * (surface - x[:, 1]))
     values = sim.gauge_values()
     assert [values[g["name"]] for g in dry] == [0.0] * len(dry)
-    _, _, _, system, walls = sim.probes.read()
+    _, _, _, system, walls = sim.solver.probes.read()
     for k, g in enumerate(wet, start=len(dry)):
         assert values[g["name"]] == pytest.approx(1000 * 9.81 * (surface - g["at"][1]), abs=1.0), g["name"]
         normal = np.array(g["wall_normal"], dtype=float)
@@ -219,7 +219,7 @@ def test_still_water_stays_in_a_tank_that_is_not_a_multiple_of_dp(quiet):
         **quiet, "dp": 0.02959, "time.end": 1.0, "physics.boundary": "mdbc", "physics.wall_velocity": "free_slip",
         "physics.density_diffusion.type": "fourtakas", "gauges": []})
     sim = ts.Simulation(case, outputs=False)
-    n_fluid = sim.state.counts()[1]
+    n_fluid = sim.solver.state.counts()[1]
     sim.run()
     p = sim.particles()
     water = p["pos"][p["kind"] == 0]
@@ -235,17 +235,17 @@ def test_a_turning_flap_turns_its_mirror_offsets_with_it(quiet):
                                                     "depth": 0.4, "ramp": 1, "centre": [0.0, 0.0]}],
                              "solver.precision": "f64"})
     sim = ts.Simulation(case, outputs=False)
-    first = sim.state.wall.to_numpy().copy()
-    body = sim.state.body.to_numpy()
-    pid = sim.state.pid.to_numpy()
+    first = sim.solver.state.wall.to_numpy().copy()
+    body = sim.solver.state.body.to_numpy()
+    pid = sim.solver.state.pid.to_numpy()
     sim.run(until=0.3)
     angle = sim.bodies()["paddle"]["rotation"]
     assert abs(angle) > 1e-3
     turn = np.array([[math.cos(angle), -math.sin(angle)], [math.sin(angle), math.cos(angle)]])
-    now_pid, now = sim.state.pid.to_numpy(), sim.state.wall.to_numpy()
+    now_pid, now = sim.solver.state.pid.to_numpy(), sim.solver.state.wall.to_numpy()
     paddle = np.flatnonzero(body == 2)
     before = first[paddle][np.argsort(pid[paddle])]
-    slots = np.flatnonzero(sim.state.body.to_numpy() == 2)
+    slots = np.flatnonzero(sim.solver.state.body.to_numpy() == 2)
     after = now[slots][np.argsort(now_pid[slots])]
     np.testing.assert_allclose(after, before @ turn.T, atol=1e-12)
 
@@ -278,11 +278,11 @@ def test_a_floating_box_under_mdbc_turns_its_mirrors_rights_itself_and_floats_at
                         {**quiet, "physics.boundary": "mdbc", "geometry.2.floating.omega": 0.3,
                          "solver.precision": "f64"})
     sim = ts.Simulation(case, outputs=False)
-    box = np.flatnonzero(sim.state.body.to_numpy() == 2)
-    pid = sim.state.pid.to_numpy()
-    first = sim.state.wall.to_numpy()[box][np.argsort(pid[box])]
-    displaced = sum(sim.floating.properties[k][0] for k in (2, 3)) / 1000.0
-    level = (sim.n_fluid0 * case.dp ** 2 + displaced) / 1.5
+    box = np.flatnonzero(sim.solver.state.body.to_numpy() == 2)
+    pid = sim.solver.state.pid.to_numpy()
+    first = sim.solver.state.wall.to_numpy()[box][np.argsort(pid[box])]
+    displaced = sum(sim.solver.floating.properties[k][0] for k in (2, 3)) / 1000.0
+    level = (sim.solver.n_fluid0 * case.dp ** 2 + displaced) / 1.5
     roll = []
     while sim.time < 0.6:
         sim.advance(50)
@@ -292,8 +292,8 @@ def test_a_floating_box_under_mdbc_turns_its_mirrors_rights_itself_and_floats_at
     omega, angle = np.array(roll).T
     assert omega[0] > 0 and omega[-1] < 0 and 0 < angle.max() < 0.05
     turn = np.array([[math.cos(angle[-1]), -math.sin(angle[-1])], [math.sin(angle[-1]), math.cos(angle[-1])]])
-    slots = np.flatnonzero(sim.state.body.to_numpy() == 2)
-    now = sim.state.wall.to_numpy()[slots][np.argsort(sim.state.pid.to_numpy()[slots])]
+    slots = np.flatnonzero(sim.solver.state.body.to_numpy() == 2)
+    now = sim.solver.state.wall.to_numpy()[slots][np.argsort(sim.solver.state.pid.to_numpy()[slots])]
     np.testing.assert_allclose(now, first @ turn.T, atol=1e-12)
 
 

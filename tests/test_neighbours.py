@@ -21,20 +21,20 @@ def random_cloud_case(dim, cell, quiet):
 @pytest.mark.parametrize("cell", ["2h", "h"])
 def test_cell_list_matches_brute_force(dim, cell, quiet):
     sim = ts.Simulation(random_cloud_case(dim, cell, quiet), outputs=False)
-    state = sim.state
+    state = sim.solver.state
     n_live, n_fluid = state.counts()
     rng = np.random.default_rng(7 * dim + len(cell))
     pos = rng.uniform(-0.1, 1.1, size=(state.capacity, dim))  # every particle scattered at random
     pos[:n_fluid] = rng.uniform(0.0, 1.0, size=(n_fluid, dim))  # fluid inside the domain
     state.pos.from_numpy(pos.astype(state.np_real))
-    sim.grid.update()
+    sim.solver.grid.update()
     count = ti.field(ti.i32, state.capacity)
     id_sum = ti.field(ti.i32, state.capacity)
-    sim.forces.neighbours.count(count, id_sum)
+    sim.solver.forces.neighbours.count(count, id_sum)
     pos = state.pos.to_numpy()[:n_live].astype(np.float64)
     pid = state.pid.to_numpy()[:n_live]
     d2 = ((pos[:, None, :] - pos[None, :, :]) ** 2).sum(-1)
-    support2 = (2 * sim.params.h) ** 2
+    support2 = (2 * sim.solver.params.h) ** 2
     near = (d2 < support2) & ~np.eye(n_live, dtype=bool)
     # pairs within a rounding error of the support radius could go either way
     edge = np.abs(d2 - support2) < 1e-9 * support2
@@ -55,7 +55,7 @@ def test_the_blocked_prefix_sum_gives_every_bin_its_first_slot(quiet, monkeypatc
 
     monkeypatch.setattr(cells, "SCAN_BLOCK", block)
     sim = ts.Simulation(random_cloud_case(2, "h", quiet), outputs=False)
-    state, grid = sim.state, sim.grid
+    state, grid = sim.solver.state, sim.solver.grid
     rng = np.random.default_rng(3)
     n_live, n_fluid = state.counts()
     pos = state.pos.to_numpy()
@@ -75,18 +75,18 @@ def test_sorted_order_is_by_group_cell_then_x_and_id(quiet, cell_order):
     """NL's order: group, cell, then (solver.cell_order) x and id, or id alone; x ties (the
     initial lattice has many) go by id."""
     sim = ts.Simulation(random_cloud_case(2, "2h", {**quiet, "solver.cell_order": cell_order}), outputs=False)
-    n_live, n_fluid = sim.state.counts()
-    pos = sim.state.pos.to_numpy()
+    n_live, n_fluid = sim.solver.state.counts()
+    pos = sim.solver.state.pos.to_numpy()
     rng = np.random.default_rng(5)
     half = n_fluid // 2  # half the fluid scattered, half still on the lattice (x ties)
     pos[:half] = rng.uniform(0.0, 1.0, size=(half, 2))
-    sim.state.pos.from_numpy(pos)
-    sim.grid.update()
-    pos = sim.state.pos.to_numpy()[:n_live]
-    pid = sim.state.pid.to_numpy()[:n_live]
-    cells = np.floor((pos - sim.grid_lo) / sim.params.cell_size).astype(int)
-    nx = sim.grid.ncell[0]
-    linear = cells[:, 0] + nx * cells[:, 1] + sim.grid.n_cells * (np.arange(n_live) >= n_fluid)
+    sim.solver.state.pos.from_numpy(pos)
+    sim.solver.grid.update()
+    pos = sim.solver.state.pos.to_numpy()[:n_live]
+    pid = sim.solver.state.pid.to_numpy()[:n_live]
+    cells = np.floor((pos - sim.solver.grid_lo) / sim.solver.params.cell_size).astype(int)
+    nx = sim.solver.grid.ncell[0]
+    linear = cells[:, 0] + nx * cells[:, 1] + sim.solver.grid.n_cells * (np.arange(n_live) >= n_fluid)
     keys = (pid, pos[:, 0], linear) if cell_order == "x" else (pid, linear)
     np.testing.assert_array_equal(np.lexsort(keys), np.arange(n_live))
 
@@ -100,15 +100,15 @@ def test_periodic_neighbours_match_minimum_image_brute_force(dim, periodic, cell
            "solver": {"cell": cell, "precision": "f64"}, "time": {"end": 0.1},
            "geometry": [{"fluid": {"box": {"min": [0.0] * dim, "max": hi}}}]}
     sim = ts.Simulation(case_from_dict(raw, overrides=quiet), outputs=False)
-    state = sim.state
+    state = sim.solver.state
     n_live = state.counts()[0]
     rng = np.random.default_rng(3)
     pos = rng.uniform(0.0, 1.0, size=(n_live, dim)) * np.asarray(hi)
     state.pos.from_numpy(pos)
-    sim.grid.update()
+    sim.solver.grid.update()
     count = ti.field(ti.i32, state.capacity)
     id_sum = ti.field(ti.i32, state.capacity)
-    sim.forces.neighbours.count(count, id_sum)
+    sim.solver.forces.neighbours.count(count, id_sum)
     pos = state.pos.to_numpy()[:n_live]
     pid = state.pid.to_numpy()[:n_live]
     r = pos[:, None, :] - pos[None, :, :]
@@ -116,7 +116,7 @@ def test_periodic_neighbours_match_minimum_image_brute_force(dim, periodic, cell
         if name in periodic:
             r[..., a] -= hi[a] * np.round(r[..., a] / hi[a])
     d2 = (r ** 2).sum(-1)
-    support2 = (2 * sim.params.h) ** 2
+    support2 = (2 * sim.solver.params.h) ** 2
     near = (d2 < support2) & ~np.eye(n_live, dtype=bool)
     assert not np.any(np.abs(d2 - support2) < 1e-9 * support2)
     np.testing.assert_array_equal(count.to_numpy()[:n_live], near.sum(1))

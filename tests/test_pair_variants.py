@@ -20,11 +20,11 @@ def forces_after(path, overrides, quiet, variant, steps, setup=None):
         setup(sim)
     for _ in range(steps):
         sim.step()
-    sim.forces.compute()
-    n_live = sim.state.counts()[0]
-    order = np.argsort(sim.state.pid.to_numpy()[:n_live])
-    names = ["acc", "drho"] + (["grad_c", "div_r"] if sim.forces.shifting else [])
-    return {k: getattr(sim.state, k).to_numpy()[:n_live][order] for k in names}
+    sim.solver.forces.compute()
+    n_live = sim.solver.state.counts()[0]
+    order = np.argsort(sim.solver.state.pid.to_numpy()[:n_live])
+    names = ["acc", "drho"] + (["grad_c", "div_r"] if sim.solver.forces.shifting else [])
+    return {k: getattr(sim.solver.state, k).to_numpy()[:n_live][order] for k in names}
 
 
 def taylor_green(sim):
@@ -73,7 +73,7 @@ def test_verlet_lists_are_rebuilt_when_particles_move(quiet):
         sim = ts.Simulation(case, outputs=False)
         for _ in range(300):
             sim.step()
-        builds[every] = sim.verlet.builds
+        builds[every] = sim.solver.verlet.builds
     assert 1 < builds[0] < 100
     assert builds[7] == 1 + 300 // 7
 
@@ -94,12 +94,12 @@ def test_improved_verlet_lists_watch_a_moving_body(quiet):
         raw = {**plate, "solver": {**plate["solver"], **variant}}
         sim = ts.Simulation(case_from_dict(raw, quiet), outputs=False)
         sim.advance(60)
-        sim.forces.compute()
-        n_live = sim.state.counts()[0]
-        order = np.argsort(sim.state.pid.to_numpy()[:n_live])
-        forces[name] = sim.state.acc.to_numpy()[:n_live][order]
-        builds[name] = sim.verlet.builds if sim.verlet else 0
-        speed = np.abs(sim.state.vel.to_numpy()[:sim.state.counts()[1]]).max()
+        sim.solver.forces.compute()
+        n_live = sim.solver.state.counts()[0]
+        order = np.argsort(sim.solver.state.pid.to_numpy()[:n_live])
+        forces[name] = sim.solver.state.acc.to_numpy()[:n_live][order]
+        builds[name] = sim.solver.verlet.builds if sim.solver.verlet else 0
+        speed = np.abs(sim.solver.state.vel.to_numpy()[:sim.solver.state.counts()[1]]).max()
     assert builds["verlet"] > 2
     assert speed > 0.1  # the plate has reached the water
     scale = np.abs(forces["cells"]).max()

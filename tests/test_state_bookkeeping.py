@@ -22,7 +22,7 @@ def test_a_field_carried_after_the_first_sort_moves_with_its_particles(quiet):
     be) must be reordered with the particles: it holds each particle's id, so it must keep
     matching `pid` slot for slot."""
     sim = moving_dam_break(quiet)
-    state = sim.state
+    state = sim.solver.state
     tag = ti.field(ti.i32, state.capacity)
     tag.from_numpy(state.pid.to_numpy())
     state.add_carried(tag=tag)
@@ -38,7 +38,7 @@ def test_carried_fields_keep_their_own_dtype(quiet):
     """A checkpoint round trip of an f64 field in an f32 run and of an i64 field: values that an
     int32 or float32 cannot hold come back exactly."""
     sim = moving_dam_break(quiet)
-    state = sim.state
+    state = sim.solver.state
     n_live = state.counts()[0]
     wide = ti.field(ti.f64, state.capacity)
     big = ti.field(ti.i64, state.capacity)

@@ -34,10 +34,10 @@ def test_taylor_green_vortex_decays_at_the_viscous_rate(quiet):
 def test_free_surface_indicator(quiet):
     sim = fluid_block(quiet, box_max=(1.0, 0.5),
                       solver={"shifting": {"coef": -2, "free_surface": 1.5}})
-    sim.forces.compute()
-    n_fluid = sim.state.counts()[1]
-    pos = sim.state.pos.to_numpy()[:n_fluid]
-    div_r = sim.state.div_r.to_numpy()[:n_fluid]
+    sim.solver.forces.compute()
+    n_fluid = sim.solver.state.counts()[1]
+    pos = sim.solver.state.pos.to_numpy()[:n_fluid]
+    div_r = sim.solver.state.div_r.to_numpy()[:n_fluid]
     bulk = np.all((pos > 0.1) & (pos < 0.4), axis=1)
     np.testing.assert_allclose(div_r[bulk], 2.0, rtol=0.02)
     top = pos[:, 1] > 0.5 - 0.02

@@ -15,18 +15,18 @@ def lattice(quiet, kernel):
 
 
 def acceleration(sim, vel):
-    state = sim.state
+    state = sim.solver.state
     n_live, _ = state.counts()
     state.rho.fill(1000.0)  # uniform: no pressure gradient
     state.vel.from_numpy(vel.astype(state.np_real))
-    sim.forces.compute()
+    sim.solver.forces.compute()
     return state.acc.to_numpy()[:n_live]
 
 
 @pytest.mark.parametrize("kernel", ["wendland", "cubic"])
 def test_laminar_viscosity_is_nu_laplacian(quiet, kernel):
     sim = lattice(quiet, kernel)
-    pos = sim.state.pos.to_numpy()
+    pos = sim.solver.state.pos.to_numpy()
     bulk = np.all((pos > 0.15) & (pos < 0.85), axis=1)  # beyond the kernel support of the edges
     parabola = np.column_stack([pos[:, 1] ** 2, np.zeros(len(pos))])
     acc = acceleration(sim, parabola)
@@ -53,17 +53,17 @@ def test_sub_particle_stress_of_a_shear_and_of_an_expansion(quiet):
     u = e (x, y) has S = e I, |S| = 2 e, tau_xx/rho = nu_t (2 e - 4/3 e) - 2/3 C_I dp^2 4 e^2.
     Stored: tau / rho^2."""
     sim = sps_lattice(quiet)
-    pos = sim.state.pos.to_numpy()
+    pos = sim.solver.state.pos.to_numpy()
     bulk = np.all((pos > 0.15) & (pos < 0.85), axis=1)
     dp, rho, g, e = 0.02, 1000.0, 3.0, 2.0
     acceleration(sim, np.column_stack([g * pos[:, 1], np.zeros(len(pos))]))
-    strain, tau = sim.state.strain.to_numpy()[bulk], sim.state.sps_tau.to_numpy()[bulk]
+    strain, tau = sim.solver.state.strain.to_numpy()[bulk], sim.solver.state.sps_tau.to_numpy()[bulk]
     np.testing.assert_allclose(strain[:, 1], g / 2, rtol=0.01)
     assert np.abs(strain[:, [0, 2]]).max() < 1e-9 * g
     np.testing.assert_allclose(tau[:, 1] * rho, (CS * dp) ** 2 * g ** 2, rtol=0.02)
     np.testing.assert_allclose(tau[:, [0, 2]] * rho, -2 / 3 * CI * dp ** 2 * g ** 2, rtol=0.02)
     acceleration(sim, e * pos)
-    strain, tau = sim.state.strain.to_numpy()[bulk], sim.state.sps_tau.to_numpy()[bulk]
+    strain, tau = sim.solver.state.strain.to_numpy()[bulk], sim.solver.state.sps_tau.to_numpy()[bulk]
     np.testing.assert_allclose(strain[:, [0, 2]], e, rtol=0.01)
     nu_t = (CS * dp) ** 2 * 2 * e
     np.testing.assert_allclose(tau[:, [0, 2]] * rho, nu_t * 2 / 3 * e - 8 / 3 * CI * dp ** 2 * e ** 2, rtol=0.02)
@@ -75,7 +75,7 @@ def test_sub_particle_stress_accelerates_the_fluid_by_its_divergence(quiet):
     momentum term sum_b m_b (tau_a/rho_a^2 + tau_b/rho_b^2) . grad W is rho d(tau_yx/rho^2)/dx =
     (0, rho k) away from the edges, as a pressure's symmetric form is grad P / rho."""
     sim = sps_lattice(quiet)
-    state = sim.state
+    state = sim.solver.state
     pos = state.pos.to_numpy()
     bulk = np.all((pos > 0.15) & (pos < 0.85), axis=1)
     k = 1e-3

@@ -23,7 +23,7 @@ def test_rigid_rotation_in_2d_has_twice_its_angular_velocity(quiet):
     sim = fluid_block(quiet)
     sim.set_fluid(velocity=lambda p: OMEGA * np.column_stack([-(p[:, 1] - 0.5), p[:, 0] - 0.5]))
     p = sim.particles(vorticity=True)
-    inside = interior(p["pos"], 0.0, 1.0, 2.2 * sim.params.h)
+    inside = interior(p["pos"], 0.0, 1.0, 2.2 * sim.solver.params.h)
     assert inside.sum() > 1000
     np.testing.assert_allclose(p["vorticity"][inside], 2 * OMEGA, rtol=0.01)
 
@@ -33,7 +33,7 @@ def test_shear_flow_in_2d_has_minus_its_shear_rate(quiet):
     sim = fluid_block(quiet)
     sim.set_fluid(velocity=lambda p: np.column_stack([1.5 * p[:, 1], np.zeros(len(p))]))
     p = sim.particles(vorticity=True)
-    inside = interior(p["pos"], 0.0, 1.0, 2.2 * sim.params.h)
+    inside = interior(p["pos"], 0.0, 1.0, 2.2 * sim.solver.params.h)
     np.testing.assert_allclose(p["vorticity"][inside], -1.5, rtol=0.01)
 
 
@@ -45,7 +45,7 @@ def test_rotation_about_y_in_3d(quiet):
     sim = ts.Simulation(case_from_dict(raw, quiet), outputs=False)
     sim.set_fluid(velocity=lambda p: OMEGA * np.column_stack([p[:, 2] - 0.5, np.zeros(len(p)), -(p[:, 0] - 0.5)]))
     p = sim.particles(vorticity=True)
-    inside = interior(p["pos"], 0.0, 1.0, 2.2 * sim.params.h)
+    inside = interior(p["pos"], 0.0, 1.0, 2.2 * sim.solver.params.h)
     assert inside.sum() > 100
     omega = p["vorticity"][inside]
     np.testing.assert_allclose(omega[:, 1], 2 * OMEGA, rtol=0.01)

@@ -70,10 +70,10 @@ def peak_memory():
 def neighbours_per_particle(sim):
     import taichi as ti
 
-    count = ti.field(ti.i32, sim.state.capacity)
-    id_sum = ti.field(ti.i32, sim.state.capacity)
-    sim.forces.neighbours.count(count, id_sum)
-    n_live, n_fluid = sim.state.counts()
+    count = ti.field(ti.i32, sim.solver.state.capacity)
+    id_sum = ti.field(ti.i32, sim.solver.state.capacity)
+    sim.solver.forces.neighbours.count(count, id_sum)
+    n_live, n_fluid = sim.solver.state.counts()
     return float(count.to_numpy()[:n_fluid].mean())
 
 
@@ -100,8 +100,8 @@ def field_bytes(obj, seen=None):
 def bytes_per_particle(sim):
     """The memory of every stage's fields (state, integrator, neighbour list, PI) per particle."""
     seen = set()  # a field reachable from two stages counts once
-    parts = [sim.state, sim.integrator, sim.grid, sim.forces, sim.verlet or {}]
-    return sum(field_bytes(p, seen) for p in parts) / sim.state.capacity
+    parts = [sim.solver.state, sim.solver.integrator, sim.solver.grid, sim.solver.forces, sim.solver.verlet or {}]
+    return sum(field_bytes(p, seen) for p in parts) / sim.solver.state.capacity
 
 
 def cpu_jiffies():
@@ -131,28 +131,28 @@ def measure(dp, threads, steps, overrides, path=CASE):
     flow[0] = np.sqrt(2 * g * still_water_height(case))
     sim.set_fluid(velocity=lambda pos: np.tile(flow, (len(pos), 1)))  # see FLOWING
     sim.advance(3)  # compile and warm up
-    builds = sim.verlet.builds if sim.verlet else None
-    sim.timers.reset()
+    builds = sim.solver.verlet.builds if sim.solver.verlet else None
+    sim.solver.timers.reset()
     machine, start, cpu = cpu_jiffies(), time.perf_counter(), time.process_time()
     sim.advance(steps)  # as run() does between outputs: no read-back per step
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu
     steal = steal_share(machine, cpu_jiffies())
-    n_live, n_fluid = sim.state.counts()
-    seconds = sim.timers.totals()
+    n_live, n_fluid = sim.solver.state.counts()
+    seconds = sim.solver.timers.totals()
     per_step = {k: 1e3 * v / steps for k, v in seconds.items() if k != "output"}
     evaluations = 2 if case.solver.integrator == "symplectic" else 1
     nbrs = neighbours_per_particle(sim)
     return {
         "particles": n_live, "fluid": n_fluid, "threads": threads, "dp": dp,
         "particle_steps_per_s": n_live * steps / wall,
-        "cpu_particle_steps_per_s": n_live * steps * sim.threads / cpu if sim.arch == "cpu" else float("nan"),
+        "cpu_particle_steps_per_s": n_live * steps * sim.solver.threads / cpu if sim.solver.arch == "cpu" else float("nan"),
         "steal": steal,
         "neighbours": nbrs,
         "pairs_per_s": n_fluid * nbrs * evaluations * steps / (seconds["PI"] or 1e-12),
         "bytes_per_particle": bytes_per_particle(sim),
         "peak_bytes_per_particle": peak_memory() / n_live,
         "build_s": build,
-        "verlet_builds_per_step": (sim.verlet.builds - builds) / steps if sim.verlet else 1.0,
+        "verlet_builds_per_step": (sim.solver.verlet.builds - builds) / steps if sim.solver.verlet else 1.0,
         "ms_per_step": 1e3 * wall / steps, **{f"{k}_ms": v for k, v in per_step.items()},
     }
 

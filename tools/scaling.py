@@ -62,16 +62,16 @@ def worker(args):
     flow[0] = math.sqrt(2 * g * still_water_height(case))
     sim.set_fluid(velocity=lambda pos: np.tile(flow, (len(pos), 1)))
     sim.advance(WARM_UP)
-    domain = sim.domain
+    domain = sim.solver.domain
     slabs = domain.size > 1  # the slab counters exist on ranks of a multi-process run
     before = dict(domain.seconds, bytes=domain.bytes_sent, compute=domain.total_compute) if slabs else {}
-    sim.timers.reset()
+    sim.solver.timers.reset()
     start = time.perf_counter()
     sim.advance(args.steps)
     wall = time.perf_counter() - start
-    n_live = sim.state.counts()[0]
-    row = {"wall": wall, "steps": args.steps, "particles": sim.n_initial, "stages": sim.timers.totals(),
-           "slots": n_live, "owned": int(sim.state.owned().sum())}
+    n_live = sim.solver.state.counts()[0]
+    row = {"wall": wall, "steps": args.steps, "particles": sim.solver.n_initial, "stages": sim.solver.timers.totals(),
+           "slots": n_live, "owned": int(sim.solver.state.owned().sum())}
     if slabs:
         row.update({k: domain.seconds[k] - before[k] for k in domain.seconds})
         row.update(bytes=domain.bytes_sent - before["bytes"], compute=domain.total_compute - before["compute"],

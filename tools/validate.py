@@ -63,7 +63,7 @@ class Result:
         self.resolutions = []  # "dp = ... m, N particles" of each run the case made
 
     def ran(self, case, sim):
-        self.resolutions.append(f"dp = {case.dp:g} m, {sim.n_initial:,} particles")
+        self.resolutions.append(f"dp = {case.dp:g} m, {sim.solver.n_initial:,} particles")
 
     def row(self, measure, simulated, reference=None, error=None):
         self.rows.append((measure, simulated, reference, error))
@@ -532,8 +532,8 @@ def still_level(case, sim):
     """The still-water level of a tank (geometry entry 0) holding the run's water and floating
     bodies: the water's area and the bodies' displaced area M / rho0 over the tank's width."""
     tank = case.geometry[0].shape
-    displaced = sum(props[0] for props in sim.floating.properties.values()) / case.physics.rho0
-    return (sim.n_fluid0 * case.dp ** 2 + displaced) / (tank.max[0] - tank.min[0])
+    displaced = sum(props[0] for props in sim.solver.floating.properties.values()) / case.physics.rho0
+    return (sim.solver.n_fluid0 * case.dp ** 2 + displaced) / (tank.max[0] - tank.min[0])
 
 
 # the 0.3 m x 0.2 m box of density 500 of the floating cases in 0.4 m of water: half-width, draft, depth

@@ -1,9 +1,11 @@
-"""The driver of a run: the step loop with its events (outputs, gauges, health checks,
-checkpoints, signals) around the steps that driver/solver.py makes.
+"""The driver of a run: a Solver (driver/solver.py) and, around its steps, the observers that
+record the run (driver/observers.py: the gauge log, the snapshots), the health checks, the
+checkpoints, the signals and the progress line.
 
-`Simulation.run` advances in batches of steps that end at the next event, reading nothing back
-from the device in between; at an output time the gauges are read and the writers (VTK, HDF5,
-frames, the gauge table) get one snapshot. On several ranks every rank runs the same loop; the
+`Simulation.run` advances in batches of steps that end at the next observer's time, reading
+nothing back from the device in between; then the neighbour list is brought up to date and each
+observer takes its turn (the gauges, then the writers of VTK, HDF5 and frames, from one
+snapshot). On several ranks every rank runs the same loop; the
 reductions are global, each rank writes its own particles' parts of the VTK and HDF5 outputs and
 of the checkpoints, and rank 0 writes the files that join them, the gauge tables and the frames
 (an image of all particles, gathered).
@@ -21,50 +23,32 @@ import threading
 import time as wallclock
 from contextlib import contextmanager
 
-import numpy as np
-
 from .. import __version__
-from ..bodies import report as body_report
-from ..geometry.particles import still_water_height
-from ..geometry.roles import moves
 from ..output import atomic_path, checkpoint, remove_partials
-from ..output.frames import FrameField, FrameWriter
-from ..output.hdf5 import HDF5Writer
-from ..output.table import GaugeTable
-from ..output.vtk import VTKWriter
-from .solver import Solver
 from ..sph.integrate import UnstableRun
+from .observers import EPS, GaugeLog, Snapshots
+from .solver import Solver
 
 log = logging.getLogger("taichisph")
 HEALTH_EVERY = 50  # steps between checks of boundary failures and the excluded count
 
 
-class Simulation(Solver):
-    """A case ready to run: the solver's particles and stages, and the run's outputs."""
+class Simulation:
+    """A case ready to run: the solver (its particles and stages; `solver`) and what the run
+    records around its steps (the gauge log and the snapshots, driver/observers.py), with the
+    checkpoints, signals, health checks and progress line of the step loop."""
 
     def __init__(self, case, outputs=True, resume=False, overwrite=False):
         """`resume`: continue from the newest valid checkpoint in the output folder. `overwrite`:
         write into an output folder that holds another case's results."""
-        super().__init__(case)
+        self.solver = solver = Solver(case)
+        self.case, self.rank = case, solver.rank
         self.outputs = outputs
         self.writes = outputs and self.rank == 0  # rank 0 writes the run's tables, indices and frames
-        self.frame_field = FrameField(case.output.frame_field, case.dim, case.physics.gravity,
-                                      still_water_height(case), case.physics.rho0, case.output.frame_range)
-        self.writers = self._make_writers() if outputs else []  # of this rank's particles
-        self.gathers_frames = outputs and case.output.frames  # on every rank: rank 0 draws them all
-        self.frame_writer = self._make_frame_writer() if self.writes and self.gathers_frames else None
-        self.table = (GaugeTable(case.output.dir, [c for g in self.gauges for c in g.columns])
-                      if self.writes and self.gauges else None)
-        wanted = (case.output.bodies if case.output.bodies is not None
-                  else self.motions.active or self.floating.active)
-        self.track_bodies = bool(wanted and self.body_names)  # bodies.csv rows at gauge times
-        self.body_table = (GaugeTable(case.output.dir, body_report.columns(case), "bodies.csv")
-                           if self.writes and self.track_bodies else None)
-        self.output_times = []      # simulated times of the outputs written so far
-        self.outputs_started = False  # the writers have begun their files (or resumed them)
-        self.next_output = 0.0
-        self.next_gauge = 0.0
-        self.last_gauge_row = -math.inf
+        self.gauge_log = GaugeLog(solver, outputs, self.writes)
+        self.snapshots = Snapshots(solver, outputs, self.writes)
+        self.observers = (self.gauge_log, self.snapshots)  # in the order they take their turn
+        self.outputs_started = False  # the observers have begun their files (or resumed them)
         self.fingerprint = checkpoint.case_fingerprint(case)
         self.checkpoint_every = case.output.checkpoint_every
         self.last_checkpoint = wallclock.perf_counter()
@@ -73,22 +57,54 @@ class Simulation(Solver):
             self._claim_output_dir(overwrite or resume)
         if resume:
             self._resume()
-        self.update_neighbours(step=False, force=True)
+        solver.update_neighbours(step=False, force=True)
         log.info("%s: %d particles (%d fluid, %d boundary), dim %d, dp %g, h %.4g, c0 %.4g m/s, "
-                 "arch %s, threads %d, %s%s", case.name, self.n_initial, self.n_fluid0,
-                 self.n_initial - self.n_fluid0, case.dim, case.dp, self.params.h, self.params.c0,
-                 self.arch, self.threads, case.solver.precision, self.domain.describe())
+                 "arch %s, threads %d, %s%s", case.name, solver.n_initial, solver.n_fluid0,
+                 solver.n_initial - solver.n_fluid0, case.dim, case.dp, solver.params.h, solver.params.c0,
+                 solver.arch, solver.threads, case.solver.precision, solver.domain.describe())
 
+    # ------------------------------------------------------------------ the solver's, for users
+    time = property(lambda self: self.solver.time, doc="simulated time [s]")
+    steps = property(lambda self: self.solver.steps, doc="steps made")
+    dt = property(lambda self: self.solver.dt, doc="the last step's dt [s]")
+    excluded = property(lambda self: self.solver.excluded, doc="fluid particles excluded so far")
+    output_times = property(lambda self: self.snapshots.times, doc="times of the outputs written")
+
+    def particles(self, vorticity=False):
+        return self.solver.particles(vorticity)
+
+    def bodies(self):
+        return self.solver.bodies()
+
+    def gauge_values(self, bodies=None):
+        return self.solver.gauge_values(bodies)
+
+    def set_fluid(self, velocity=None, pressure=None):
+        self.solver.set_fluid(velocity, pressure)
+
+    def step(self):
+        return self.solver.step()
+
+    def advance(self, steps):
+        """`steps` steps with no outputs (Solver.advance); returns the last dt."""
+        return self.solver.advance(steps)
+
+    particles.__doc__, bodies.__doc__ = Solver.particles.__doc__, Solver.bodies.__doc__
+    gauge_values.__doc__, set_fluid.__doc__ = Solver.gauge_values.__doc__, Solver.set_fluid.__doc__
+
+    # ------------------------------------------------------------------ the run
     def _steps_before_event(self, until):
-        """Steps that certainly end before the next output, gauge or `until` (none is longer than
-        the integrator's dt_cap) and at or before the next health check: 1 near an event."""
-        next_event = min(until, self.next_output, self.next_gauge)
-        fit = int((next_event - self.time) / (self.integrator.dt_cap * (1 + 1e-6)))
-        return max(1, min(fit, HEALTH_EVERY - self.steps % HEALTH_EVERY))
+        """Steps that certainly end before the next observer's time or `until` (none is longer
+        than the integrator's dt_cap) and at or before the next health check: 1 near an event."""
+        solver = self.solver
+        next_event = min([until] + [o.next_time for o in self.observers])
+        fit = int((next_event - solver.time) / (solver.integrator.dt_cap * (1 + 1e-6)))
+        return max(1, min(fit, HEALTH_EVERY - solver.steps % HEALTH_EVERY))
 
     def run(self, until=None):
         """Advance to `until` (default the case's time.end), writing outputs, gauges and
         checkpoints. SIGINT or SIGTERM: finish the step, write a checkpoint, raise RunInterrupted."""
+        solver = self.solver
         until = self.case.time.end if until is None else until
         file_log = self._open_log() if self.writes else None
         progress = Progress(self, until)
@@ -97,36 +113,36 @@ class Simulation(Solver):
                 if not self.outputs_started:  # the first run(), after any advance()
                     self._start_outputs()
                     self._observe()
-                while self.time < until - 1e-12:
-                    self.advance(self._steps_before_event(until))
-                    if self.time >= self.next_output - 1e-12 or self.time >= self.next_gauge - 1e-12:
+                while solver.time < until - 1e-12:
+                    solver.advance(self._steps_before_event(until))
+                    if any(solver.time >= o.next_time - EPS for o in self.observers):
                         self._observe()
-                    elif self.steps % HEALTH_EVERY == 0:
-                        self.check_health()
+                    elif solver.steps % HEALTH_EVERY == 0:
+                        solver.check_health()
                     progress.maybe_print()
                     stop, save = self._signal is not None, bool(
                         self.checkpoint_every
                         and wallclock.perf_counter() - self.last_checkpoint >= self.checkpoint_every)
                     # any rank's signal stops all; rank 0's clock saves
-                    stop, save = self.domain.agree(stop, save)
+                    stop, save = solver.domain.agree(stop, save)
                     if stop:
-                        raise RunInterrupted(self._signal or signal.SIGTERM, self.write_checkpoint(), self.time)
+                        raise RunInterrupted(self._signal or signal.SIGTERM, self.write_checkpoint(), solver.time)
                     if save:
                         self.write_checkpoint()
-                if not self.output_times or self.time > self.output_times[-1] + 1e-12:
+                if self.snapshots.pending(solver.time):
                     self._observe(force_output=True)
                 if self.outputs:
                     self.write_checkpoint()  # the end state, to extend the run later (--resume)
             progress.done()
-            log.info(self.timers.report(self.n_initial))
-            for line in self.domain.gather_reports(self.steps):
+            log.info(solver.timers.report(solver.n_initial))
+            for line in solver.domain.gather_reports(solver.steps):
                 log.info(line)
             if self.writes:
-                self.domain.write_balance_table(self.case.output.dir)
+                solver.domain.write_balance_table(self.case.output.dir)
         except OSError as err:
             if err.errno != errno.ENOSPC:
                 raise
-            raise DiskFull(f"disk full while writing outputs at t = {self.time:.6g} s, step {self.steps} "
+            raise DiskFull(f"disk full while writing outputs at t = {solver.time:.6g} s, step {solver.steps} "
                            f"({err.filename or err}); every file written so far is complete "
                            "(written atomically); free space and continue with --resume") from err
         except UnstableRun as err:
@@ -135,7 +151,7 @@ class Simulation(Solver):
             if self.outputs:  # leave the state for diagnosis
                 self._record(force_output=True)
                 log.error("final output at t = %.6g s and checkpoint %s written for diagnosis",
-                          self.time, self.write_checkpoint())
+                          solver.time, self.write_checkpoint())
             raise
         finally:
             if file_log is not None:
@@ -146,62 +162,27 @@ class Simulation(Solver):
     def write_checkpoint(self):
         """Save the full state (atomically; the newest two are kept); returns the file's path.
         Each rank writes its own particles (output/checkpoint.py)."""
-        self.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
-        bookkeeping = dict(
-            time=np.float64(self.time), steps=np.int64(self.steps),
-            step_count=np.int64(self.integrator.step_count),
-            excluded=np.int64(self.domain.sum(int(self.integrator.n_excluded[None]))),
-            output_times=np.asarray(self.output_times, dtype=np.float64),
-            next_output=np.float64(self.next_output), next_gauge=np.float64(self.next_gauge),
-            **self.floating.save(), **self.domain.sharing())
-        path = checkpoint.write(self.case.output.dir, self.fingerprint, self.state.save(), bookkeeping,
-                                self.steps, self.domain)
+        solver = self.solver
+        solver.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
+        bookkeeping = dict(solver.bookkeeping(), **{k: v for o in self.observers for k, v in o.save().items()})
+        path = checkpoint.write(self.case.output.dir, self.fingerprint, solver.state.save(), bookkeeping,
+                                solver.steps, solver.domain)
         self.last_checkpoint = wallclock.perf_counter()
         if self.rank == 0:
-            log.info("checkpoint at t = %.6g s, step %d: %s", self.time, self.steps, path)
+            log.info("checkpoint at t = %.6g s, step %d: %s", solver.time, solver.steps, path)
         return path
 
-    def _make_writers(self):
-        """The writers to which each rank gives its own particles."""
-        case, out = self.case, self.case.output
-        os.makedirs(out.dir, exist_ok=True)
-        writers = []
-        if out.vtk:
-            writers.append(VTKWriter(out.dir, case.name, self.domain))
-        if out.hdf5:
-            writers.append(HDF5Writer(out.dir, case.name, case.raw, __version__, self.domain))
-        return writers
-
-    def _make_frame_writer(self):
-        case, out = self.case, self.case.output
-        return FrameWriter(out.dir, case.name, self.view_lo, self.view_hi, case.dim, case.dp, self.frame_field,
-                           out.frame_width, depth_range=(case.domain.min[1], case.domain.max[1]),
-                           moving=[k for k, b in enumerate(case.geometry) if moves(b)])
-
-    def _all_writers(self):
-        return self.writers + ([self.frame_writer] if self.frame_writer else [])
-
     def _resume(self):
-        path, arrays = checkpoint.newest_valid(self.case.output.dir, self.fingerprint, self.state.saved_keys,
-                                               chosen=None if self.domain.size == 1 else self.domain.owns,
-                                               adopt=self.domain.adopt_sharing)
-        self.state.load(arrays)
-        self.floating.load(arrays)
-        self.time, self.steps = float(arrays["time"]), int(arrays["steps"])
-        self.integrator.clock[None] = self.time
-        self.integrator.step_count = int(arrays["step_count"])
-        self.integrator.n_excluded[None] = self.domain.resume_excluded(int(arrays["excluded"]))
-        self.output_times = [float(t) for t in arrays["output_times"]]
-        self.domain.resume_balance_table(self.case.output.dir, self.steps)
-        self.next_output, self.next_gauge = float(arrays["next_output"]), float(arrays["next_gauge"])
-        for w in self._all_writers():
-            w.resume(len(self.output_times), self.output_times)
-        if self.writes:
-            for table in (self.table, self.body_table):
-                if table:
-                    table.resume(self.time)
+        solver = self.solver
+        path, arrays = checkpoint.newest_valid(self.case.output.dir, self.fingerprint, solver.state.saved_keys,
+                                               chosen=None if solver.domain.size == 1 else solver.domain.owns,
+                                               adopt=solver.domain.adopt_sharing)
+        solver.restore(arrays)
+        solver.domain.resume_balance_table(self.case.output.dir, solver.steps)
+        for o in self.observers:
+            o.resume(arrays, solver.time)
         self.outputs_started = True
-        log.info("resumed from %s at t = %.6g s, step %d", path, self.time, self.steps)
+        log.info("resumed from %s at t = %.6g s, step %d", path, solver.time, solver.steps)
 
     def _claim_output_dir(self, allow_other):
         """Refuse to mix this case's results with another case's in one folder (unless asked);
@@ -212,7 +193,7 @@ class Simulation(Solver):
                 self._claim_output_dir_here(allow_other)
             except OutputDirInUse as err:
                 refusal = str(err)
-        refusal = self.domain.bcast(refusal)
+        refusal = self.solver.domain.bcast(refusal)
         if refusal:
             raise OutputDirInUse(refusal)
 
@@ -253,42 +234,19 @@ class Simulation(Solver):
     def _start_outputs(self):
         if self.writes:
             checkpoint.clear(self.case.output.dir)
-        for w in self._all_writers():
-            w.start()
-        for table in (self.table, self.body_table):
-            if table:
-                table.start()
+        for o in self.observers:
+            o.start()
         self.outputs_started = True
 
     def _observe(self, force_output=False):
-        with self.timers("output"):
-            self.update_neighbours(step=False)  # current cells for probes; drops excluded particles
-            self.check_health()
+        with self.solver.timers("output"):
+            self.solver.update_neighbours(step=False)  # current cells for probes; drops excluded particles
+            self.solver.check_health()
             self._record(force_output)
 
     def _record(self, force_output):
-        t = self.time
-        gauge_due = t >= self.next_gauge - 1e-12 or (force_output and t > self.last_gauge_row + 1e-12)
-        if self.outputs and (self.gauges or self.track_bodies) and gauge_due:
-            report = self.bodies() if self.track_bodies else None  # on every rank: the sums are global
-            values = self.gauge_values(report)  # force gauges read the report's forces
-            if self.table:
-                self.table.write(t, [values[c] for c in self.table.columns])
-            if self.body_table:
-                self.body_table.write(t, body_report.row(self.case, report))
-            self.next_gauge = _next_multiple(t, self.case.time.gauge_every)
-            self.last_gauge_row = t  # a forced output at this time writes no second row
-        if t >= self.next_output - 1e-12 or force_output:
-            if self.writers or self.gathers_frames:  # the same on every rank
-                own = self.own_particles(vorticity=self.gathers_frames and self.frame_field.needs_vorticity)
-                for w in self.writers:
-                    w.write(own, t, len(self.output_times))
-                if self.gathers_frames:
-                    snap = self.domain.gather_snapshot(own)
-                    if self.frame_writer:
-                        self.frame_writer.write(snap, t, len(self.output_times))
-            self.output_times.append(t)
-            self.next_output = _next_multiple(t, self.case.time.output_every)
+        for o in self.observers:
+            o.observe(self.solver.time, force_output)
 
     def _open_log(self):
         handler = logging.FileHandler(os.path.join(self.case.output.dir, "run.log"), mode="a")
@@ -315,10 +273,6 @@ class DiskFull(RuntimeError):
 
 class OutputDirInUse(RuntimeError):
     """The output folder holds another case's results."""
-
-
-def _next_multiple(t, every):
-    return (math.floor(t / every + 1e-9) + 1) * every
 
 
 class Progress:

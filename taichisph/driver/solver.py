@@ -218,6 +218,24 @@ class Solver:
                               f"(out of the domain, not finite, density out of "
                               f"{self.params.rho_min:g}-{self.params.rho_max:g} kg/m^3, or too fast)")
 
+    def bookkeeping(self):
+        """What a checkpoint keeps of the solver besides the particles: the clock, the step
+        counts, the excluded count (over all ranks), the floating bodies, how the particles are
+        shared out over ranks."""
+        return dict(time=np.float64(self.time), steps=np.int64(self.steps),
+                    step_count=np.int64(self.integrator.step_count),
+                    excluded=np.int64(self.domain.sum(int(self.integrator.n_excluded[None]))),
+                    **self.floating.save(), **self.domain.sharing())
+
+    def restore(self, arrays):
+        """The particles and `bookkeeping` from a checkpoint's arrays."""
+        self.state.load(arrays)
+        self.floating.load(arrays)
+        self.time, self.steps = float(arrays["time"]), int(arrays["steps"])
+        self.integrator.clock[None] = self.time
+        self.integrator.step_count = int(arrays["step_count"])
+        self.integrator.n_excluded[None] = self.domain.resume_excluded(int(arrays["excluded"]))
+
     def _check_floating_in_domain(self, when):
         """Stop (UnstableRun) when a floating body's centre has left the domain along an axis
         that does not wrap: nothing would bring it back (its water is excluded there)."""

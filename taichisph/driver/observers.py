@@ -1,0 +1,147 @@
+"""What a run records around its steps, each part saying when it is next due (in simulated time):
+
+- `GaugeLog`: the gauges (gauges.csv) and the bodies (bodies.csv) at every `time.gauge_every`;
+- `Snapshots`: the particles (VTK, HDF5, PNG frames) at every `time.output_every`.
+
+The driver (simulation.py) steps the solver to the nearest of their times, brings the neighbour
+list up to date, and hands each its turn, the gauges first. Each keeps in a checkpoint what it
+needs to carry on (`save`, `resume`), and starts its files on a run's first output (`start`).
+Only rank 0 writes the tables and frames; every rank computes the gauges (their sums are global)
+and writes its own particles' parts of VTK and HDF5.
+"""
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+
+from .. import __version__
+from ..bodies import report as body_report
+from ..geometry.particles import still_water_height
+from ..geometry.roles import moves
+from ..output.frames import FrameField, FrameWriter
+from ..output.hdf5 import HDF5Writer
+from ..output.table import GaugeTable
+from ..output.vtk import VTKWriter
+
+EPS = 1e-12  # s: a time within this of an event's is at it
+
+
+def next_multiple(t, every):
+    """The first multiple of `every` after t."""
+    return (math.floor(t / every + 1e-9) + 1) * every
+
+
+class GaugeLog:
+    """gauges.csv and bodies.csv: a row at every gauge time (and at a forced output between them)."""
+
+    def __init__(self, solver, outputs, writes):
+        case = solver.case
+        self.solver, self.every = solver, case.time.gauge_every
+        wanted = (case.output.bodies if case.output.bodies is not None
+                  else solver.motions.active or solver.floating.active)
+        self.track_bodies = bool(wanted and solver.body_names)
+        self.table = (GaugeTable(case.output.dir, [c for g in solver.gauges for c in g.columns])
+                      if writes and solver.gauges else None)
+        self.body_table = (GaugeTable(case.output.dir, body_report.columns(case), "bodies.csv")
+                           if writes and self.track_bodies else None)
+        self.records = outputs and bool(solver.gauges or self.track_bodies)
+        self.next_time = 0.0 if self.records else math.inf
+        self.last_row = -math.inf
+
+    def start(self):
+        for table in self._tables():
+            table.start()
+
+    def resume(self, arrays, time):
+        if self.records:
+            self.next_time = float(arrays["next_gauge"])
+        for table in self._tables():
+            table.resume(time)
+
+    def save(self):
+        return {"next_gauge": np.float64(self.next_time)}
+
+    def observe(self, t, force):
+        """A row now if a gauge time has come, or if an output is forced after the last row."""
+        if not (self.records and (t >= self.next_time - EPS or (force and t > self.last_row + EPS))):
+            return
+        solver = self.solver
+        report = solver.bodies() if self.track_bodies else None  # on every rank: the sums are global
+        values = solver.gauge_values(report)  # force gauges read the report's forces
+        if self.table:
+            self.table.write(t, [values[c] for c in self.table.columns])
+        if self.body_table:
+            self.body_table.write(t, body_report.row(solver.case, report))
+        self.next_time = next_multiple(t, self.every)
+        self.last_row = t  # a forced output at this time writes no second row
+
+    def _tables(self):
+        return [t for t in (self.table, self.body_table) if t]
+
+
+class Snapshots:
+    """The particles at every output time: this rank's VTK and HDF5 parts, and rank 0's frames of
+    all of them (gathered)."""
+
+    def __init__(self, solver, outputs, writes):
+        case, out = solver.case, solver.case.output
+        self.solver, self.every = solver, case.time.output_every
+        self.frame_field = FrameField(out.frame_field, case.dim, case.physics.gravity, still_water_height(case),
+                                      case.physics.rho0, out.frame_range)
+        self.writers = self._writers(solver) if outputs else []  # of this rank's particles
+        self.gathers_frames = outputs and out.frames  # on every rank: rank 0 draws them all
+        self.frame_writer = (FrameWriter(out.dir, case.name, solver.view_lo, solver.view_hi, case.dim, case.dp,
+                                         self.frame_field, out.frame_width,
+                                         depth_range=(case.domain.min[1], case.domain.max[1]),
+                                         moving=[k for k, b in enumerate(case.geometry) if moves(b)])
+                             if writes and self.gathers_frames else None)
+        self.times = []  # simulated times of the outputs written so far
+        self.next_time = 0.0
+
+    @staticmethod
+    def _writers(solver):
+        case, out = solver.case, solver.case.output
+        os.makedirs(out.dir, exist_ok=True)
+        writers = []
+        if out.vtk:
+            writers.append(VTKWriter(out.dir, case.name, solver.domain))
+        if out.hdf5:
+            writers.append(HDF5Writer(out.dir, case.name, case.raw, __version__, solver.domain))
+        return writers
+
+    def _all(self):
+        return self.writers + ([self.frame_writer] if self.frame_writer else [])
+
+    def start(self):
+        for w in self._all():
+            w.start()
+
+    def resume(self, arrays, time):
+        self.times = [float(t) for t in arrays["output_times"]]
+        self.next_time = float(arrays["next_output"])
+        for w in self._all():
+            w.resume(len(self.times), self.times)
+
+    def save(self):
+        return {"output_times": np.asarray(self.times, dtype=np.float64), "next_output": np.float64(self.next_time)}
+
+    def pending(self, t):
+        """Whether the state at t is not yet written (the run's end writes it)."""
+        return not self.times or t > self.times[-1] + EPS
+
+    def observe(self, t, force):
+        if not (t >= self.next_time - EPS or force):
+            return
+        solver = self.solver
+        if self.writers or self.gathers_frames:  # the same on every rank
+            own = solver.own_particles(vorticity=self.gathers_frames and self.frame_field.needs_vorticity)
+            for w in self.writers:
+                w.write(own, t, len(self.times))
+            if self.gathers_frames:
+                snap = solver.domain.gather_snapshot(own)
+                if self.frame_writer:
+                    self.frame_writer.write(snap, t, len(self.times))
+        self.times.append(t)
+        self.next_time = next_multiple(t, self.every)
