@@ -173,67 +173,6 @@ class FloatingBodies:
         return w
 
     @ti.func
-    def predict(self, half, failure):
-        """The symplectic predictor's half step of every body (loads at t^n); remembers t^n."""
-        for k in range(self.n):
-            if failure == 0:
-                force, torque = self.force_and_torque(k)
-                self.centre_n[k], self.velocity_n[k] = self.centre[k], self.velocity[k]
-                self.centre[k] += half * self.velocity[k]
-                self.velocity[k] += half * self.acceleration(k, force)
-                if ti.static(self.dim == 2):
-                    self.angle_n[k], self.spin_n[k] = self.angle[k], self.spin[k]
-                    self.angle[k] += half * self.omega[k]
-                    self.spin[k] += half * torque[0]
-                    self.omega[k] = self.turns[k][0] * self.spin[k] / self.inertia[k]
-                else:
-                    self.rotation_n[k], self.spin_n[k] = self.rotation[k], self.spin[k]
-                    self.rotation[k] = _turn(self.omega[k], half) @ self.rotation[k]
-                    self.spin[k] += half * torque
-                    self.omega[k] = self.angular_velocity(k, self.rotation[k], self.spin[k])
-
-    @ti.func
-    def correct(self, dt, failure):
-        """The symplectic corrector's full step from t^n with the loads at t^{n+1/2}."""
-        for k in range(self.n):
-            if failure == 0:
-                force, torque = self.force_and_torque(k)
-                velocity = self.velocity_n[k] + dt * self.acceleration(k, force)
-                self.centre[k] = self.centre_n[k] + 0.5 * dt * (self.velocity_n[k] + velocity)
-                self.velocity[k] = velocity
-                if ti.static(self.dim == 2):
-                    middle = self.turns[k][0] * (self.spin_n[k] + 0.5 * dt * torque[0]) / self.inertia[k]
-                    self.angle[k] = self.angle_n[k] + dt * middle
-                    self.spin[k] = self.spin_n[k] + dt * torque[0]
-                    self.omega[k] = self.turns[k][0] * self.spin[k] / self.inertia[k]
-                else:
-                    middle = self.angular_velocity(k, self.rotation[k], self.spin_n[k] + 0.5 * dt * torque)
-                    self.rotation[k] = _orthonormal(_turn(middle, dt) @ self.rotation_n[k])
-                    self.spin[k] = self.spin_n[k] + dt * torque
-                    self.omega[k] = self.angular_velocity(k, self.rotation[k], self.spin[k])
-
-    @ti.func
-    def verlet_step(self, dt, failure):
-        """One step with the loads at t^n (the verlet integrator's single PI): positions to second
-        order in dt, the rotation through its half-step angular velocity."""
-        for k in range(self.n):
-            if failure == 0:
-                force, torque = self.force_and_torque(k)
-                a = self.acceleration(k, force)
-                self.centre[k] += dt * self.velocity[k] + 0.5 * dt * dt * a
-                self.velocity[k] += dt * a
-                if ti.static(self.dim == 2):
-                    self.angle[k] += dt * self.turns[k][0] * (self.spin[k] + 0.5 * dt * torque[0]) / self.inertia[k]
-                    self.spin[k] += dt * torque[0]
-                    self.omega[k] = self.turns[k][0] * self.spin[k] / self.inertia[k]
-                else:
-                    half_turned = _turn(self.omega[k], 0.5 * dt) @ self.rotation[k]
-                    middle = self.angular_velocity(k, half_turned, self.spin[k] + 0.5 * dt * torque)
-                    self.rotation[k] = _orthonormal(_turn(middle, dt) @ self.rotation[k])
-                    self.spin[k] += dt * torque
-                    self.omega[k] = self.angular_velocity(k, self.rotation[k], self.spin[k])
-
-    @ti.func
     def place(self, i):
         """Put particle i where its body's state says, if it belongs to a floating body."""
         if ti.static(self.active):
@@ -336,26 +275,3 @@ class FloatingBodies:
 @ti.func
 def _diagonal(v):
     return ti.Matrix([[v[0], 0.0, 0.0], [0.0, v[1], 0.0], [0.0, 0.0, v[2]]], dt=ti.f64)
-
-
-@ti.func
-def _turn(omega, dt):
-    """exp(dt [omega]x): the rotation by |omega| dt about omega (Rodrigues' formula)."""
-    out = ti.Matrix.identity(ti.f64, 3)
-    rate = omega.norm()
-    if rate > 0:
-        a = omega / rate
-        k = ti.Matrix([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]], dt=ti.f64)
-        theta = rate * dt
-        out += ti.sin(theta) * k + (1.0 - ti.cos(theta)) * (k @ k)
-    return out
-
-
-@ti.func
-def _orthonormal(m):
-    """The nearest rotation by Gram-Schmidt on the columns (rounding drift removed)."""
-    c0 = ti.Vector([m[0, 0], m[1, 0], m[2, 0]], dt=ti.f64).normalized()
-    c1 = ti.Vector([m[0, 1], m[1, 1], m[2, 1]], dt=ti.f64)
-    c1 = (c1 - c0.dot(c1) * c0).normalized()
-    c2 = c0.cross(c1)
-    return ti.Matrix.cols([c0, c1, c2])

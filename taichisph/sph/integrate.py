@@ -33,6 +33,7 @@ import math
 import numpy as np
 import taichi as ti
 
+from . import rigid
 from .forces import ACC2, MU, VEL2
 
 
@@ -235,7 +236,7 @@ class Symplectic(Integrator):
         half = 0.5 * self.dt[None]
         g = self.gravity_vector()
         if ti.static(self.floating.active):  # the bodies first: their particles follow below
-            self.floating.predict(half, self.failure[None])
+            rigid.symplectic_predict(self.floating, half, self.failure[None])
         for i in range(self.live_count()):
             if s.is_ghost(i):  # another rank's particle: its owner integrates it
                 continue
@@ -256,7 +257,7 @@ class Symplectic(Integrator):
         dt = self.dt[None]
         g = self.gravity_vector()
         if ti.static(self.floating.active):
-            self.floating.correct(dt, self.failure[None])
+            rigid.symplectic_correct(self.floating, dt, self.failure[None])
         for i in range(self.live_count()):
             if s.is_ghost(i):  # another rank's particle: its owner integrates it
                 continue
@@ -303,7 +304,7 @@ class Verlet(Integrator):
         dt = self.dt[None]
         g = self.gravity_vector()
         if ti.static(self.floating.active):
-            self.floating.verlet_step(dt, self.failure[None])
+            rigid.verlet_step(self.floating, dt, self.failure[None])
         for i in range(self.live_count()):
             if s.is_ghost(i):  # another rank's particle: its owner integrates it
                 continue
