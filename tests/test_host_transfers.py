@@ -33,7 +33,7 @@ def transfers(monkeypatch):
 
 @pytest.mark.slow
 def test_advance_makes_as_many_host_transfers_for_100_steps_as_for_10(quiet, transfers):
-    """Under mDBC, whose walls' update adds a pass a step (sph/mdbc.py): DBC's steps are a subset."""
+    """Under mDBC, whose walls' update adds a pass a step (sph/boundary/mdbc.py): DBC's steps are a subset."""
     case = ts.load_case(case_path("dambreak2d.yaml"), {**quiet, "dp": 0.04, "physics.boundary": "mdbc"})
     sim = ts.Simulation(case, outputs=False)
     sim.advance(2)  # the kernels compile (their first launches may read constants)

@@ -1,4 +1,4 @@
-"""Modified dynamic boundaries (geometry/walls.py, sph/mdbc.py; English et al. 2022): where the mirror
+"""Modified dynamic boundaries (geometry/walls.py, sph/boundary/mdbc.py; English et al. 2022): where the mirror
 nodes lie, that the wall density is the fluid's extrapolated to the wall particle (exact for a
 linear field, the first-order consistency of the interpolation), and that a run with it resumes
 to the same bits (1 vs 2 ranks: test_mpi.py; still water: test_hydrostatic.py)."""

@@ -5,7 +5,7 @@ Dynamic boundary particles put the no-slip wall at the first row of wall particl
 the nominal plate faces (the fluid's viscous operator sees wall particles at rest there), so the
 reference uses the channel width between those rows, L + dp. Tolerance 5 % of the steady u_max:
 the effective DBC wall is only known to about dp/4 (English et al. 2021), which moves u_max by
-about 2.5 % at L/dp = 20. Modified boundaries with no-slip wall velocities (sph/mdbc.py) put the
+about 2.5 % at L/dp = 20. Modified boundaries with no-slip wall velocities (sph/boundary/mdbc.py) put the
 wall at the plate's face: width L.
 """
 import numpy as np

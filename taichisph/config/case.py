@@ -14,7 +14,7 @@ import yaml
 
 from .floating import BODY_KEYS, FLOATING, check_floating
 from .mesh import MeshEntry, TerrainEntry, check_closed
-from .models import DIFFUSION, VISCOSITY
+from .models import DIFFUSION, VISCOSITY, WALLS
 from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from ..geometry.particles import default_layers
 from ..geometry.shapes import make_shape
@@ -104,11 +104,7 @@ SCHEMA = Section({
         "hswl": Number(None, low=0, low_open=True,
                        doc="still-water height H [m] for c0; default the fluid's vertical extent"),
         "coefh": Number(1.0, low=0.5, high=3.0, doc="h = coefh sqrt(dim) dp (kernel support 2h)"),
-        "boundary": Choice(["dbc", "mdbc"], "dbc",
-                           doc="wall particles' density: from continuity (dynamic boundaries, Crespo et al. "
-                               "2007), or extrapolated from the fluid at mirror nodes across the wall face "
-                               "(modified DBC, English et al. 2022; boxes, tanks, meshes, terrain, floating "
-                               "bodies too)"),
+        "boundary": WALLS,
         "wall_velocity": Choice(["body", "no_slip", "free_slip"], "body",
                                 doc="under mDBC, the velocity a wall particle shows the fluid: its body's, or "
                                     "from the fluid at its mirror node: no_slip (2 v_body - v_node: the water at "
@@ -361,9 +357,12 @@ def _check_inside_domain(body, lo, hi):
 
 
 def _check_consistency(case):
-    if case.physics.wall_velocity != "body" and case.physics.boundary != "mdbc":
+    readers = WALLS.those("mirror_nodes")
+    case.physics.mirror_nodes = case.physics.boundary in readers  # derived: the geometry places them
+    if case.physics.wall_velocity != "body" and not case.physics.mirror_nodes:
         raise CaseError("physics.wall_velocity", case.physics.wall_velocity,
-                        "body unless physics.boundary is mdbc (the velocity comes from the mirror nodes)")
+                        f"body unless physics.boundary is {' or '.join(readers)} (the velocity comes from the "
+                        "mirror nodes)")
     lo, hi = case.domain.min, case.domain.max
     for axis, (l, h) in enumerate(zip(lo, hi)):
         if h <= l:

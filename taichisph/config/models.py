@@ -1,11 +1,12 @@
 """Families of models in a case: a section whose `type` names one model of the family, beside the
-keys each model reads (`physics.viscosity`, `physics.density_diffusion`).
+keys each model reads (`physics.viscosity`, `physics.density_diffusion`), or a plain choice
+(`physics.boundary`, the wall model).
 
-A family is a Section whose keys come from the models registered in it: the numerics register
-each model (its name, its keys, a line of documentation) when they are imported (sph/viscosity/,
-sph/diffusion/), so the case checks and docs/cases.md know every model while this package
-imports no numerics. A key that several models read is declared once and documented with the
-models that read it.
+A family's choices and keys come from the models registered in it: the numerics register each
+model (its name, its keys, a line of documentation; a wall model also whether it reads the fluid
+at mirror nodes) when they are imported (sph/viscosity/, sph/diffusion/, sph/boundary/), so the
+case checks and docs/cases.md know every model while this package imports no numerics. A key
+that several models read is declared once and documented with the models that read it.
 """
 from __future__ import annotations
 
@@ -23,8 +24,9 @@ class ModelFamily(Section):
         self.common = dict(common or {})
         self.models = {}  # name -> (keys, doc), in registration order
 
-    def register(self, name, keys, doc):
-        """Make `name` a choice of `type`, with its `keys` ({key: Spec})."""
+    def register(self, model):
+        """Make `model.name` a choice of `type`, with its `keys` ({key: Spec}) and `doc`."""
+        name, keys, doc = model.name, model.keys, model.doc
         for key, spec in keys.items():
             known = self._spec_of(key)
             if known is not None and known is not spec:
@@ -59,6 +61,39 @@ def _documented(spec, doc):
     return shown
 
 
+class ModelChoice(Choice):
+    """A choice among registered models (no keys of their own): each registers its name, its doc
+    and what the rest of the case's checks and the geometry need to know of it (`mirror_nodes`)."""
+
+    def __init__(self, default, doc=""):
+        super().__init__([], default, doc)
+        self.models = {}  # name -> the model (its class)
+
+    def register(self, model):
+        self.models[model.name] = model
+
+    @property
+    def choices(self):
+        return list(self.models)
+
+    @choices.setter
+    def choices(self, value):
+        """Choice.__init__ sets the choices; a family's come from its models."""
+
+    @property
+    def doc(self):
+        return self._doc + " (" + "; ".join(f"{name}: {m.doc}" for name, m in self.models.items()) + ")"
+
+    @doc.setter
+    def doc(self, value):
+        self._doc = value
+
+    def those(self, capability):
+        """The names of the models with `capability` true."""
+        return [name for name, m in self.models.items() if getattr(m, capability)]
+
+
+WALLS = ModelChoice("dbc", doc="the wall model: how a wall particle takes its density")
 DIFFUSION = ModelFamily("molteni", doc="a diffusive term in the continuity equation")
 VISCOSITY = ModelFamily("artificial", doc="the viscous term of the momentum equation", common={
     "boundary_factor": Number(1.0, low=0, doc="viscosity on fluid-wall pairs, x this")})

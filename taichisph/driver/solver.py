@@ -23,13 +23,13 @@ from ..bodies.motion import Motions
 from ..parallel import comm as mpi
 from ..parallel import make_domain
 from ..measure.body_loads import BodyLoads
+from ..sph.boundary import MODELS as WALL_MODELS
 from ..sph.cells import CellGrid
+from ..sph.diffusion import make_diffusion
 from ..sph.forces import Interaction
 from ..sph.integrate import UnstableRun, make_integrator
-from ..sph.mdbc import WallDensity
 from ..sph.params import params_from_case
 from ..sph.verlet_lists import ListTooLarge, VerletList
-from ..sph.diffusion import make_diffusion
 from ..sph.viscosity import make_viscosity
 from ..sph.vorticity import Vorticity
 from .particles import partition
@@ -71,7 +71,7 @@ class Solver:
                                   make_diffusion(case.physics.density_diffusion, self.params, self.real),
                                   self.verlet, self.floating)
         self.body_loads = BodyLoads(self.state, list(self.body_names), len(case.geometry))
-        self.walls = WallDensity(self.state, self.forces, self.integrator) if self.state.has_walls else None
+        self.walls = WALL_MODELS[case.physics.boundary].wall_pass(self.state, self.forces, self.integrator)
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
                                   self.integrator)
         self.gauges, points, normals = make_gauges(case)

@@ -97,7 +97,7 @@ def build_particles(case):
     """All initial particles of a case, fluid first, then boundary, in lattice order."""
     parts = [list(part) for part in particle_parts(case)]
     particles = joined_particles(case, parts)
-    if case.physics.boundary == "mdbc":
+    if case.physics.mirror_nodes:  # the wall model reads the fluid there (config/models.py)
         particles.wall = mirror_offsets(case, particles, 2 * smoothing_length(case))
     return particles
 

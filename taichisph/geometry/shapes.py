@@ -11,7 +11,7 @@ shape it has, and a new shape touches nothing but this module and the schema:
   tank's: beyond its closed sides), where another body's mirror node meets no water (geometry/walls.py);
 - `wall_mirrors(points, reach)`: for each of its boundary points, the offsets to the point's mirror
   images across the faces the fluid meets, nearest face first ((N, K, dim)), where modified
-  dynamic boundaries (sph/mdbc.py) read the fluid; a face farther than `reach` (the kernel's
+  dynamic boundaries (sph/boundary/mdbc.py) read the fluid; a face farther than `reach` (the kernel's
   support) may be left out (a zero offset).
 
 Lattices are square/cubic with spacing dp. A fluid box holds the points min + (i + 1/2) dp inside

@@ -5,7 +5,7 @@ Gómez-Gesteira 2022, "Modified dynamic boundary conditions (mDBC) for general-p
 particle hydrodynamics (SPH): application to tank sloshing, dam break and fish pass problems",
 Computational Particle Mechanics 9) give a wall particle the density that the fluid has at its
 ghost node, the particle's mirror image across the wall face, extrapolated back to the particle
-(sph/mdbc.py); here it is the mirror node ("ghost" names a copy of another rank's particle).
+(sph/boundary/mdbc.py); here it is the mirror node ("ghost" names a copy of another rank's particle).
 The wall face lies dp/2 beyond the outermost layer of particles, where a shape's faces are
 (geometry/shapes.py): a box's faces, a tank's interior box; a terrain's or a mesh's face is its surface
 itself, which the lattice cuts anywhere (its outer particles stand between 0 and dp behind it, the

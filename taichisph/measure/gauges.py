@@ -7,7 +7,7 @@
   face and `wall_normal` (towards the fluid). DBC keeps the fluid about 1.5h off a wall, so there
   the probe sits 1.5h along the normal, whatever the resolution (docs/formulation.md). Under mDBC
   the fluid comes to the wall and a pressure sensor reads the face itself: the density that the
-  first-order consistent interpolation of the fluid gives there (sph/mdbc.py's, the walls' own
+  first-order consistent interpolation of the fluid gives there (sph/boundary/mdbc.py's, the walls' own
   rule, exact for a linear field on a half-full kernel), through the equation of state, from the
   fluid in front of the face only: a sensor near an edge of a box does not read the water that
   runs past the edge on the other face, which never touches it. It reads 0 (dry) unless the
@@ -38,7 +38,7 @@ import taichi as ti
 
 from ..geometry.particles import smoothing_length
 from ..sph.cells import BOUNDARY_GROUP, FLUID_GROUP
-from ..sph.mdbc import DET_LIMIT, FirstOrderFit
+from ..sph.boundary.mdbc import DET_LIMIT, FirstOrderFit
 
 WALL_PROBE_OFFSET = 1.5  # probe distance from a wall face, in h: where DBC keeps the fluid
 FACE_WET_REACH = 0.75  # in h: how far along a face the water in front of a sensor may be centred from it
@@ -48,7 +48,7 @@ FACE_WET_REACH = 0.75  # in h: how far along a face the water in front of a sens
 class Probes:
     """Kernel sums over fluid neighbours at fixed points: sum V W, sum P V W, sum v V W, and at
     the points on a wall face (those with a non-zero row of `normals`, the face's unit normal
-    into the fluid) the first-order consistent system [A | b] of the density (sph/mdbc.py) over
+    into the fluid) the first-order consistent system [A | b] of the density (sph/boundary/mdbc.py) over
     the fluid in front of the face, and over the wall particles in front of it sum V W and sum V W d
     (V = m / rho0, the space each stands for; d their offset from the point)."""
 
@@ -157,7 +157,7 @@ class PointGauge(Gauge):
         super().__init__(spec, cols)
         self.points = np.asarray([spec.at])
         on_wall = spec.wall_normal is not None
-        if on_wall and spec.type == "pressure" and case.physics.boundary == "mdbc":
+        if on_wall and spec.type == "pressure" and case.physics.mirror_nodes:
             self.face_normal = np.asarray(spec.wall_normal, dtype=np.float64)
             self.reach = FACE_WET_REACH * smoothing_length(case)
         elif on_wall:
@@ -186,7 +186,7 @@ def offset_along_face(system, walls, normal):
 
 def face_density(system):
     """The density at a sensor on the wall face from the first-order system [A | b] summed there
-    (sph/mdbc.py's rule: Shepard where A is near singular)."""
+    (sph/boundary/mdbc.py's rule: Shepard where A is near singular)."""
     a, b = system[:, :-1].astype(np.float64), system[:, -1].astype(np.float64)
     if abs(np.linalg.det(a)) >= DET_LIMIT:
         return float(np.linalg.solve(a, b)[0])

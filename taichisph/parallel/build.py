@@ -58,7 +58,7 @@ class Census:
         coords, fluid, walls = [], [], []
         lo, hi = np.full(case.dim, np.inf), np.full(case.dim, -np.inf)
         centroids, floating = {}, {}
-        mdbc = case.physics.boundary == "mdbc"
+        mirrors = case.physics.mirror_nodes
         for pts, rho, kind, index, _ in particle_parts(case):
             coords.append(pts[:, axis].copy())
             fluid.append(np.full(len(pts), kind == FLUID))
@@ -68,11 +68,11 @@ class Census:
                 centroids[index] = _centroid(case, pts)
                 if case.geometry[index].role == FLOATING_ROLE:
                     floating[index] = pts
-                if mdbc:
+                if mirrors:
                     walls.append([pts, rho, kind, index, None])
         self.coords, self.fluid = np.concatenate(coords), np.concatenate(fluid)
         self.wall_offsets = (mirror_offsets(case, joined_particles(case, walls), 2 * smoothing_length(case))
-                             if mdbc else None)
+                             if mirrors else None)
         self.summary = BuildSummary(len(self.coords), int(self.fluid.sum()), lo, hi, centroids, floating)
 
     def share(self, mine):

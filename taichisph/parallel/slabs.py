@@ -63,7 +63,7 @@ def plan_slabs(case, h, n_ranks, axis, coords, fluid, grid_lo, ncell, cell_sizes
     """The decomposition of a case over `n_ranks` along `axis` (slab_axis), faces balanced by
     the count of fluid particles (`coords`: every particle's coordinate along the axis, `fluid` a
     mask of them); CaseError (naming the parallel key) where the slabs do not fit.
-    `mirror_reach`: the largest wall offset to a mirror node (sph/mdbc.py), 0 without: a ghost
+    `mirror_reach`: the largest wall offset to a mirror node (sph/boundary/mdbc.py), 0 without: a ghost
     wall particle within 2h of the face takes its density from the fluid within 2h of its node,
     so the halo reaches 2h + mirror_reach further."""
     from ..config.case import CaseError

@@ -3,7 +3,7 @@
 As Domínguez et al. 2015 ("Optimisation and SPH tricks") do on GPU, fluid particles run one
 kernel over fluid and boundary neighbours (momentum, continuity, density diffusion), and boundary
 particles a separate, simpler one (continuity from fluid neighbours only: DBC, Crespo et al.
-2007; under mDBC the walls' densities come from sph/mdbc.py instead, and the velocity a wall
+2007; under mDBC the walls' densities come from sph/boundary/mdbc.py instead, and the velocity a wall
 shows the viscous terms may too: `physics.wall_velocity`). Both gather (no atomics on
 pair terms), so a step does not depend on thread timing: `solver.pairs: gather`, the default.
 `solver.pairs: symmetric` evaluates each fluid-fluid pair once, from its lower slot, and adds the
@@ -216,7 +216,7 @@ class Interaction:
     @ti.func
     def boundary_particle(self, i):
         """Continuity from the fluid (DBC); none for a particle whose density its mirror node
-        gives (sph/mdbc.py)."""
+        gives (sph/boundary/mdbc.py)."""
         s = self.state
         sums = ti.Struct(vel=s.vel[i], rho=s.rho[i], drho=0.0)
         if self.takes_continuity(i, False):
@@ -316,7 +316,7 @@ class Interaction:
     @ti.func
     def takes_continuity(self, j, fluid: ti.template()):
         """Whether particle j's density follows the continuity equation: not a wall particle
-        whose density its mirror node gives (sph/mdbc.py)."""
+        whose density its mirror node gives (sph/boundary/mdbc.py)."""
         takes = True
         if ti.static(not fluid and self.state.has_walls):
             takes = not self.state.has_mirror(j)

@@ -17,7 +17,7 @@
 - Boundary particles do not move unless their body does (a prescribed motion, bodies/motion.py, or a
   floating body, bodies/floating.py: the bodies step first, then their particles are placed); their
   density follows continuity, kept >= rho0 (DBC), or with `physics.boundary: mdbc` the fluid at
-  their mirror nodes (sph/mdbc.py, before the step's first PI).
+  their mirror nodes (sph/boundary/mdbc.py, before the step's first PI).
 - Ghosts (copies of another rank's particles, parallel/domain.py) are left to their owner.
 - Along a periodic axis a particle that leaves through one face comes back through the other.
 - A fluid particle is excluded when it leaves the domain by more than half a particle spacing (past
@@ -193,7 +193,7 @@ class Integrator:
     @ti.func
     def boundary_density(self, i, rho):
         """Continuity's density for a wall particle under DBC; one with a mirror node keeps what
-        sph/mdbc.py set at the start of the step."""
+        sph/boundary/mdbc.py set at the start of the step."""
         if not self.state.has_mirror(i):
             self.set_wall_density(i, rho)
 

@@ -22,7 +22,7 @@ class SPHParams:
     viscosity: str          # the viscosity model's name (sph/viscosity/)
     viscous_dt: float       # the largest time step the viscosity model allows (inf: no limit)
     visc_boundary: float    # viscosity factor on fluid-boundary pairs (ViscoBoundFactor)
-    boundary: str           # 'dbc' | 'mdbc' (sph/mdbc.py)
+    boundary: str           # 'dbc' | 'mdbc' (sph/boundary/mdbc.py)
     wall_velocity: str      # 'body' | 'no_slip' | 'free_slip': what mDBC walls show the fluid
     cell_size: float        # 2h or h (times 1 + skin with Verlet lists: the cells cover the list radius)
     cell_reach: int         # neighbour cells each side along an axis: 1 (2h cells) or 2 (h cells)

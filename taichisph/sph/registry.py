@@ -11,7 +11,7 @@ class Registry:
 
     def register(self, model):
         """Make `model` a choice of its family's `type`, with its keys."""
-        self.family.register(model.name, model.keys, model.doc)
+        self.family.register(model)
         self.models[model.name] = model
         return model
 

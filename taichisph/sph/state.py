@@ -53,7 +53,7 @@ class ParticleState:
         4-vectors of Domínguez et al. 2015 (section 4; pressure and sound speed are derived from
         the density, not stored), 'separate' gives each its own array. `reference`: keep every
         particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; bodies/motion.py).
-        `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/mdbc.py).
+        `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/boundary/mdbc.py).
         `sps`: keep each fluid particle's sub-particle stress over rho^2 (`sps_tau`, carried: the
         next PI reads it) and the strain rate PI measures (`strain`); both are symmetric tensors,
         stored as their SYM_COMPONENTS (sph/tensors.py)."""
@@ -93,7 +93,7 @@ class ParticleState:
             self.pos_ref = ti.Vector.field(dim, real, cap)
             self.carried["pos_ref"] = self.pos_ref
         self.has_walls = particles.wall is not None
-        if self.has_walls:  # modified dynamic boundaries: mirror node - position (geometry/walls.py, sph/mdbc.py)
+        if self.has_walls:  # modified dynamic boundaries: mirror node - position (geometry/walls.py, sph/boundary/mdbc.py)
             self.wall = ti.Vector.field(dim, real, cap)
             self.carried["wall"] = self.wall
             if reference:  # a moving body's offsets turn with it from these
@@ -158,7 +158,7 @@ class ParticleState:
     def viscous_velocity(self, i):
         """The velocity boundary particle i shows the fluid in the viscous terms: its body's, or
         under mDBC with `physics.wall_velocity` no_slip or free_slip, the one its mirror node
-        gives it (sph/mdbc.py)."""
+        gives it (sph/boundary/mdbc.py)."""
         vel = self.vel[i]
         if ti.static(self.has_slip):
             if self.has_mirror(i):

@@ -39,7 +39,8 @@ enough for their nodes' fluid, parallel/slabs.py), so the copies equal their own
 
 import taichi as ti
 
-from .cells import FLUID_GROUP
+from ..cells import FLUID_GROUP
+from .model import WallModel
 
 DET_LIMIT = 1e-3  # |det A| below which the first-order system gives way to Shepard (dimensionless)
 
@@ -144,3 +145,14 @@ class WallDensity:
             normal = offset.normalized()
             shown = v_g - 2.0 * (v_g - v_w).dot(normal) * normal
         return shown
+
+
+class ModifiedDynamicBoundaries(WallModel):
+    name = "mdbc"
+    doc = ("extrapolated from the fluid at mirror nodes across the wall face (modified DBC, English et al. "
+           "2022; boxes, tanks, meshes, terrain, floating bodies too)")
+    mirror_nodes = True
+
+    @classmethod
+    def wall_pass(cls, state, forces, integrator):
+        return WallDensity(state, forces, integrator)
