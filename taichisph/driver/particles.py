@@ -19,7 +19,7 @@ def partition(comm, case, params, real):
     shifting = params.shift_coef != 0
     options = dict(shifting=shifting, layout=case.solver.layout,
                    reference=any(moves(b) for b in case.geometry), slip=params.wall_velocity != "body",
-                   sps=VISCOSITY_MODELS[params.viscosity].stress)
+                   fields=VISCOSITY_MODELS[params.viscosity].fields(case.dim))
     if comm is None:
         particles = build_particles(case)
         summary = BuildSummary.of(case, particles)

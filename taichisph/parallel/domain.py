@@ -13,9 +13,10 @@ role bits).
   from an all-to-all of the counts (migration) or by probing (halos). Both sides list a halo in
   particle-id order, so a refresh sends only the moving fields, slot to slot, with no ids.
 - PI (`interact`): the first PI after NL sees fresh ghosts; any later one in the step (the
-  symplectic corrector's) refreshes positions, velocities and densities (and sub-particle
-  stresses, sph/viscosity/laminar_sps.py) first, overlapped with the interior particles' PI: post the exchange,
-  evaluate the particles with no ghost in reach, wait, evaluate the particles next to the faces.
+  symplectic corrector's) refreshes positions, velocities and densities (and the models' fields
+  a ghost needs, a sub-particle stress: sph/state.py's halo_fields) first, overlapped with the
+  interior particles' PI: post the exchange, evaluate the particles with no ghost in reach, wait,
+  evaluate the particles next to the faces.
 - The time step is the global minimum (the PI maxima are reduced over ranks), exclusions and
   boundary failures are counted globally, gauges are summed over ranks (each probe point is
   evaluated by the rank that owns it); each rank writes its own particles' part of an output or a
@@ -87,8 +88,10 @@ class SlabDomain:
         self.neighbours = {LOWER: self.rank - 1 if self.rank > 0 else None,
                            UPPER: self.rank + 1 if self.rank < self.size - 1 else None}
         self.real_columns, self.int_columns = self._columns(state)
-        self.stress_columns = state.sps_tau.n if state.has_sps else 0  # the sub-particle stress PI reads
-        self.motion_columns = 2 * self.dim + 1 + self.stress_columns  # pos, vel, rho (, sps_tau)
+        # pos, vel, rho, then each model field a ghost needs (a sub-particle stress PI reads), at its offset
+        offsets = np.cumsum([2 * self.dim + 1] + [f.n for f in state.halo_fields])
+        self.halo_layout = tuple(zip(state.halo_fields, offsets[:-1].tolist(), [f.n for f in state.halo_fields]))
+        self.motion_columns = int(offsets[-1])
         self.send_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
         self.ghost_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
         self.fresh = False           # ghosts current for the next PI (set by NL, used by PI)
@@ -217,8 +220,9 @@ class SlabDomain:
                 buf[k, c] = s.pos[i][c]
                 buf[k, self.dim + c] = s.vel[i][c]
             buf[k, 2 * self.dim] = s.rho[i]
-            for c in ti.static(range(self.stress_columns)):
-                buf[k, 2 * self.dim + 1 + c] = s.sps_tau[i][c]
+            for field, first, n in ti.static(self.halo_layout):
+                for c in ti.static(range(n)):
+                    buf[k, first + c] = field[i][c]
 
     @ti.kernel
     def _unpack_motion(self, slots: ti.types.ndarray(), buf: ti.types.ndarray()):
@@ -229,8 +233,9 @@ class SlabDomain:
                 s.pos[i][c] = buf[k, c]
                 s.vel[i][c] = buf[k, self.dim + c]
             s.rho[i] = buf[k, 2 * self.dim]
-            for c in ti.static(range(self.stress_columns)):
-                s.sps_tau[i][c] = buf[k, 2 * self.dim + 1 + c]
+            for field, first, n in ti.static(self.halo_layout):
+                for c in ti.static(range(n)):
+                    field[i][c] = buf[k, first + c]
 
     # ------------------------------------------------------------------ host side
     def pack(self, slots):

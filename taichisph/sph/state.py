@@ -17,12 +17,13 @@ which side) or an owned particle the neighbours need (ROLE_* bits); the sort rea
 it instead of from the slot.
 """
 
+from dataclasses import dataclass
+
 import numpy as np
 import taichi as ti
 from taichi.lang.util import to_numpy_type
 
 from ..geometry.particles import BOUNDARY, FLUID
-from .tensors import sym_size
 
 ROLE_BOUNDARY = 1                       # the kind: fluid 0, boundary 1
 GHOST_LOWER, GHOST_UPPER = 2, 4         # a ghost received from the lower / upper neighbour rank
@@ -43,10 +44,21 @@ def _copy_rows(field: ti.template(), rows: ti.types.ndarray(), first: ti.i32, co
                 field[first + k][c] = rows[k, c]
 
 
+@dataclass(frozen=True)
+class ParticleField:
+    """A per-particle field a model declares (sph/viscosity/model.py): its name (the state's
+    attribute), its components, whether the cell sort carries it with its particle (a value one
+    step leaves for the next) and whether a ghost needs it (sent with every halo refresh)."""
+    name: str
+    components: int
+    carried: bool
+    halo: bool
+
+
 @ti.data_oriented
 class ParticleState:
     def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False,
-                 layout="packed", reference=False, slip=False, sps=False):
+                 layout="packed", reference=False, slip=False, fields=()):
         """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
         ids (default 0..N-1); `roles`: allocate the role field (a multi-process run); `layout`:
         'packed' interleaves (position, density) and (velocity, mass) per particle, the
@@ -54,9 +66,8 @@ class ParticleState:
         the density, not stored), 'separate' gives each its own array. `reference`: keep every
         particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; bodies/motion.py).
         `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/boundary/mdbc.py).
-        `sps`: keep each fluid particle's sub-particle stress over rho^2 (`sps_tau`, carried: the
-        next PI reads it) and the strain rate PI measures (`strain`); both are symmetric tensors,
-        stored as their SYM_COMPONENTS (sph/tensors.py)."""
+        `fields`: the ParticleFields the models declare (a viscosity's sub-particle stress), each an
+        attribute of its name, zero at the start."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real
@@ -103,19 +114,22 @@ class ParticleState:
         if self.has_slip:  # carried: a gauge between steps reads the velocity the last PI saw
             self.wall_vel = ti.Vector.field(dim, real, cap)
             self.carried["wall_vel"] = self.wall_vel
-        self.has_sps = sps
-        if sps:
-            self.sps_tau = ti.Vector.field(sym_size(dim), real, cap)
-            self.strain = ti.Vector.field(sym_size(dim), real, cap)
-            self.carried["sps_tau"] = self.sps_tau
+        self.halo_fields = []  # the models' fields a ghost needs: sent with the halo (parallel/domain.py)
+        for spec in fields:
+            field = ti.Vector.field(spec.components, real, cap)
+            setattr(self, spec.name, field)
+            if spec.carried:
+                self.carried[spec.name] = field
+            if spec.halo:
+                self.halo_fields.append(field)
         order = np.argsort(particles.kind, kind="stable")  # fluid (0) before boundary (1)
         self.np_real = np.float64 if real == ti.f64 else np.float32
         ids = np.arange(n) if ids is None else np.asarray(ids)
         initial = {"pos": particles.pos, "vel": particles.vel, "rho": particles.rho,
                    "mass": particles.mass, "pid": ids, "body": particles.body, "pos_ref": particles.pos,
                    "wall": particles.wall, "wall_ref": particles.wall, "wall_vel": particles.vel}
-        if sps:
-            initial["sps_tau"] = np.zeros((n, self.sps_tau.n))
+        for spec in fields:
+            initial[spec.name] = np.zeros((n, spec.components))
         if roles:
             initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
         for name, field in self.carried.items():

@@ -23,8 +23,8 @@ A symmetric tensor is stored as its independent components (sph/tensors.py).
 import taichi as ti
 
 from ...config.schema import Number
-from ..state import GHOST
-from ..tensors import SYM_COMPONENTS
+from ..state import GHOST, ParticleField
+from ..tensors import SYM_COMPONENTS, sym_size
 from .laminar import Laminar
 
 
@@ -36,6 +36,13 @@ class LaminarSPS(Laminar):
             "smagorinsky": Number(0.12, low=0, doc="Smagorinsky constant C_s: eddy viscosity (C_s dp)^2 |S|"),
             "blin": Number(0.0066, low=0, doc="Blin et al.'s constant C_I of the isotropic stress (2/3) C_I dp^2 |S|^2")}
     stress = True
+
+    @classmethod
+    def fields(cls, dim):
+        """tau/rho^2, which the next PI reads (carried, and a ghost's is its owner's), and the strain
+        rate each PI measures for it (this PI's only)."""
+        return (ParticleField("sps_tau", sym_size(dim), carried=True, halo=True),
+                ParticleField("strain", sym_size(dim), carried=False, halo=False))
 
     def __init__(self, section, params, state):
         super().__init__(section, params, state)

@@ -4,8 +4,10 @@ A model is a class with
 - `name`, `doc`: its `physics.viscosity.type` and a line for docs/cases.md, with its paper;
 - `keys`: its own keys under `physics.viscosity` ({key: Spec}; a key another model declares is
   taken from that model, config/models.py);
-- `stress`: whether it carries a sub-particle stress, tau/rho^2 per fluid particle (the state's
-  `sps_tau`, sent with the halo) from the strain rate PI measures (`strain`);
+- `stress`: whether it carries a sub-particle stress, tau/rho^2 per fluid particle (`sps_tau`)
+  from the strain rate PI measures (`strain`), which PI's pair terms then read and measure;
+- `fields(dim)`: the per-particle fields it needs (sph/state.py's ParticleField: carried by the
+  sort, sent with the halo);
 - `time_step_limit(section, h)`: the largest stable time step it allows [s] (inf: none), and
   `limit_dt(dt)`, the same limit inside the time-step kernel;
 - `momentum(...)`: the pair's momentum term with its viscous part (a `ti.func`, below);
@@ -23,6 +25,10 @@ class ViscosityModel:
 
     def __init__(self, section, params, state):
         self.section, self.params, self.state = section, params, state
+
+    @classmethod
+    def fields(cls, dim):
+        return ()
 
     @classmethod
     def time_step_limit(cls, section, h):
