@@ -53,7 +53,6 @@ def test_wall_sensor_probes_one_and_a_half_h_into_the_fluid(quiet):
     assert values["P_wall"] == pytest.approx(100 + 2000 * (1.0 - 1.5 * h), rel=0.01)
 
 
-@pytest.mark.slow
 def test_force_gauges_and_bodies_csv_read_one_pass_over_the_boundary(tmp_path, monkeypatch):
     """At a gauge time with bodies.csv on, the force gauge takes its force from the bodies' report:
     the boundary-force kernel runs once, and the two files agree to the bit."""
