@@ -1,7 +1,10 @@
-"""What a run records around its steps, each part saying when it is next due (in simulated time):
+"""What a run does around its steps, each part saying when it is next due:
 
 - `GaugeLog`: the gauges (gauges.csv) and the bodies (bodies.csv) at every `time.gauge_every`;
-- `Snapshots`: the particles (VTK, HDF5, PNG frames) at every `time.output_every`.
+- `Snapshots`: the particles (VTK, HDF5, PNG frames) at every `time.output_every`;
+- `HealthCheck`: failed boundary particles, excluded fluid, floating bodies in the domain, every
+  HEALTH_EVERY steps (and at every observation);
+- `Checkpoints`: the full state every `output.checkpoint_every` seconds of wall time.
 
 The driver (simulation.py) steps the solver to the nearest of their times, brings the neighbour
 list up to date, and hands each its turn, the gauges first. Each keeps in a checkpoint what it
@@ -13,6 +16,7 @@ from __future__ import annotations
 
 import math
 import os
+import time as wallclock
 
 import numpy as np
 
@@ -20,12 +24,14 @@ from .. import __version__
 from ..bodies import report as body_report
 from ..geometry.particles import still_water_height
 from ..geometry.roles import moves
+from ..output import checkpoint
 from ..output.frames import FrameField, FrameWriter
 from ..output.hdf5 import HDF5Writer
 from ..output.table import GaugeTable
 from ..output.vtk import VTKWriter
 
 EPS = 1e-12  # s: a time within this of an event's is at it
+HEALTH_EVERY = 50  # steps between checks of boundary failures and the excluded count
 
 
 def next_multiple(t, every):
@@ -145,3 +151,44 @@ class Snapshots:
                     self.frame_writer.write(snap, t, len(self.times))
         self.times.append(t)
         self.next_time = next_multiple(t, self.every)
+
+
+class HealthCheck:
+    """The run's health every HEALTH_EVERY steps (Solver.check_health: UnstableRun if it fails)."""
+
+    def __init__(self, solver):
+        self.solver = solver
+
+    def steps_to_next(self):
+        return HEALTH_EVERY - self.solver.steps % HEALTH_EVERY
+
+    def due(self):
+        return self.solver.steps % HEALTH_EVERY == 0
+
+    def observe(self):
+        self.solver.check_health()
+
+
+class Checkpoints:
+    """A checkpoint every `output.checkpoint_every` seconds of wall time (0: only at the end and
+    on a signal); `write` takes the observers' parts of it."""
+
+    def __init__(self, solver, fingerprint, observers):
+        self.solver, self.fingerprint, self.observers = solver, fingerprint, observers
+        self.every = solver.case.output.checkpoint_every
+        self.last = wallclock.perf_counter()
+
+    def due(self):
+        """By this rank's clock (the driver lets rank 0's decide for all)."""
+        return bool(self.every and wallclock.perf_counter() - self.last >= self.every)
+
+    def write(self):
+        """Save the full state (atomically; the newest two are kept); returns the file's path. Each
+        rank writes its own particles (output/checkpoint.py)."""
+        solver = self.solver
+        solver.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
+        bookkeeping = dict(solver.bookkeeping(), **{k: v for o in self.observers for k, v in o.save().items()})
+        path = checkpoint.write(solver.case.output.dir, self.fingerprint, solver.state.save(), bookkeeping,
+                                solver.steps, solver.domain)
+        self.last = wallclock.perf_counter()
+        return path

@@ -1,6 +1,6 @@
-"""The driver of a run: a Solver (driver/solver.py) and, around its steps, the observers that
-record the run (driver/observers.py: the gauge log, the snapshots), the health checks, the
-checkpoints, the signals and the progress line.
+"""The driver of a run: a Solver (driver/solver.py) and, around its steps, the parts that each
+say when they are next due (driver/observers.py: the gauge log and the snapshots by simulated
+time, the health check by steps, the checkpoints by wall time), the signals and the progress line.
 
 `Simulation.run` advances in batches of steps that end at the next observer's time, reading
 nothing back from the device in between; then the neighbour list is brought up to date and each
@@ -26,17 +26,16 @@ from contextlib import contextmanager
 from .. import __version__
 from ..output import atomic_path, checkpoint, remove_partials
 from ..sph.integrate import UnstableRun
-from .observers import EPS, GaugeLog, Snapshots
+from .observers import EPS, Checkpoints, GaugeLog, HealthCheck, Snapshots
 from .solver import Solver
 
 log = logging.getLogger("taichisph")
-HEALTH_EVERY = 50  # steps between checks of boundary failures and the excluded count
 
 
 class Simulation:
-    """A case ready to run: the solver (its particles and stages; `solver`) and what the run
-    records around its steps (the gauge log and the snapshots, driver/observers.py), with the
-    checkpoints, signals, health checks and progress line of the step loop."""
+    """A case ready to run: the solver (its particles and stages; `solver`) and what the run does
+    around its steps (driver/observers.py: the gauge log and the snapshots, the health check, the
+    checkpoints), with the signals and the progress line of the step loop."""
 
     def __init__(self, case, outputs=True, resume=False, overwrite=False):
         """`resume`: continue from the newest valid checkpoint in the output folder. `overwrite`:
@@ -48,10 +47,10 @@ class Simulation:
         self.gauge_log = GaugeLog(solver, outputs, self.writes)
         self.snapshots = Snapshots(solver, outputs, self.writes)
         self.observers = (self.gauge_log, self.snapshots)  # in the order they take their turn
-        self.outputs_started = False  # the observers have begun their files (or resumed them)
+        self.health = HealthCheck(solver)
         self.fingerprint = checkpoint.case_fingerprint(case)
-        self.checkpoint_every = case.output.checkpoint_every
-        self.last_checkpoint = wallclock.perf_counter()
+        self.checkpoints = Checkpoints(solver, self.fingerprint, self.observers)
+        self.outputs_started = False  # the observers have begun their files (or resumed them)
         self._signal = None
         if outputs:
             self._claim_output_dir(overwrite or resume)
@@ -99,7 +98,7 @@ class Simulation:
         solver = self.solver
         next_event = min([until] + [o.next_time for o in self.observers])
         fit = int((next_event - solver.time) / (solver.integrator.dt_cap * (1 + 1e-6)))
-        return max(1, min(fit, HEALTH_EVERY - solver.steps % HEALTH_EVERY))
+        return max(1, min(fit, self.health.steps_to_next()))
 
     def run(self, until=None):
         """Advance to `until` (default the case's time.end), writing outputs, gauges and
@@ -117,12 +116,10 @@ class Simulation:
                     solver.advance(self._steps_before_event(until))
                     if any(solver.time >= o.next_time - EPS for o in self.observers):
                         self._observe()
-                    elif solver.steps % HEALTH_EVERY == 0:
-                        solver.check_health()
+                    elif self.health.due():
+                        self.health.observe()
                     progress.maybe_print()
-                    stop, save = self._signal is not None, bool(
-                        self.checkpoint_every
-                        and wallclock.perf_counter() - self.last_checkpoint >= self.checkpoint_every)
+                    stop, save = self._signal is not None, self.checkpoints.due()
                     # any rank's signal stops all; rank 0's clock saves
                     stop, save = solver.domain.agree(stop, save)
                     if stop:
@@ -160,16 +157,10 @@ class Simulation:
         return self
 
     def write_checkpoint(self):
-        """Save the full state (atomically; the newest two are kept); returns the file's path.
-        Each rank writes its own particles (output/checkpoint.py)."""
-        solver = self.solver
-        solver.update_neighbours(step=False, force=True)  # drops excluded particles; sorted state
-        bookkeeping = dict(solver.bookkeeping(), **{k: v for o in self.observers for k, v in o.save().items()})
-        path = checkpoint.write(self.case.output.dir, self.fingerprint, solver.state.save(), bookkeeping,
-                                solver.steps, solver.domain)
-        self.last_checkpoint = wallclock.perf_counter()
+        """Save the full state now (Checkpoints.write); returns the file's path."""
+        path = self.checkpoints.write()
         if self.rank == 0:
-            log.info("checkpoint at t = %.6g s, step %d: %s", solver.time, solver.steps, path)
+            log.info("checkpoint at t = %.6g s, step %d: %s", self.solver.time, self.solver.steps, path)
         return path
 
     def _resume(self):
@@ -241,7 +232,7 @@ class Simulation:
     def _observe(self, force_output=False):
         with self.solver.timers("output"):
             self.solver.update_neighbours(step=False)  # current cells for probes; drops excluded particles
-            self.solver.check_health()
+            self.health.observe()
             self._record(force_output)
 
     def _record(self, force_output):
