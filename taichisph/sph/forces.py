@@ -193,14 +193,23 @@ class Interaction:
         ti.atomic_max(self.stats[VEL2], vel_i.norm_sqr())
 
     @ti.func
-    def fluid_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
-        """Fluid particle i's momentum, continuity (and SPS strain, shifting) terms from j."""
+    def fluid_momentum(self, group: ti.template(), j, r, r2, sums: ti.template()):
+        """A fluid particle's momentum term from neighbour j: (grad W factor, v_ab, the velocity
+        difference the viscous term sees, dv, mu_ab). A wall shows the viscous term the velocity
+        its model gives it (state.viscous_velocity), its viscosity scaled by boundary_factor."""
         s = self.state
         fac = self.kernel.grad_factor(r2)
         v_ab = sums.vel - s.vel[j]
         visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
         shown = v_ab if ti.static(group == FLUID_GROUP) else sums.vel - s.viscous_velocity(j)
         dv, mu = self.momentum_pair(r, r2, fac, shown, sums.rho, sums.press, sums.c, j, visc_scale)
+        return fac, v_ab, shown, dv, mu
+
+    @ti.func
+    def fluid_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
+        """Fluid particle i's momentum, continuity (and SPS strain, shifting) terms from j."""
+        s = self.state
+        fac, v_ab, shown, dv, mu = self.fluid_momentum(group, j, r, r2, sums)
         sums.acc += dv
         sums.mu_max = ti.max(sums.mu_max, ti.abs(mu))
         volume_b = s.mass[j] * (1.0 / s.rho[j])  # the 1/rho_b of momentum_pair
@@ -326,12 +335,8 @@ class Interaction:
     def symmetric_pair(self, group: ti.template(), i, j, r, r2, sums: ti.template()):
         """The pair (i, j) once: i's terms into `sums`, j's share (a fluid j) by atomics."""
         s = self.state
-        fac = self.kernel.grad_factor(r2)
-        v_ab = sums.vel - s.vel[j]
+        fac, v_ab, shown, dv, mu = self.fluid_momentum(group, j, r, r2, sums)
         rho_j = s.rho[j]
-        visc_scale = ti.static(1.0 if group == FLUID_GROUP else self.visc_boundary)
-        shown = v_ab if ti.static(group == FLUID_GROUP) else sums.vel - s.viscous_velocity(j)
-        dv, mu = self.momentum_pair(r, r2, fac, shown, sums.rho, sums.press, sums.c, j, visc_scale)
         volume_j = s.mass[j] / rho_j
         fluid_pair = ti.static(group == FLUID_GROUP)
         if ti.static(self.sps):  # in dv, so that the partner's share balances it
