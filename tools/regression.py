@@ -93,7 +93,7 @@ def state_hash(sim):
     return f"{state.hexdigest()[:32]}-{readings.hexdigest()[:32]}"
 
 
-def run_one(name, threads, scale_steps=1.0):
+def run_one(name, threads):
     """Step one run and print its hash (on rank 0 of several)."""
     import taichisph as ts
 
@@ -101,19 +101,18 @@ def run_one(name, threads, scale_steps=1.0):
     case = ts.load_case(os.path.join(ROOT, path), overrides={**QUIET, "solver.threads": threads, **overrides,
                                                              "output.dir": os.devnull})
     sim = ts.Simulation(case, outputs=False)
-    sim.advance(max(1, int(steps * scale_steps)))
+    sim.advance(steps)
     digest = state_hash(sim)
     if digest is not None:
         print(f"HASH {name} {digest}", flush=True)
 
 
-def hash_of(name, threads, scale_steps):
+def hash_of(name, threads):
     """Run `name` in a fresh process (one Simulation per process), on its ranks; its hash."""
     from taichisph.cli import mpiexec_path
 
     ranks = RUNS[name][3]
-    command = [sys.executable, os.path.abspath(__file__), "--one", name, "--threads", str(threads),
-               "--scale-steps", str(scale_steps)]
+    command = [sys.executable, os.path.abspath(__file__), "--one", name, "--threads", str(threads)]
     if ranks > 1:
         command = [mpiexec_path(), "-n", str(ranks), sys.executable, "-m", "mpi4py"] + command[1:]
     env = dict(os.environ, TI_SKIP_VERSION_CHECK="ON")
@@ -137,16 +136,15 @@ def main(argv=None):
                         help="compare with the hashes in FILE (default tools/regression_hashes.json)")
     parser.add_argument("--only", nargs="+", choices=list(RUNS), help="these runs only")
     parser.add_argument("--threads", type=int, default=2, help="CPU threads per run (the hashes do not depend on it)")
-    parser.add_argument("--scale-steps", type=float, default=1.0, help=argparse.SUPPRESS)
     parser.add_argument("--one", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.one:
-        run_one(args.one, args.threads, args.scale_steps)
+        run_one(args.one, args.threads)
         return 0
     names = args.only or list(RUNS)
     hashes = {}
     for name in names:
-        hashes[name] = hash_of(name, args.threads, args.scale_steps)
+        hashes[name] = hash_of(name, args.threads)
         print(f"{name:24s} {hashes[name]}", flush=True)
     split = [n for n in names if RUNS[n][3] > 1 and one_rank_twin(n) in hashes
              and hashes[n].split("-")[0] != hashes[one_rank_twin(n)].split("-")[0]]

@@ -22,30 +22,30 @@ class ModelFamily(Section):
         super().__init__({}, default={}, doc=doc)
         self.default_model = default_model
         self.common = dict(common or {})
-        self.models = {}  # name -> (keys, doc), in registration order
+        self.models = {}  # name -> the model (its class), in registration order
 
     def register(self, model):
         """Make `model.name` a choice of `type`, with its `keys` ({key: Spec}) and `doc`."""
-        name, keys, doc = model.name, model.keys, model.doc
-        for key, spec in keys.items():
+        for key, spec in model.keys.items():
             known = self._spec_of(key)
             if known is not None and known is not spec:
-                raise ValueError(f"model {name!r} declares key {key!r} anew: take the Spec of the model that has it")
-        self.models[name] = (dict(keys), doc)
+                raise ValueError(f"model {model.name!r} declares key {key!r} anew: take the Spec of the "
+                                 "model that has it")
+        self.models[model.name] = model
 
     def _spec_of(self, key):
-        return next((keys[key] for keys, _ in self.models.values() if key in keys), None)
+        return next((m.keys[key] for m in self.models.values() if key in m.keys), None)
 
     @property
     def fields(self):
         """type, then every model's keys (each once, documented with the models that read it),
         then the common keys."""
-        choices = ", ".join(f"{name}: {doc}" for name, (_, doc) in self.models.items())
+        choices = ", ".join(f"{name}: {m.doc}" for name, m in self.models.items())
         out = {"type": Choice(list(self.models), self.default_model, doc=choices)}
-        for keys, _ in self.models.values():
-            for key, spec in keys.items():
+        for model in self.models.values():
+            for key, spec in model.keys.items():
                 if key not in out:
-                    readers = ", ".join(n for n, (k, _) in self.models.items() if key in k)
+                    readers = ", ".join(n for n, m in self.models.items() if key in m.keys)
                     out[key] = _documented(spec, f"{spec.doc} ({readers})")
         return {**out, **self.common}
 

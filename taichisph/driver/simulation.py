@@ -70,26 +70,28 @@ class Simulation:
     output_times = property(lambda self: self.snapshots.times, doc="times of the outputs written")
 
     def particles(self, vorticity=False):
+        """The live particles by id (Solver.particles)."""
         return self.solver.particles(vorticity)
 
     def bodies(self):
+        """Every body's state and load now (Solver.bodies)."""
         return self.solver.bodies()
 
     def gauge_values(self, bodies=None):
+        """{column: value} of every gauge now (Solver.gauge_values)."""
         return self.solver.gauge_values(bodies)
 
     def set_fluid(self, velocity=None, pressure=None):
+        """Initial fields from functions of the positions (Solver.set_fluid)."""
         self.solver.set_fluid(velocity, pressure)
 
     def step(self):
+        """One step, no outputs (Solver.step); returns its dt."""
         return self.solver.step()
 
     def advance(self, steps):
         """`steps` steps with no outputs (Solver.advance); returns the last dt."""
         return self.solver.advance(steps)
-
-    particles.__doc__, bodies.__doc__ = Solver.particles.__doc__, Solver.bodies.__doc__
-    gauge_values.__doc__, set_fluid.__doc__ = Solver.gauge_values.__doc__, Solver.set_fluid.__doc__
 
     # ------------------------------------------------------------------ the run
     def _steps_before_event(self, until):

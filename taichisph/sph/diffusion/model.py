@@ -15,7 +15,7 @@ class DiffusionModel:
     name, doc, keys, active = "", "", {}, False
 
     def __init__(self, section, params, real):
-        self.section, self.params = section, params
+        """The base reads nothing of them; a model takes its keys from `section`."""
 
     @ti.func
     def continuity(self, rho_a, rho_b, r, r2, fac, volume_b):

@@ -24,7 +24,7 @@ class ViscosityModel:
     name, doc, keys, stress = "", "", {}, False
 
     def __init__(self, section, params, state):
-        self.section, self.params, self.state = section, params, state
+        """The base reads nothing of them; a model takes its keys from `section`."""
 
     @classmethod
     def fields(cls, dim):
