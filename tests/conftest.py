@@ -47,6 +47,22 @@ def quiet(tmp_path):
 
 sys.path.insert(0, ROOT)
 
+
+def validation(name, tmp_path, keep_particles=False, **overrides):
+    """The test tier of the validation spec `name` (taichisph/validation/specs/), run on 2 CPU
+    threads under `tmp_path`, and asserted: every measure its tolerances name was judged and held.
+    Returns the report (its `records` hold each run's case, excluded count and, with
+    `keep_particles`, its particles at the start and the end, for further checks)."""
+    from taichisph.validation.spec import run_spec
+    from taichisph.validation.specs import SPECS
+
+    spec = SPECS[name]
+    report = run_spec(spec, "test", str(tmp_path), CASES, keep_particles=keep_particles,
+                      overrides={"solver.arch": "cpu", "solver.threads": 2, **overrides})
+    assert {row.key for row in report.judged} == set(spec.tolerance), "a tolerance with no measure"
+    assert not report.failures, "\n".join(f"{r.measure}: error {r.error} > {r.tolerance}" for r in report.failures)
+    return report
+
 # pressure sensors on the walls of cases/still_water.yaml (the floor, a corner, both sides)
 WALL_SENSORS = [{"type": "pressure", "name": "floor", "at": [0.5, 0.0], "wall_normal": [0, 1]},
                 {"type": "pressure", "name": "corner", "at": [0.04, 0.0], "wall_normal": [0, 1]},

@@ -6,7 +6,7 @@ import pytest
 
 import taichisph as ts
 from taichisph.config.case import CaseError, case_from_dict, load_case
-from conftest import case_path
+from conftest import case_path, validation
 
 G = 9.81
 QUIET = {"output": {"frames": False, "vtk": False, "hdf5": False}}
@@ -182,34 +182,16 @@ def test_a_resumed_floating_run_repeats_the_uninterrupted_one_bit_for_bit(tmp_pa
 
 
 @pytest.mark.slow
-def test_a_light_box_floats_at_archimedes_draft_and_a_neutral_one_stays_put():
+def test_a_light_box_floats_at_archimedes_draft_and_a_neutral_one_stays_put(tmp_path):
     """cases/validation/floating_still2d.yaml: a 1.5 m tank with 0.4 m of water (dp = 0.025), a
     0.3 m x 0.2 m box of density 500 placed at its Archimedes draft (0.1 m: its weight equals the
     weight of the water it displaces) and a 0.3 m x 0.1 m box of density 1,000 held under water,
-    both let go. Over 1 s the light one's
-    draft stays within 2 % of Archimedes' (the still-water level from the water's volume and the
-    displaced volume M / rho0), the neutral one moves less than 1 mm, neither drifts sideways by
-    1 mm or rolls by 1e-3 rad (the light box is stable: beam 0.3 m, metacentric height 0.025 m).
-    The dynamic boundary's gap between water and body is what moves them at all (a fraction of dp)."""
-    case = load_case(case_path("validation/floating_still2d.yaml"))
-    dp, width = case.dp, case.geometry[0].shape.max[0]
-    sim = ts.Simulation(case, outputs=False)
-    displaced = sum(sim.solver.floating.properties[k][0] for k in (2, 3)) / 1000.0
-    level = (sim.solver.n_fluid0 * dp * dp + displaced) / width
-    light, neutral = [], []
-    while sim.time < 1.0:
-        sim.advance(100)
-        b = sim.bodies()
-        light.append([*b["light"]["centre"], b["light"]["rotation"]])
-        neutral.append([*b["neutral"]["centre"], b["neutral"]["rotation"]])
-    light, neutral = np.array(light), np.array(neutral)
-    draft = level - (light[:, 1] - 0.1)  # the still-water level less the bottom of the box
-    assert np.abs(draft / 0.1 - 1).max() < 0.02
-    assert np.abs(neutral[:, 1] - 0.15).max() < 1e-3
-    for body, x in ((light, 0.45), (neutral, 1.05)):
-        assert np.abs(body[:, 0] - x).max() < 1e-3
-        assert np.abs(body[:, 2]).max() < 1e-3
-
+    both let go, to 1 s: the validation spec's test tier (taichisph/validation/specs/floating.py)
+    holds the light box's draft to 2 %, the neutral one within 1 mm, neither drifting 1 mm nor
+    rolling 1e-3 rad. The dynamic boundary's gap between water and body is what moves them at all
+    (a fraction of dp)."""
+    report = validation("floating_still2d", tmp_path)
+    assert report.records[0].time >= 1.0
 
 
 def test_a_box_that_is_not_a_multiple_of_dp_weighs_its_own_volume():

@@ -6,44 +6,27 @@ the nominal plate faces (the fluid's viscous operator sees wall particles at res
 reference uses the channel width between those rows, L + dp. Tolerance 5 % of the steady u_max:
 the effective DBC wall is only known to about dp/4 (English et al. 2021), which moves u_max by
 about 2.5 % at L/dp = 20. Modified boundaries with no-slip wall velocities (sph/boundary/mdbc.py) put the
-wall at the plate's face: width L.
+wall at the plate's face: width L. The comparison and its tolerances are the validation spec's
+(taichisph/validation/specs/exact.py), run here at its test tier.
 """
 import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.validation.references import poiseuille_velocity
-from conftest import case_path
+from conftest import case_path, validation
 
-NU, F, L = 1e-6, 2e-4, 1e-3
-
-
-# (physics overrides, how far outside the plate's face the wall lies in dp, tolerance): DBC puts
-# the wall at the first row of wall particles; mDBC with no-slip wall velocities puts it at the
-# face itself, known exactly, so its tolerance leaves out DBC's dp/4 (3 %: at steady state the
-# profile is 2.4 % off, the scheme's own error at L/dp = 20).
-WALLS = {"dbc": ({}, 0.5, 0.05),
-         "mdbc-no_slip": ({"physics.boundary": "mdbc", "physics.wall_velocity": "no_slip"}, 0.0, 0.03)}
+F = 2e-4  # the case's body force
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("walls", list(WALLS))
-def test_poiseuille_profile_follows_the_series_solution(quiet, walls):
-    physics, outside, tolerance = WALLS[walls]
-    case = ts.load_case(case_path("validation/poiseuille.yaml"), overrides={**quiet, **physics})
-    sim = ts.Simulation(case, outputs=False)
-    width, y0 = L + 2 * outside * case.dp, -outside * case.dp
-    u_steady = F * width ** 2 / (8 * NU)
-    for t in (0.0225, 0.045, 0.1125, 0.225, 1.0):  # Morris et al.'s times, then steady
-        sim.run(until=t)
-        p = sim.particles()
-        fluid = p["kind"] == 0
-        y = p["pos"][fluid, 1] - y0
-        u = p["vel"][fluid, 0]
-        assert np.abs(u - poiseuille_velocity(y, sim.time, width, NU, F)).max() < tolerance * u_steady, t
-        assert np.abs(p["vel"][fluid, 1]).max() < 0.01 * u_steady
-    assert sim.excluded == 0
-    assert u.max() == pytest.approx(u_steady, rel=tolerance)
+def test_poiseuille_profile_follows_the_series_solution(tmp_path):
+    """The spec's test tier (taichisph/validation/specs/exact.py: both walls, its tolerances);
+    besides, the flow stays along the plates and no particle leaves."""
+    report = validation("poiseuille", tmp_path, keep_particles=True)
+    for record in report.records:
+        fluid = record.end["vel"][record.end["kind"] == 0]
+        assert np.abs(fluid[:, 1]).max() < 0.01 * fluid[:, 0].max()
+        assert record.excluded == 0
 
 
 @pytest.mark.slow

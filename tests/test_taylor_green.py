@@ -1,34 +1,16 @@
 """Taylor-Green vortex (cases/validation/taylor_green.yaml), Re = 100, 50 x 50 particles:
-max|u| decays as exp(-8 pi^2 t / Re). Tolerance 3 % on max|u| and 5 % on the velocity field
-(L2, relative): WCSPH at this resolution with particle shifting; published WCSPH/TVF results at
-50^2 (Adami et al. 2013) stay within 1-2 %, and the field norm carries the particle noise too.
+max|u| decays as exp(-8 pi^2 t / Re), the comparison and tolerances of its validation spec.
 Also: the free-surface indicator div r that shifting uses is dim in the bulk and falls at a surface."""
-import math
-
 import numpy as np
 import pytest
 
-import taichisph as ts
-from taichisph.validation.references import taylor_green_pressure, taylor_green_velocity
-from conftest import case_path, fluid_block
-
-U, RE = 1.0, 100.0
-
+from conftest import fluid_block, validation
 
 @pytest.mark.slow
-def test_taylor_green_vortex_decays_at_the_viscous_rate(quiet):
-    case = ts.load_case(case_path("validation/taylor_green.yaml"), overrides=quiet)
-    sim = ts.Simulation(case, outputs=False)
-    sim.set_fluid(velocity=taylor_green_velocity, pressure=taylor_green_pressure)
-    for t in (0.1, 0.2, 0.3, 0.4, 0.5):
-        sim.run(until=t)
-        p = sim.particles()
-        speed = np.linalg.norm(p["vel"], axis=1)
-        exact = taylor_green_velocity(p["pos"], sim.time)
-        assert speed.max() == pytest.approx(U * math.exp(-8 * np.pi ** 2 * sim.time / RE), rel=0.03), t
-        l2 = np.sqrt(((p["vel"] - exact) ** 2).sum(1).mean() / (exact ** 2).sum(1).mean())
-        assert l2 < 0.05, t
-    assert sim.excluded == 0
+def test_taylor_green_vortex_decays_at_the_viscous_rate(tmp_path):
+    """The spec's test tier (taichisph/validation/specs/exact.py), to t = 0.5 s."""
+    report = validation("taylor_green", tmp_path)
+    assert report.records[0].excluded == 0
 
 
 def test_free_surface_indicator(quiet):

@@ -12,12 +12,14 @@ from conftest import ROOT
 
 @pytest.mark.slow
 def test_validate_writes_a_report(tmp_path):
-    run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "validate.py"), "--quick", "--no-plots",
-                          "poiseuille", "--out", str(tmp_path)], capture_output=True, text=True, timeout=600)
+    """A spec's test tier through the CLI: its section, with each judged row's bound and verdict."""
+    run = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "validate.py"), "--tier", "test", "--no-plots",
+                          "taylor_green", "--out", str(tmp_path)], capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr
     report = (tmp_path / "README.md").read_text()
-    assert "| u(y) at t = 1.0000 s, DBC |" in report and "| u(y) at t = 1.0000 s, mDBC no-slip |" in report
-    assert "error =" in report
+    assert "| max speed at t = 0.50 s | " in report and "| 3.00 % | yes |" in report
+    assert "`python tools/validate.py --tier test taylor_green`" in report and "error =" in report
+    assert "outside their bounds" not in run.stdout
 
 
 @pytest.mark.slow

@@ -20,7 +20,7 @@ rotation that best maps their first positions onto the current ones).
 
 The wave flume (cases/wave_flume2d.yaml) likewise: tools/dualsphysics/WaveFlume2D_Def.xml has the
 same 9,678 particles, piston, damping zone, gauges and settings (its laminar viscosity without SPS,
-ViscoTreatment 3, as ours). The measures are tools/validate.py's (flume_measures):
+ViscoTreatment 3, as ours). The measures are the validation's (flume_measures, taichisph/validation/measures.py):
 
     wine GenCase_win64.exe tools/dualsphysics/WaveFlume2D_Def dsph/WaveFlume2D -save:all
     DualSPHysics5.4CPU_linux64 -cpu -svres:0 -tmax:12 dsph/WaveFlume2D dsph/flume
