@@ -1,10 +1,10 @@
 """Stage timers: every step timed on the CPU; on CUDA only every n-th step waits for the device,
 and the totals are those steps' times scaled to all steps (no host round trip on the others)."""
 import itertools
+import time
 
 import pytest
 
-from taichisph.driver import simulation
 from taichisph.driver.timers import StageTimers
 
 
@@ -12,7 +12,7 @@ from taichisph.driver.timers import StageTimers
 def ticking_clock(monkeypatch):
     """perf_counter advancing by 1 s per reading: a stage read twice lasts 1 s."""
     ticks = itertools.count()
-    monkeypatch.setattr(simulation.wallclock, "perf_counter", lambda: float(next(ticks)))
+    monkeypatch.setattr(time, "perf_counter", lambda: float(next(ticks)))
 
 
 def run_steps(timers, steps):

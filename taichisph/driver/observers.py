@@ -4,7 +4,8 @@
 - `Snapshots`: the particles (VTK, HDF5, PNG frames) at every `time.output_every`;
 - `HealthCheck`: failed boundary particles, excluded fluid, floating bodies in the domain, every
   HEALTH_EVERY steps (and at every observation);
-- `Checkpoints`: the full state every `output.checkpoint_every` seconds of wall time.
+- `Checkpoints`: the full state every `output.checkpoint_every` seconds of wall time;
+- `ProgressLine`: the terminal's progress line every `output.progress_every` seconds of wall time.
 
 The driver (simulation.py) steps the solver to the nearest of their times, brings the neighbour
 list up to date, and hands each its turn, the gauges first. Each keeps in a checkpoint what it
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import math
 import os
+import sys
 import time as wallclock
 
 import numpy as np
@@ -192,3 +194,42 @@ class Checkpoints:
                                 solver.steps, solver.domain)
         self.last = wallclock.perf_counter()
         return path
+
+
+class ProgressLine:
+    """The terminal line: simulated time, dt, steps/s, ETA, every `output.progress_every` seconds of
+    wall time over one run() (and once at its end), on rank 0."""
+
+    def __init__(self, sim, until):
+        self.sim, self.until = sim, until
+        self.every = sim.case.output.progress_every if sim.rank == 0 else 0
+        self.t0 = wallclock.perf_counter()
+        self.last = self.t0
+        self.sim_t0, self.steps0 = sim.time, sim.steps
+
+    def maybe_print(self):
+        now = wallclock.perf_counter()
+        if self.every and now - self.last >= self.every:
+            self.last = now
+            self._print(now)
+
+    def _print(self, now):
+        sim = self.sim
+        elapsed = max(now - self.t0, 1e-9)
+        rate = (sim.steps - self.steps0) / elapsed
+        done = (sim.time - self.sim_t0) / max(self.until - self.sim_t0, 1e-300)
+        eta = elapsed * (1 - done) / done if done > 0 else float("inf")
+        line = (f"t = {sim.time:.4f} / {self.until:g} s  dt = {sim.dt:.3e} s  step {sim.steps}  "
+                f"{rate:.0f} steps/s  excluded {sim.excluded}  ETA {_hms(eta)}")
+        print(line, file=sys.stdout, flush=True)
+
+    def done(self):
+        if self.every:
+            self._print(wallclock.perf_counter())
+
+
+def _hms(seconds):
+    if not math.isfinite(seconds):
+        return "--:--:--"
+    s = int(seconds)
+    return f"{s // 3600:02d}:{s % 3600 // 60:02d}:{s % 60:02d}"

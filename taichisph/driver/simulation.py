@@ -1,6 +1,7 @@
 """The driver of a run: a Solver (driver/solver.py) and, around its steps, the parts that each
 say when they are next due (driver/observers.py: the gauge log and the snapshots by simulated
-time, the health check by steps, the checkpoints by wall time), the signals and the progress line.
+time, the health check by steps, the checkpoints and the progress line by wall time), and the
+signals.
 
 `Simulation.run` advances in batches of steps that end at the next observer's time, reading
 nothing back from the device in between; then the neighbour list is brought up to date and each
@@ -15,18 +16,15 @@ from __future__ import annotations
 import errno
 import json
 import logging
-import math
 import os
 import signal
-import sys
 import threading
-import time as wallclock
 from contextlib import contextmanager
 
 from .. import __version__
 from ..output import atomic_path, checkpoint, remove_partials
 from ..sph.integrate import UnstableRun
-from .observers import EPS, Checkpoints, GaugeLog, HealthCheck, Snapshots
+from .observers import EPS, Checkpoints, GaugeLog, HealthCheck, ProgressLine, Snapshots
 from .solver import Solver
 
 log = logging.getLogger("taichisph")
@@ -108,7 +106,7 @@ class Simulation:
         solver = self.solver
         until = self.case.time.end if until is None else until
         file_log = self._open_log() if self.writes else None
-        progress = Progress(self, until)
+        progress = ProgressLine(self, until)
         try:
             with self._signals_caught():
                 if not self.outputs_started:  # the first run(), after any advance()
@@ -266,41 +264,3 @@ class DiskFull(RuntimeError):
 
 class OutputDirInUse(RuntimeError):
     """The output folder holds another case's results."""
-
-
-class Progress:
-    """The terminal line: simulated time, dt, steps/s, ETA, every `output.progress_every` seconds."""
-
-    def __init__(self, sim, until):
-        self.sim, self.until = sim, until
-        self.every = sim.case.output.progress_every if sim.rank == 0 else 0
-        self.t0 = wallclock.perf_counter()
-        self.last = self.t0
-        self.sim_t0, self.steps0 = sim.time, sim.steps
-
-    def maybe_print(self):
-        now = wallclock.perf_counter()
-        if self.every and now - self.last >= self.every:
-            self.last = now
-            self._print(now)
-
-    def _print(self, now):
-        sim = self.sim
-        elapsed = max(now - self.t0, 1e-9)
-        rate = (sim.steps - self.steps0) / elapsed
-        done = (sim.time - self.sim_t0) / max(self.until - self.sim_t0, 1e-300)
-        eta = elapsed * (1 - done) / done if done > 0 else float("inf")
-        line = (f"t = {sim.time:.4f} / {self.until:g} s  dt = {sim.dt:.3e} s  step {sim.steps}  "
-                f"{rate:.0f} steps/s  excluded {sim.excluded}  ETA {_hms(eta)}")
-        print(line, file=sys.stdout, flush=True)
-
-    def done(self):
-        if self.every:
-            self._print(wallclock.perf_counter())
-
-
-def _hms(seconds):
-    if not math.isfinite(seconds):
-        return "--:--:--"
-    s = int(seconds)
-    return f"{s // 3600:02d}:{s % 3600 // 60:02d}:{s % 60:02d}"
