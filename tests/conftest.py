@@ -48,9 +48,10 @@ def quiet(tmp_path):
 sys.path.insert(0, ROOT)
 
 
-def validation(name, tmp_path, keep_particles=False, **overrides):
+def validation(name, tmp_path, keep_particles=False, unjudged=(), **overrides):
     """The test tier of the validation spec `name` (taichisph/validation/specs/), run on 2 CPU
-    threads under `tmp_path`, and asserted: every measure its tolerances name was judged and held.
+    threads under `tmp_path`, and asserted: every measure its tolerances name (but those in
+    `unjudged`, which this tier's resolution leaves unjudged) was judged, and held.
     Returns the report (its `records` hold each run's case, excluded count and, with
     `keep_particles`, its particles at the start and the end, for further checks)."""
     from taichisph.validation.spec import run_spec
@@ -59,7 +60,7 @@ def validation(name, tmp_path, keep_particles=False, **overrides):
     spec = SPECS[name]
     report = run_spec(spec, "test", str(tmp_path), CASES, keep_particles=keep_particles,
                       overrides={"solver.arch": "cpu", "solver.threads": 2, **overrides})
-    assert {row.key for row in report.judged} == set(spec.tolerance), "a tolerance with no measure"
+    assert {row.key for row in report.judged} == set(spec.tolerance) - set(unjudged), "a tolerance with no measure"
     assert not report.failures, "\n".join(f"{r.measure}: error {r.error} > {r.tolerance}" for r in report.failures)
     return report
 

@@ -54,6 +54,8 @@ def plot(result, path):
     import matplotlib.pyplot as plt
 
     n = len(result.panels)
+    if n == 0:
+        return None
     cols = min(n, 2)
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(6.4 * cols, 4.2 * rows), dpi=110, squeeze=False)
