@@ -177,3 +177,24 @@ def test_gpu_check_script_runs_smoke_test_only(tmp_path):
     assert run.returncode == 0, run.stderr
     assert "dry run, CPU against CPU: agreement not tested" in run.stdout
     assert (tmp_path / "gpu_check.json").exists()
+
+
+def test_the_spheric2_case_for_dualsphysics_moves_its_lattice_and_faces_with_dp():
+    """tools/versus_dualsphysics.py spheric2-xml: at dp 0.03 the lattice starts 6 dp below 0, the
+    tank's faces for the normals lie dp/2 inside its walls, and the box's dp/2 outside the hull of
+    its particles (x 0.69-0.81, y 0.30-0.69 on the lattice, up to z 0.15), its foot on the floor's face."""
+    import xml.etree.ElementTree as ET
+
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import versus_dualsphysics
+
+    root = ET.fromstring(versus_dualsphysics.spheric2_xml(0.03).encode())
+    assert root.find(".//definition").get("dp") == "0.03"
+    assert root.find(".//pointmin").attrib == {"x": "-0.18", "y": "-0.18", "z": "-0.18"}
+    tank, box = root.find(".//list[@name='GeometryForNormals']").findall("drawbox")
+    coords = lambda e, tag: [float(e.find(tag).get(a)) for a in "xyz"]  # noqa: E731
+    np.testing.assert_allclose(coords(tank, "point"), [0.015] * 3)
+    np.testing.assert_allclose(coords(tank, "size"), [3.19, 0.97, 1.0])
+    np.testing.assert_allclose(coords(box, "point"), [0.675, 0.285, 0.015])
+    np.testing.assert_allclose(coords(box, "size"), [0.15, 0.42, 0.15])
+    assert root.find(".//parameter[@key='Boundary']").get("value") == "2"

@@ -26,10 +26,25 @@ ViscoTreatment 3, as ours). The measures are the validation's (flume_measures, t
     DualSPHysics5.4CPU_linux64 -cpu -svres:0 -tmax:12 dsph/WaveFlume2D dsph/flume
     taichisph run cases/wave_flume2d.yaml --set output.dir=out/flume
     python tools/versus_dualsphysics.py flume --dualsphysics dsph/flume --taichisph out/flume
+
+SPHERIC test 2 under modified boundaries (cases/validation/spheric2_kleefsman.yaml, docs/loads.md):
+tools/dualsphysics/Spheric2_mDBC_Def.xml is the case at dp 0.04 m with the bundled 3D settings,
+and `spheric2-xml` writes it at another dp (the lattice's origin and the faces GenCase computes the
+normals from move with dp). The comparison: the mean force on the box over the record's window,
+its peak, the arrivals at H3, H2 and H1 (the first time the water stands 2 cm deep), beside the
+record's:
+
+    python tools/versus_dualsphysics.py spheric2-xml --dp 0.03 --out dsph/S2mdbc_Def.xml
+    wine GenCase_win64.exe dsph/S2mdbc_Def dsph/S2mdbc -save:all
+    DualSPHysics5.4CPU_linux64 -cpu -svres:0 dsph/S2mdbc dsph/s2
+    taichisph run cases/validation/spheric2_kleefsman.yaml --set dp=0.03 --end 1.1 --set output.dir=out/s2
+    python tools/versus_dualsphysics.py spheric2 --dualsphysics dsph/s2 --taichisph out/s2
 """
 import argparse
 import glob
+import math
 import os
+import re
 
 import numpy as np
 
@@ -77,14 +92,85 @@ def flume(args):
         print(f"| {label} | {theirs[key]:.4f} | {mine[key]:.4f} |")
 
 
+SPHERIC2_XML = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dualsphysics", "Spheric2_mDBC_Def.xml")
+SPHERIC2_BOX = ((0.6635, 0.8245), (0.295, 0.698), (0.0, 0.161))  # the box's extent, x, y, z [m]
+SPHERIC2_GAUGES = {"H1": "H1_x0p496", "H2": "H2_x0p992", "H3": "H3_x1p488", "H4": "H4_x2p638"}
+
+
+def spheric2_xml(dp):
+    """Spheric2_mDBC_Def.xml at `dp`: the lattice from -6 dp, and the faces GenCase computes the
+    normals from dp/2 in front of the boundary particles (the tank's interior box shrunk by dp/2;
+    the hull of the box's particles, on the lattice, grown by dp/2; its foot on the floor's face)."""
+    text = open(SPHERIC2_XML).read()
+    text = re.sub(r'<definition dp="[^"]*">', f'<definition dp="{dp:g}">', text)
+    text = re.sub(r'<pointmin x="[^"]*" y="[^"]*" z="[^"]*" />',
+                  '<pointmin x="{0:g}" y="{0:g}" z="{0:g}" />'.format(-6 * dp), text)
+    hull = [(math.ceil(lo / dp - 1e-9) * dp, math.floor(hi / dp + 1e-9) * dp) for lo, hi in SPHERIC2_BOX]
+    half = dp / 2
+    faces = [((half, half, half), (3.22 - dp, 1.0 - dp, 1.0)),
+             ((hull[0][0] - half, hull[1][0] - half, half),
+              (hull[0][1] - hull[0][0] + dp, hull[1][1] - hull[1][0] + dp, hull[2][1]))]
+    normals = text[text.index('<list name="GeometryForNormals">'):text.index("</list>")]
+    boxes = iter(faces)
+
+    def placed(match):
+        (px, py, pz), (sx, sy, sz) = next(boxes)
+        return (f'<point x="{px:g}" y="{py:g}" z="{pz:g}" />{match.group(1)}'
+                f'<size x="{sx:g}" y="{sy:g}" z="{sz:g}" />')
+    normals_at_dp = re.sub(r'<point [^/]*/>(\s*)<size [^/]*/>', placed, normals)
+    return text.replace(normals, normals_at_dp)
+
+
+def spheric2(args):
+    """The force on the box and the arrivals, DualSPHysics beside taichisph and the record."""
+    from taichisph.validation.measures import SPHERIC2_FACE, SPHERIC2_LOAD_WINDOW, first_time, spheric2_experiment
+
+    experiment, measured = spheric2_experiment()
+    (start, end), (width, height) = SPHERIC2_LOAD_WINDOW, SPHERIC2_FACE
+    record = (experiment["t"] >= start) & (experiment["t"] < end)
+    force = -np.mean([experiment[p][record].mean() for p in ("P1", "P2", "P3", "P4")]) * width * height
+    theirs = np.genfromtxt(os.path.join(args.dualsphysics, "GaugesForce_Fbox.csv"), delimiter=";", skip_header=1)
+    ours = np.genfromtxt(os.path.join(args.taichisph, "gauges.csv"), delimiter=",", names=True)
+    runs = {"DualSPHysics": (theirs[:, 0], theirs[:, 2], {k: dualsphysics_surface(args.dualsphysics, name)
+                                                          for k, name in SPHERIC2_GAUGES.items()}),
+            "taichisph": (ours["time"], ours["F_box_x"], {k: (ours["time"], ours[k]) for k in SPHERIC2_GAUGES})}
+    print(f"force: mean over {start:g}-{end:g} s (the record's: P1-P4 averaged over the face, {width:g} x {height:g} m); "
+          "arrivals: first t with the water 2 cm deep")
+    print("| measure | record | DualSPHysics | taichisph |")
+    print("|---|---|---|---|")
+    rows = {"mean force on the box F_x [N]": [f"{force:.0f}"], "strongest force F_x [N]": ["-"]}
+    for t, f, _ in runs.values():
+        window = (t >= start) & (t < end)
+        rows["mean force on the box F_x [N]"].append(f"{f[window].mean():.0f}")
+        rows["strongest force F_x [N]"].append(f"{f[np.argmax(np.abs(f))]:.0f}")
+    for name in ("H3", "H2", "H1"):
+        label = f"{name} arrival [s]"
+        rows[label] = [f"{measured[name + ' arrival']:.3f}"]
+        for _, _, heights in runs.values():
+            arrival = first_time(*heights[name], 0.02)
+            rows[label].append("-" if arrival is None else f"{arrival:.3f}")
+    for label, values in rows.items():
+        print(f"| {label} | " + " | ".join(values) + " |")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("case", choices=["floating", "flume"], help="which comparison")
-    parser.add_argument("--dualsphysics", required=True, help="DualSPHysics' output folder")
-    parser.add_argument("--taichisph", required=True, help="taichisph's output folder of the same case")
+    parser.add_argument("case", choices=["floating", "flume", "spheric2", "spheric2-xml"], help="which comparison")
+    parser.add_argument("--dualsphysics", help="DualSPHysics' output folder")
+    parser.add_argument("--taichisph", help="taichisph's output folder of the same case")
+    parser.add_argument("--dp", type=float, default=0.04, help="spheric2-xml: the particle spacing [m]")
+    parser.add_argument("--out", help="spheric2-xml: the XML file to write")
     parser.add_argument("--start", type=float, default=4.0,
                         help="floating: the window's start [s] (it ends with the runs)")
     args = parser.parse_args(argv)
+    if args.case == "spheric2-xml":
+        with open(args.out, "w") as f:
+            f.write(spheric2_xml(args.dp))
+        return None
+    if not (args.dualsphysics and args.taichisph):
+        parser.error(f"{args.case} compares two runs: give --dualsphysics and --taichisph")
+    if args.case == "spheric2":
+        return spheric2(args)
     if args.case == "flume":
         return flume(args)
     gauges = np.genfromtxt(os.path.join(args.taichisph, "gauges.csv"), delimiter=",", names=True)
