@@ -64,6 +64,7 @@ def validation(name, tmp_path, keep_particles=False, unjudged=(), **overrides):
     assert not report.failures, "\n".join(f"{r.measure}: error {r.error} > {r.tolerance}" for r in report.failures)
     return report
 
+
 # pressure sensors on the walls of cases/still_water.yaml (the floor, a corner, both sides)
 WALL_SENSORS = [{"type": "pressure", "name": "floor", "at": [0.5, 0.0], "wall_normal": [0, 1]},
                 {"type": "pressure", "name": "corner", "at": [0.04, 0.0], "wall_normal": [0, 1]},

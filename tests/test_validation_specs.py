@@ -4,7 +4,7 @@ import os
 
 import pytest
 
-from taichisph.validation.spec import Run, Spec, run_spec
+from taichisph.validation.spec import TIERS, Run, Spec, run_spec
 from taichisph.validation.specs import SPECS, STUDIES
 from conftest import CASES
 
@@ -12,7 +12,7 @@ from conftest import CASES
 @pytest.mark.parametrize("spec", list(SPECS.values()) + list(STUDIES.values()), ids=lambda s: s.name)
 def test_every_spec_names_its_case_and_its_report_tiers(spec):
     assert os.path.isfile(os.path.join(CASES, spec.case))
-    assert {"quick", "full"} <= set(spec.tiers) <= {"test", "quick", "full"}
+    assert {"quick", "full"} <= set(spec.tiers) <= set(TIERS)
     assert spec.title and spec.definition
     for tier, runs in spec.tiers.items():
         folders = [run.folder for run in runs]

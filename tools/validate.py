@@ -39,7 +39,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from taichisph.validation.spec import run_spec  # noqa: E402
+from taichisph.validation.spec import TIERS, run_spec  # noqa: E402
 from taichisph.validation.specs import SPECS, STUDIES  # noqa: E402
 
 SECTIONS = [s for name in SPECS for s in (name, STUDIES[name].name if name in STUDIES else None) if s]
@@ -121,7 +121,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("names", nargs="*", choices=[[]] + list(SPECS), default=[], help="cases to run (default: all)")
     parser.add_argument("--quick", action="store_true", help="the quick tier: coarse (some hours for all cases)")
-    parser.add_argument("--tier", choices=["test", "quick", "full"],
+    parser.add_argument("--tier", choices=TIERS,
                         help="the tier to run (default: full, or quick with --quick); test: the tests' runs, for "
                              "the cases that have them")
     parser.add_argument("--out", default=os.path.join("out", "validation"),

@@ -17,7 +17,7 @@ from ..config.case import case_from_dict
 from ..driver.simulation import Simulation
 from ..output import checkpoint
 
-TIERS = ("test", "quick", "full")
+TIERS = ("test", "quick", "full")  # the tests', the coarse report's and the published resolutions' runs
 QUIET = {"solver.arch": "auto", "output.progress_every": 0, "output.vtk": False, "output.hdf5": False,
          "output.frames": False}
 

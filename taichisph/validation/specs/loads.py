@@ -7,32 +7,25 @@ import numpy as np
 from ...geometry.particles import smoothing_length
 from ..spec import Run, Spec, body_table, gauge_table
 
-RHO, G = 1000.0, 9.81
 LIFT = 0.04  # m: the dropped box's height above its draft (a whole number of dp at 0.04 and finer)
-
-
-def face_sensors(raw, box, spacing):
-    """`raw` with pressure sensors on the bottom and top faces of `box` ({min, max}), one at the
-    middle of every `spacing` along them (over a grid in 3D): B<k> under it, T<k> on top."""
-    lo, hi = np.asarray(box["min"], float), np.asarray(box["max"], float)
-    dim = len(lo)
-    axes = [np.arange(lo[a] + spacing / 2, hi[a], spacing) for a in range(dim - 1)]
-    points = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
-    down, up = [0.0] * (dim - 1) + [-1.0], [0.0] * (dim - 1) + [1.0]
-    sensors = []
-    for k, p in enumerate(points):
-        sensors.append({"type": "pressure", "name": f"B{k}", "at": [*map(float, p), float(lo[-1])], "wall_normal": down})
-        sensors.append({"type": "pressure", "name": f"T{k}", "at": [*map(float, p), float(hi[-1])], "wall_normal": up})
-    return {**raw, "gauges": raw["gauges"] + sensors}
-
-
-def entry(raw, name):
-    return next(e for e in raw["geometry"] if e.get("name") == name)
+SENSOR_SPACING = 0.04  # m: one face sensor at the middle of every SENSOR_SPACING along the box's faces
 
 
 def with_face_sensors(raw):
-    box = entry(raw, "box")["boundary"]["box"]
-    return face_sensors(raw, box, 0.04)
+    """`raw` with pressure sensors on the bottom and top faces of its entry named "box" (over a
+    grid in 3D): B<k> under it, T<k> on top."""
+    box = next(e for e in raw["geometry"] if e.get("name") == "box")["boundary"]["box"]
+    lo, hi = np.asarray(box["min"], float), np.asarray(box["max"], float)
+    dim = len(lo)
+    axes = [np.arange(lo[a] + SENSOR_SPACING / 2, hi[a], SENSOR_SPACING) for a in range(dim - 1)]
+    points = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
+    up = [0.0] * (dim - 1) + [1.0]
+    sensors = []
+    for k, p in enumerate(points):
+        plan = [float(x) for x in p]
+        sensors.append({"type": "pressure", "name": f"B{k}", "at": plan + [float(lo[-1])], "wall_normal": [-u for u in up]})
+        sensors.append({"type": "pressure", "name": f"T{k}", "at": plan + [float(hi[-1])], "wall_normal": up})
+    return {**raw, "gauges": raw["gauges"] + sensors}
 
 
 def loads_runs(dps, starts=("placed", "dropped")):
@@ -73,9 +66,10 @@ def loads_measure(report, run, case, sim):
     late, late_bodies = data["time"] >= case.time.end - 0.5, bodies["time"] >= case.time.end - 0.5
     up = "xyz"[dim - 1]
     label = f"{'mDBC' if run.params['boundary'] == 'mdbc' else 'DBC'}, {run.params['start']}, dp = {dp:g}"
-    thrust, expected = float(data["F_wall_x"][late].mean()), -RHO * G * depth ** 2 / 2 * width
+    rho_g = case.physics.rho0 * abs(case.physics.gravity[-1])
+    thrust, expected = float(data["F_wall_x"][late].mean()), -rho_g * depth ** 2 / 2 * width
     report.row(f"thrust on the wall [N], {label}", thrust, expected, abs(thrust / expected - 1), key="thrust")
-    buoyancy, weight = float(data[f"F_box_{up}"][late].mean()), RHO * G * volume
+    buoyancy, weight = float(data[f"F_box_{up}"][late].mean()), rho_g * volume
     report.row(f"buoyancy of the fixed box [N], {label}", buoyancy, weight, abs(buoyancy / weight - 1), key="buoyancy")
     held = float(bodies[f"held_F{up}"][late_bodies].mean())
     report.row(f"load the held floating box feels [N], {label}", held, buoyancy, abs(held / buoyancy - 1), key="held")
