@@ -198,3 +198,18 @@ def test_the_spheric2_case_for_dualsphysics_moves_its_lattice_and_faces_with_dp(
     np.testing.assert_allclose(coords(box, "point"), [0.675, 0.285, 0.015])
     np.testing.assert_allclose(coords(box, "size"), [0.15, 0.42, 0.15])
     assert root.find(".//parameter[@key='Boundary']").get("value") == "2"
+
+
+def test_the_pressure_impulse_integrates_the_impact_from_its_start():
+    """A step to 5 kPa at t = 0.4 s held 0.2 s: the impulse over the impact's first 0.1 s is
+    500 Pa s (the level 2 kPa first reached at 0.4 s), a spike before it does not start it unless it
+    reaches the level, and a signal that never does has none."""
+    from taichisph.validation.measures import pressure_impulse
+
+    t = np.arange(0.0, 1.0, 0.001)
+    step = np.where((t >= 0.4 - 1e-9) & (t < 0.6), 5000.0, 0.0)
+    assert pressure_impulse(t, step) == pytest.approx(500.0, rel=1e-9)
+    spiked = step + np.where(np.abs(t - 0.2) < 1e-9, 1999.0, 0.0)
+    assert pressure_impulse(t, spiked) == pytest.approx(500.0, rel=1e-9)
+    assert pressure_impulse(t, 0.5 * step) == pytest.approx(250.0, rel=1e-9)  # 2.5 kPa reaches the level too
+    assert pressure_impulse(t, 0.3 * step) is None

@@ -90,6 +90,22 @@ def spheric2_experiment():
     return data, spheric2_arrivals(data["t"], data)
 
 
+SPHERIC2_IMPULSE = (2000.0, 0.1)  # Pa, s: the impact starts where P first reaches this level, and lasts this long
+
+
+def pressure_impulse(t, p, level=SPHERIC2_IMPULSE[0], duration=SPHERIC2_IMPULSE[1]):
+    """The pressure impulse of an impact, the integral of p over `duration` from the first sample
+    at or above `level` (trapezoids; Cooker & Peregrine 1995, "Pressure-impulse theory for liquid
+    impact problems", J. Fluid Mech. 297: what an impact's load does to a structure, whatever how
+    sharp its peak); None if p never reaches `level`."""
+    start = first_time(t, p, level)
+    if start is None:
+        return None
+    within = (t >= start) & (t <= start + duration)
+    tt, pp = t[within], p[within]
+    return float(np.sum(0.5 * (pp[1:] + pp[:-1]) * np.diff(tt)))
+
+
 SPHERIC2_LOAD_WINDOW = (0.45, 0.70)  # s: after the impact, while the water stands against the box's face
 
 

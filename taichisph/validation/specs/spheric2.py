@@ -3,8 +3,8 @@ heights, the box's pressures and load), its column released in a 2D section of t
 convergence study of its front with dp."""
 import numpy as np
 
-from ..measures import (SPHERIC2_ARRIVALS, SPHERIC2_DRAWDOWN, SPHERIC2_FACE, SPHERIC2_LOAD_WINDOW,
-                        record_means, spheric2_arrivals, spheric2_experiment, spheric2_measures)
+from ..measures import (SPHERIC2_ARRIVALS, SPHERIC2_DRAWDOWN, SPHERIC2_FACE, SPHERIC2_IMPULSE, SPHERIC2_LOAD_WINDOW,
+                        pressure_impulse, record_means, spheric2_arrivals, spheric2_experiment, spheric2_measures)
 from ..spec import Run, Spec, gauge_table
 
 MDBC = {"physics.boundary": "mdbc", "physics.wall_velocity": "free_slip", "geometry.1.boundary.layers": 4}
@@ -29,7 +29,10 @@ DEFINITION = ("Against the experiment (taichisph/data/kleefsman2005_spheric2.csv
               "criterion: 10 %); P1-P4 (the sensors on the face towards the water) averaged over "
               "{0:g}-{1:g} s, and the force's mean over the same window against the record's P1-P4 "
               "averaged and spread over that face, {2:g} x {3:g} m (the water round the box's back "
-              "and top adds to the run's force).").format(*SPHERIC2_LOAD_WINDOW, *SPHERIC2_FACE)
+              "and top adds to the run's force); pressure impulse: the integral of P over the {4:g} s from its first "
+              "sample above {5:g} kPa, the impact's load on a structure whatever how sharp its peak (Cooker & "
+              "Peregrine 1995).").format(*SPHERIC2_LOAD_WINDOW, *SPHERIC2_FACE, SPHERIC2_IMPULSE[1],
+                                         SPHERIC2_IMPULSE[0] / 1000)
 
 
 def arrival_rows(report, m, measured, label=""):
@@ -79,6 +82,9 @@ def spheric2_measure(report, run, case, sim):
         when = f"at t = {t[np.argmax(p)]:.3f} s; measured at {experiment['t'][np.argmax(q)]:.3f} s"
         report.row(f"{name}: peak P, 5 ms mean [kPa] ({when})", float(p.max()) / 1000, float(q.max()) / 1000,
                    abs(p.max() / q.max() - 1))
+        impulse, expected = pressure_impulse(t, p), pressure_impulse(experiment["t"], q)
+        report.row(f"{name}: pressure impulse over the impact's first {SPHERIC2_IMPULSE[1]:g} s [Pa s]", impulse,
+                   expected, None if impulse is None else abs(impulse / expected - 1))
         if w.any():  # the load the face bears after the impact, sensor by sensor
             report.row(f"{name}: mean P over {start:g}-{end:g} s [kPa]", float(p[w].mean()) / 1000,
                        sensors[name] / 1000, abs(p[w].mean() / sensors[name] - 1))
