@@ -45,7 +45,7 @@ from taichisph.validation.specs import SPECS, STUDIES  # noqa: E402
 SECTIONS = [s for name in SPECS for s in (name, STUDIES[name].name if name in STUDIES else None) if s]
 
 
-def plot(result, path):
+def plot(report, path):
     try:
         import matplotlib
     except ImportError:
@@ -53,13 +53,13 @@ def plot(result, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    n = len(result.panels)
+    n = len(report.panels)
     if n == 0:
         return None
     cols = min(n, 2)
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(6.4 * cols, 4.2 * rows), dpi=110, squeeze=False)
-    for ax, (title, xlabel, ylabel, ylim, curves) in zip(axes.flat, result.panels):
+    for ax, (title, xlabel, ylabel, ylim, curves) in zip(axes.flat, report.panels):
         for label, x, y, style in curves:
             ax.plot(x, y, style, label=label, markersize=3, linewidth=1)
         ax.set_xlabel(xlabel)
@@ -71,7 +71,7 @@ def plot(result, path):
         ax.legend(fontsize=7)
     for ax in list(axes.flat)[n:]:
         ax.set_visible(False)
-    fig.suptitle("\n".join(textwrap.wrap(result.spec.title, 60 * cols)), fontsize=10)
+    fig.suptitle("\n".join(textwrap.wrap(report.spec.title, 60 * cols)), fontsize=10)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
