@@ -94,6 +94,7 @@ def flume(args):
 
 SPHERIC2_XML = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dualsphysics", "Spheric2_mDBC_Def.xml")
 SPHERIC2_BOX = ((0.6635, 0.8245), (0.295, 0.698), (0.0, 0.161))  # the box's extent, x, y, z [m]
+SPHERIC2_TANK = (3.22, 1.0)  # the tank's length and width [m], walls outside 0 and these
 SPHERIC2_GAUGES = {"H1": "H1_x0p496", "H2": "H2_x0p992", "H3": "H3_x1p488", "H4": "H4_x2p638"}
 
 
@@ -107,7 +108,8 @@ def spheric2_xml(dp):
                   '<pointmin x="{0:g}" y="{0:g}" z="{0:g}" />'.format(-6 * dp), text)
     hull = [(math.ceil(lo / dp - 1e-9) * dp, math.floor(hi / dp + 1e-9) * dp) for lo, hi in SPHERIC2_BOX]
     half = dp / 2
-    faces = [((half, half, half), (3.22 - dp, 1.0 - dp, 1.0)),
+    far = [math.ceil(length / dp - 1e-9) * dp for length in SPHERIC2_TANK]  # the far walls' first layers
+    faces = [((half, half, half), (far[0] - dp, far[1] - dp, 1.0)),
              ((hull[0][0] - half, hull[1][0] - half, half),
               (hull[0][1] - hull[0][0] + dp, hull[1][1] - hull[1][0] + dp, hull[2][1]))]
     normals = text[text.index('<list name="GeometryForNormals">'):text.index("</list>")]

@@ -5,7 +5,11 @@
      Wendland, symplectic, CFL 0.2, coefsound 20, coefh 1), four wall layers outwards. GenCase
      computes each wall particle's normal from the list GeometryForNormals: the wall faces dp/2 in
      front of the boundary particles (the tank's interior box shrunk by dp/2, the box's particles'
-     hull grown by dp/2). Gauges: the water's surface at H1-H4 (swl) and the force on the box
+     hull grown by dp/2). The tank's faces are drawn with their normals inverted (towards the
+     water inside): GenCase gives a normal only to a particle behind a face, so without it the
+     tank's particles away from its edges get none and stay dynamic boundaries (GenCase's log:
+     "Final zero normals"; with it, only the particles beyond 2h, the fourth layer and the box's
+     core, have none). pointmax leaves room for the far walls' four layers. Gauges: the water's surface at H1-H4 (swl) and the force on the box
      (GaugesForce_Fbox.csv). For another dp replace 0.04 in `dp`, `pointmin` (-6 dp) and the
      GeometryForNormals sizes. `python tools/versus_dualsphysics.py spheric2` compares the runs. -->
 <case>
@@ -26,19 +30,21 @@
         <geometry>
             <definition dp="0.04">
                 <pointmin x="-0.24" y="-0.24" z="-0.24" />
-                <pointmax x="3.4" y="1.1" z="1.2" />
+                <pointmax x="3.5" y="1.3" z="1.2" />
             </definition>
             <commands>
                 <list name="GeometryForNormals">
                     <setactive drawpoints="0" drawshapes="1"/>
                     <setshapemode>actual | bound</setshapemode>
                     <setmkbound mk="0" />
+                    <setnormalinvert invert="true" />
                     <drawbox>
                         <boxfill>bottom | left | right | front | back</boxfill>
                         <point x="0.02" y="0.02" z="0.02" />
-                        <size x="3.18" y="0.96" z="1" />
+                        <size x="3.2" y="0.96" z="1" />
                     </drawbox>
                     <setmkbound mk="1" />
+                    <setnormalinvert invert="false" />
                     <drawbox>
                         <boxfill>left | right | front | back | top</boxfill>
                         <point x="0.66" y="0.3" z="0.02" />
