@@ -5,7 +5,8 @@
 # x = 0.90-1.02 m on the centre line. Its walls stay dynamic (DBC, alpha 0.1, DualSPHysics'
 # usual settings): it is tools/bench.py's case, and the speeds in docs/performance.md are measured
 # on it. For the water's arrival, mDBC free-slip walls with alpha 0.01 do better at these
-# resolutions (cases/validation/spheric2_kleefsman.yaml, whose comment gives the figures).
+# resolutions (cases/validation/spheric2_kleefsman.yaml, whose comment gives the figures); mDBC
+# needs the tank's walls to cover the kernel's support, four layers here (the loader refuses two).
 name: dambreak3d
 dim: 3
 dp: 0.01                                  # 173k particles (73k fluid, 100k boundary)

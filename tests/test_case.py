@@ -61,6 +61,8 @@ def broken(**changes):
     ({"physics/rho0": float("nan")}, "physics.rho0", "finite"),
     ({"physics/wall_velocity": "no_slip"}, "physics.wall_velocity", "body unless physics.boundary is mdbc"),
     ({"physics/wall_velocity": "slip"}, "physics.wall_velocity", "one of 'body', 'no_slip', 'free_slip'"),
+    ({"physics/boundary": "mdbc", "geometry/1/boundary/layers": 2}, "geometry[1].boundary.layers",
+     "at least 3 under physics.boundary mdbc: a wall must cover the kernel's support 2h"),
 ])
 def test_bad_case_names_key_value_and_expectation(changes, path, expected):
     with pytest.raises(CaseError) as err:

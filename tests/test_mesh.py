@@ -65,8 +65,7 @@ def test_a_box_written_as_stl_gives_the_particles_of_the_same_box_entry(tmp_path
     np.testing.assert_allclose(sorted_rows(from_mesh), sorted_rows(from_box), rtol=0, atol=1e-12)
 
 
-@pytest.mark.parametrize("layers", [1, 2])
-def test_a_box_written_as_stl_gets_the_mirror_nodes_of_the_same_box_entry(tmp_path, layers):
+def test_a_box_written_as_stl_gets_the_mirror_nodes_of_the_same_box_entry(tmp_path):
     """Under mDBC a mesh's particles mirror across the surface's nearest points: a hollow box as
     STL, standing on a tank's floor in water, gets the offsets of the box entry to the file's
     float32 rounding, those on an edge's diagonal through the edge; through the bottom face (it
@@ -74,7 +73,8 @@ def test_a_box_written_as_stl_gets_the_mirror_nodes_of_the_same_box_entry(tmp_pa
     are blocked too (geometry/walls.py: then the nearest face stands). (Deep inside a solid block, where
     two faces are equally near and the way through their edge is beyond the kernel's reach,
     either face is as good: the two entries may choose differently there.)"""
-    lo, hi = [0.2, 0.1, 0.0], [0.6, 0.45, 0.3]
+    lo, hi = [0.2, 0.1, 0.0], [0.7, 0.55, 0.45]  # 10 x 9 x 9 dp: four layers (mDBC's least, 2h) leave it hollow
+    layers = 4
     stl = write(tmp_path / "box.stl", box_surface(lo, hi))
 
     def wall_offsets(shape):

@@ -16,7 +16,7 @@ from .floating import BODY_KEYS, FLOATING, check_floating
 from .mesh import MeshEntry, TerrainEntry, check_closed
 from .models import DIFFUSION, VISCOSITY, WALLS
 from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
-from ..geometry.particles import default_layers
+from ..geometry.particles import default_layers, smoothing_length
 from ..geometry.shapes import make_shape
 from .schema import (Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join)
 
@@ -46,8 +46,9 @@ BOUNDARY = OneOf(
                                  "is taken away")},
     extra={"open": Faces(default=[], doc="tank faces left without a wall"),
            "layers": Number(None, low=1, integer=True,
-                            doc="wall thickness in particles; default enough to cover 2h; a box with "
-                                "layers is hollow (its outer layers only)"),
+                            doc="wall thickness in particles; default enough to cover 2h, which is also the "
+                                "least under physics.boundary mdbc; a box with layers is hollow (its outer "
+                                "layers only)"),
            "solid": Flag(False, doc="mesh, terrain: the whole solid, not its shell"),
            "flip": Flag(False, doc="an open mesh (a sheet): its layers on the side its normals face, "
                                    "not behind it")},
@@ -356,6 +357,22 @@ def _check_inside_domain(body, lo, hi):
                         f"a {body.role} {what} inside the domain {lo} - {hi}")
 
 
+def _check_wall_layers(case):
+    """Under walls that read the fluid at mirror nodes (mDBC) a wall thinner than the kernel's
+    support 2h lets water through where it strikes: the water at the face finds no wall particles
+    over the far part of its kernel, so nothing pushes it back there (the 3D dam break on a column
+    with two layers lost 5 % of its water in 1 s at dp 0.02). Refuse it, naming the layers needed."""
+    needed = default_layers(case)
+    for body in case.geometry:
+        layers = getattr(body, "layers", None)
+        if layers is not None and layers < needed:
+            support = 2 * smoothing_length(case)
+            raise CaseError(_join(body.path, f"{body.role}.layers"), layers,
+                            f"at least {needed} under physics.boundary {case.physics.boundary}: a wall must cover "
+                            f"the kernel's support 2h = {support:.4g} m = {support / case.dp:.3g} dp behind its face "
+                            "(or leave layers out for that default)")
+
+
 def _check_consistency(case):
     readers = WALLS.those("mirror_nodes")
     case.physics.mirror_nodes = case.physics.boundary in readers  # derived: the geometry places them
@@ -363,6 +380,8 @@ def _check_consistency(case):
         raise CaseError("physics.wall_velocity", case.physics.wall_velocity,
                         f"body unless physics.boundary is {' or '.join(readers)} (the velocity comes from the "
                         "mirror nodes)")
+    if case.physics.mirror_nodes:
+        _check_wall_layers(case)
     lo, hi = case.domain.min, case.domain.max
     for axis, (l, h) in enumerate(zip(lo, hi)):
         if h <= l:
