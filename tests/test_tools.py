@@ -181,7 +181,9 @@ def test_gpu_check_script_runs_smoke_test_only(tmp_path):
 
 def test_the_spheric2_case_for_dualsphysics_moves_its_lattice_and_faces_with_dp():
     """tools/versus_dualsphysics.py spheric2-xml: at dp 0.03 the lattice starts 6 dp below 0, the
-    tank's faces for the normals lie dp/2 inside its walls, and the box's dp/2 outside the hull of
+    tank's faces for the normals lie dp/2 inside its walls (the far walls' first rows on the
+    lattice past the tank, at x 3.24 and y 1.02), drawn with their normals towards the water
+    (GenCase gives none to a particle in front of a face), and the box's dp/2 outside the hull of
     its particles (x 0.69-0.81, y 0.30-0.69 on the lattice, up to z 0.15), its foot on the floor's face."""
     import xml.etree.ElementTree as ET
 
@@ -194,7 +196,12 @@ def test_the_spheric2_case_for_dualsphysics_moves_its_lattice_and_faces_with_dp(
     tank, box = root.find(".//list[@name='GeometryForNormals']").findall("drawbox")
     coords = lambda e, tag: [float(e.find(tag).get(a)) for a in "xyz"]  # noqa: E731
     np.testing.assert_allclose(coords(tank, "point"), [0.015] * 3)
-    np.testing.assert_allclose(coords(tank, "size"), [3.19, 0.97, 1.0])
+    np.testing.assert_allclose(coords(tank, "size"), [3.21, 0.99, 1.0])
+    commands = list(root.find(".//list[@name='GeometryForNormals']"))
+    inverted = [c.get("invert") for c in commands[:commands.index(tank)] if c.tag == "setnormalinvert"]
+    assert inverted[-1:] == ["true"]
+    assert [c.get("invert") for c in commands[commands.index(tank):commands.index(box)]
+            if c.tag == "setnormalinvert"] == ["false"]
     np.testing.assert_allclose(coords(box, "point"), [0.675, 0.285, 0.015])
     np.testing.assert_allclose(coords(box, "size"), [0.15, 0.42, 0.15])
     assert root.find(".//parameter[@key='Boundary']").get("value") == "2"
