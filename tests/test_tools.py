@@ -193,11 +193,12 @@ def test_the_spheric2_case_for_dualsphysics_moves_its_lattice_and_faces_with_dp(
     root = ET.fromstring(versus_dualsphysics.spheric2_xml(0.03).encode())
     assert root.find(".//definition").get("dp") == "0.03"
     assert root.find(".//pointmin").attrib == {"x": "-0.18", "y": "-0.18", "z": "-0.18"}
-    tank, box = root.find(".//list[@name='GeometryForNormals']").findall("drawbox")
+    normals = root.find(".//list[@name='GeometryForNormals']")
+    tank, box = normals.findall("drawbox")
     coords = lambda e, tag: [float(e.find(tag).get(a)) for a in "xyz"]  # noqa: E731
     np.testing.assert_allclose(coords(tank, "point"), [0.015] * 3)
     np.testing.assert_allclose(coords(tank, "size"), [3.21, 0.99, 1.0])
-    commands = list(root.find(".//list[@name='GeometryForNormals']"))
+    commands = list(normals)
     inverted = [c.get("invert") for c in commands[:commands.index(tank)] if c.tag == "setnormalinvert"]
     assert inverted[-1:] == ["true"]
     assert [c.get("invert") for c in commands[commands.index(tank):commands.index(box)]

@@ -9,8 +9,8 @@
      water inside): GenCase gives a normal only to a particle behind a face, so without it the
      tank's particles away from its edges get none and stay dynamic boundaries (GenCase's log:
      "Final zero normals"; with it, only the particles beyond 2h, the fourth layer and the box's
-     core, have none). pointmax leaves room for the far walls' four layers. Gauges: the water's surface at H1-H4 (swl) and the force on the box
-     (GaugesForce_Fbox.csv). For another dp replace 0.04 in `dp`, `pointmin` (-6 dp) and the
+     core, have none). pointmax leaves room for the far walls' four layers. Gauges: the water's
+     surface at H1-H4 (swl) and the force on the box (GaugesForce_Fbox.csv). For another dp replace 0.04 in `dp`, `pointmin` (-6 dp) and the
      GeometryForNormals sizes. `python tools/versus_dualsphysics.py spheric2` compares the runs. -->
 <case>
     <casedef>
