@@ -8,30 +8,40 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASES = os.path.join(ROOT, "cases")
 
 
-# The fast tier (pytest -m "not slow") is every test not marked slow: one that takes longer than
-# this (its setup or its call, compilation included) fails, so that the tier stays fast; mark it
-# @pytest.mark.slow or make it cheaper. TAICHISPH_FAST_LIMIT=0 turns the guard off.
+# The fast tier (pytest -m "not slow") is every test not marked slow. A test not marked slow whose
+# setup or call (compilation included) takes longer than this is listed at the end of the run, so
+# that the tier stays fast: mark it @pytest.mark.slow or make it cheaper. The list is a report, not
+# a failure: a test's result must not hang on how busy the machine is. TAICHISPH_FAST_LIMIT=0
+# turns the report off.
 FAST_LIMIT = float(os.environ.get("TAICHISPH_FAST_LIMIT", "10"))
+_over_fast_limit = []  # (test id, phase, seconds)
 
 
 @pytest.hookimpl(wrapper=True)
 def pytest_runtest_setup(item):
-    return (yield from _within_fast_limit(item, "setup"))
+    return (yield from _timed(item, "setup"))
 
 
 @pytest.hookimpl(wrapper=True)
 def pytest_runtest_call(item):
-    return (yield from _within_fast_limit(item, "call"))
+    return (yield from _timed(item, "call"))
 
 
-def _within_fast_limit(item, phase):
+def _timed(item, phase):
     start = wall_clock()
-    result = yield
-    took = wall_clock() - start
-    if FAST_LIMIT and took > FAST_LIMIT and item.get_closest_marker("slow") is None:
-        pytest.fail(f"unmarked test's {phase} took {took:.1f} s, more than the fast tier's {FAST_LIMIT:g} s: "
-                    "mark it @pytest.mark.slow or make it cheaper", pytrace=False)
-    return result
+    try:
+        return (yield)
+    finally:
+        took = wall_clock() - start
+        if FAST_LIMIT and took > FAST_LIMIT and item.get_closest_marker("slow") is None:
+            _over_fast_limit.append((item.nodeid, phase, took))
+
+
+def pytest_terminal_summary(terminalreporter):
+    if _over_fast_limit:
+        terminalreporter.section(f"fast tier: tests not marked slow that took over {FAST_LIMIT:g} s")
+        for nodeid, phase, took in _over_fast_limit:
+            terminalreporter.line(f"{took:6.1f} s  {phase:5s}  {nodeid}  (mark it @pytest.mark.slow or make it cheaper)")
 
 
 def case_path(name):
