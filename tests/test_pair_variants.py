@@ -37,6 +37,7 @@ VARIANTS = {"symmetric": {"solver.pairs": "symmetric"},
             "symmetric verlet": {"solver.neighbour_list": "verlet", "solver.pairs": "symmetric"}}
 
 
+DEFAULT_FORCES = {}  # (case, overrides, steps) -> the default's forces, shared by the variants' tests
 SLOW = pytest.mark.slow  # the fast tier keeps symmetric pairs and Verlet lists on the first case
 
 
@@ -54,7 +55,10 @@ SLOW = pytest.mark.slow  # the fast tier keeps symmetric pairs and Verlet lists 
     pytest.param("validation/taylor_green.yaml", {"dp": 0.04}, taylor_green, 20, marks=SLOW),
 ])
 def test_variants_give_the_default_forces(quiet, path, overrides, setup, steps, variant):
-    default = forces_after(path, overrides, quiet, {}, steps, setup)
+    key = (path, repr(sorted(overrides.items())), steps)
+    if key not in DEFAULT_FORCES:  # each case's default run once for its variants
+        DEFAULT_FORCES[key] = forces_after(path, overrides, quiet, {}, steps, setup)
+    default = DEFAULT_FORCES[key]
     other = forces_after(path, overrides, quiet, VARIANTS[variant], steps, setup)
     for name, value in default.items():
         scale = np.abs(value).max()

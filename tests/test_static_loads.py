@@ -1,6 +1,7 @@
 """The exact loads in still water (docs/loads.md), under dynamic and modified boundaries, as the
 validation specs static_loads2d and static_loads3d measure them at dp 0.04 (12 particles over the
-depth): the thrust on a tank's wall, a submerged box's buoyancy as its force gauge reads it, as a
+depth; in 3D under mDBC only, whose 3D mirror nodes and systems are 3D's own, while DBC's pair
+terms are those the 2D test judges): the thrust on a tank's wall, a submerged box's buoyancy as its force gauge reads it, as a
 floating body held in place feels it and (mDBC) as the sensors on its faces integrate to, a light
 box's Archimedes draft, each within 2 %, and no water lost (taichisph/validation/specs/loads.py).
 In 3D at dp 0.04 the draft (3 dp) is shorter than the kernel's support (3.46 dp) and is reported,
@@ -14,4 +15,4 @@ from conftest import validation
 @pytest.mark.parametrize("dim", [2, 3])
 def test_still_water_loads_are_exact_within_two_percent(tmp_path, dim):
     report = validation(f"static_loads{dim}d", tmp_path, unjudged={"draft"} if dim == 3 else ())
-    assert {r.run.params["boundary"] for r in report.records} == {"dbc", "mdbc"}
+    assert {r.run.params["boundary"] for r in report.records} == ({"dbc", "mdbc"} if dim == 2 else {"mdbc"})

@@ -28,13 +28,13 @@ def with_face_sensors(raw):
     return {**raw, "gauges": raw["gauges"] + sensors}
 
 
-def loads_runs(dps, starts=("placed", "dropped")):
+def loads_runs(dps, starts=("placed", "dropped"), boundaries=("dbc", "mdbc")):
     """At each dp, under each wall model: the light box placed at its draft (to 1 s) and dropped
     (to 3 s, for its heave to die away); the face sensors in every run."""
     return [Run(f"{boundary}_{start}_dp{dp:g}",
                 {"dp": dp, "physics.boundary": boundary, "time.end": 1.0 if start == "placed" else 3.0},
                 {"boundary": boundary, "start": start}, edit=lift_light_box if start == "dropped" else with_face_sensors)
-            for dp in dps for boundary in ("dbc", "mdbc") for start in starts]
+            for dp in dps for boundary in boundaries for start in starts]
 
 
 def lift_light_box(raw):
@@ -123,5 +123,9 @@ STATIC_LOADS3D = Spec(
     name="static_loads3d", title="Loads in still water, 3D (cases/validation/static_loads3d.yaml)",
     definition=DEFINITION.replace("rho0 g d^2 / 2 per unit width", "rho0 g d^2 W / 2 over its width W"),
     case="validation/static_loads3d.yaml", measure=loads_measure, begin=loads_begin,
-    tiers={"test": loads_runs((0.04,), ("placed",)), "quick": loads_runs((0.04,)), "full": loads_runs((0.04, 0.02))},
+    # the test tier runs mDBC only (3 minutes a run on 2 cores): its 3D mirror nodes and 4 x 4
+    # systems are 3D's own, while DBC's pair terms are those static_loads2d tests in 2D (in 3D at
+    # dp 0.04 they hold within 0.6 %, docs/loads.md; the quick tier judges them)
+    tiers={"test": loads_runs((0.04,), ("placed",), ("mdbc",)), "quick": loads_runs((0.04,)),
+           "full": loads_runs((0.04, 0.02))},
     tolerance=STATIC_LOADS2D.tolerance)
