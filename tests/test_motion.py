@@ -95,6 +95,45 @@ def test_a_piston_follows_first_order_wavemaker_theory(quiet):
     assert sim.time > 0.2 and np.abs(x[:, 0] - x0[:, 0]).max() > 0.005  # it did move, past the ramp
 
 
+def solitary_flume(quiet, height, depth=0.3):
+    raw = {"dim": 2, "dp": 0.05, "domain": {"min": [-0.6, 0], "max": [2.0, 0.6]}, "time": {"end": 1.0},
+           "solver": {"precision": "f64"}, "output": {"frames": False, "vtk": False, "hdf5": False},
+           "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2.0, depth]}}},
+                        {"boundary": {"tank": {"min": [-0.6, 0], "max": [2.0, 0.6]}, "open": "top"}},
+                        {"boundary": {"box": {"min": [-0.1, 0], "max": [0, 0.5]}}, "name": "paddle",
+                         "motion": {"type": "solitary", "wave_height": height, "depth": depth}}]}
+    return ts.Simulation(case_from_dict(raw, quiet), outputs=False)
+
+
+@pytest.mark.parametrize("height", [0.06, 0.18])
+def test_a_solitary_piston_moves_with_the_waves_own_velocity(quiet, height):
+    """Goring's piston for a solitary wave of H/d = 0.2 and 0.6 in d = 0.3 m: its velocity is the
+    wave's depth-averaged velocity where the paddle is, dX/dt = c eta / (d + eta) with
+    eta = H sech^2(kappa (X - X_crest(t))), kappa = sqrt(3 H / (4 d^3)), c = sqrt(g (d + H)), the
+    crest passing the mid-stroke S/2 at t_c; the reported velocity is the displacement's rate; it
+    starts at rest within 0.4 % of the crest's velocity and ends with the stroke S = sqrt(16 H d / 3)."""
+    depth = 0.3
+    sim = solitary_flume(quiet, height, depth)
+    kappa, c, stroke = math.sqrt(3 * height / (4 * depth ** 3)), math.sqrt(G * (depth + height)), math.sqrt(16 * height * depth / 3)
+    start = stroke / 2 * (1 - math.tanh(3.8))  # where the law has the paddle at t = 0 (kappa u = -3.8)
+    t_crest = (3.8 / kappa + stroke / 2 * math.tanh(3.8)) / c
+
+    def paddle(t):
+        centre, velocity, _, _ = sim.solver.motions.states(t)[2]
+        return centre[0] + 0.05, velocity  # its centroid is 0.05 m behind its face
+    assert abs(paddle(0.0)[0]) < 1e-12
+    crest_speed = c * height / (depth + height)
+    assert 0 < paddle(0.0)[1][0] < 0.004 * crest_speed and paddle(0.0)[1][1] == 0.0
+    for t in np.linspace(0.05, 2 * t_crest, 23):
+        x, v = paddle(t)
+        eta = height / math.cosh(kappa * (x + start - stroke / 2 - c * (t - t_crest))) ** 2
+        assert v[0] == pytest.approx(c * eta / (depth + eta), rel=1e-9, abs=1e-12)
+        rate = (paddle(t + 1e-5)[0] - paddle(t - 1e-5)[0]) / 2e-5
+        assert rate == pytest.approx(v[0], rel=1e-6, abs=1e-9)
+    assert paddle(6 * t_crest)[0] == pytest.approx(stroke - start, rel=1e-6)
+    assert paddle(t_crest)[1][0] == pytest.approx(crest_speed, rel=1e-9)  # at mid-stroke, under the crest
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("kind", ["piston_spectrum", "flap_spectrum"])
 def test_an_irregular_wavemaker_moves_as_the_sum_of_its_components(kind, quiet):
@@ -238,6 +277,10 @@ def test_a_run_with_a_moving_body_resumes_bit_identical(tmp_path, quiet):
      "a piston_spectrum motion needs it"),
     ({"type": "piston_spectrum", "wave_height": 0.1, "peak_period": 1.0, "depth": 0.3},
      "geometry[2].motion.wave_height", "no 'wave_height' for a piston_spectrum"),
+    ({"type": "solitary", "wave_height": 0.25, "depth": 0.3}, "geometry[2].motion.wave_height",
+     "below the breaking limit, 0.78 x depth (0.234 m)"),
+    ({"type": "solitary", "wave_height": 0.05, "depth": 0.3, "period": 1.0}, "geometry[2].motion.period",
+     "no 'period' for a solitary"),
 ])
 def test_bad_motions_name_their_key(motion, key, expected, quiet):
     with pytest.raises(CaseError) as err:

@@ -7,7 +7,7 @@ import pytest
 
 import taichisph as ts
 from taichisph.bodies import waves
-from conftest import case_path
+from conftest import case_path, validation
 
 
 def test_the_dispersion_relation_has_its_deep_and_shallow_limits():
@@ -87,6 +87,28 @@ def test_harmonic_amplitudes_recover_a_known_record():
     t = np.arange(0, 4.5 * 1.4, 0.01)
     eta = 0.02 + 0.05 * np.cos(w * t + 0.3) + 0.008 * np.sin(2 * w * t) + 0.001 * np.cos(3 * w * t - 1)
     np.testing.assert_allclose(waves.harmonic_amplitudes(t, eta, w, 3), [0.05, 0.008, 0.001], rtol=1e-9)
+
+
+def test_a_solitary_pistons_stroke_holds_the_waves_volume():
+    """Goring's piston displaces S d, the volume of the wave H sech^2(kappa x) it makes, 2 H / kappa
+    (S = sqrt(16 H d / 3)); the wave's crest travels at sqrt(g (d + H)) and stands at t_c over
+    the mid-stroke, at 3.8 / kappa + S/2 tanh(3.8) from the paddle's start at t = 0."""
+    height, depth = 0.04, 0.2
+    kappa, c, stroke, t_crest = waves.solitary_piston(height, depth)
+    assert stroke == pytest.approx(math.sqrt(16 * height * depth / 3), rel=1e-12)
+    x = np.linspace(-40, 40, 400001) * depth
+    volume = waves.solitary_surface(t_crest, x, height, depth).sum() * (x[1] - x[0])  # its tails are 1e-27 H
+    assert volume == pytest.approx(stroke * depth, rel=1e-6)
+    assert waves.solitary_surface(t_crest + 1.0, c, height, depth) == pytest.approx(height, rel=1e-12)
+    assert c * t_crest == pytest.approx(3.8 / kappa + stroke / 2 * math.tanh(3.8), rel=1e-12)
+
+
+@pytest.mark.slow
+def test_a_solitary_wave_keeps_its_height_and_celerity(tmp_path):
+    """cases/validation/solitary2d.yaml's first 3 m at H/dp = 3 (tools/validate.py solitary2d runs
+    the whole flume at H/dp = 8): the crest's height at 5 and 10 depths from the paddle, and its
+    celerity between them against sqrt(g (d + H)) (taichisph/validation/specs/solitary.py)."""
+    validation("solitary2d", tmp_path)
 
 
 @pytest.fixture(scope="module")

@@ -15,7 +15,8 @@ X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from bodies/waves.py, r(t) =
 for t < T_r = ramp x period (then 1), plus Madsen's second harmonic for `order: 2` (piston); for
 an irregular sea (`piston_spectrum`, `flap_spectrum`) X is the sum of such motions over the
 spectrum's components, T_r in peak periods. A flap turns about its hinge by atan(X / l), l the
-hinge's depth below the still-water surface.
+hinge's depth below the still-water surface. A `solitary` piston pushes out one solitary wave
+by Goring's law (bodies/waves.py) and stays where its stroke ends.
 """
 
 import math
@@ -220,9 +221,40 @@ class SpectrumWavemaker(Wavemaker):
         return x, dx
 
 
+@ti.data_oriented
+class SolitaryPiston(Segment):
+    """Goring's piston for a solitary wave (bodies/waves.py): X = S/2 (1 + tanh(kappa u)) less its
+    value at the start, u from c (tau - t_c) = u + S/2 tanh(kappa u) by Newton's method (its
+    derivative lies between 1 and 1 + H/d), dX/dt = c eta / (d + eta), eta = H sech^2(kappa u)."""
+
+    NEWTON = 12  # iterations: from u = c (tau - t_c) the error shrinks below 1e-15 of the stroke
+
+    def __init__(self, spec, dim):
+        super().__init__(spec, dim)
+        self.kappa, self.c, stroke, self.t_crest = waves.solitary_piston(spec.wave_height, spec.depth)
+        self.half, self.height, self.depth = 0.5 * stroke, float(spec.wave_height), float(spec.depth)
+        self.x0 = self.half * (1.0 - math.tanh(waves.SOLITARY_TAIL))
+
+    @ti.func
+    def law(self, tau):
+        target = self.c * (tau - self.t_crest)
+        u = target
+        for _ in range(self.NEWTON):
+            th = ti.tanh(self.kappa * u)
+            u -= (u + self.half * th - target) / (1.0 + self.half * self.kappa * (1.0 - th * th))
+        th = ti.tanh(self.kappa * u)
+        eta = self.height * (1.0 - th * th)
+        d = ti.Vector.zero(ti.f64, self.dim)
+        v = ti.Vector.zero(ti.f64, self.dim)
+        d[0] = self.half * (1.0 + th) - self.x0
+        v[0] = self.c * eta / (self.depth + eta)
+        return d, v, ti.cast(0.0, ti.f64), ti.cast(0.0, ti.f64)
+
+
 SEGMENTS = {"linear": Linear, "rotation": Rotation, "sinusoidal": Sinusoidal, "table": Table,
             "piston": Wavemaker, "flap": Wavemaker,
-            "piston_spectrum": SpectrumWavemaker, "flap_spectrum": SpectrumWavemaker}
+            "piston_spectrum": SpectrumWavemaker, "flap_spectrum": SpectrumWavemaker,
+            "solitary": SolitaryPiston}
 
 
 @ti.data_oriented

@@ -29,6 +29,15 @@ seas from a spectrum.
   is Hs^2 / 16 (Hm0 = 4 sqrt(m0) = Hs in linear theory). The bins' centres are whole multiples of
   their width df, so the sea repeats after 1 / df. Each component's paddle amplitude is a / (H/S)
   at its own wavenumber (linear superposition of the regular wavemaker).
+- Solitary wave (Goring 1978, "Tsunamis: the propagation of long waves onto a shelf", report
+  KH-R-38, California Institute of Technology): the first-order solitary wave
+  eta = H sech^2(kappa (x - c t)), kappa = sqrt(3 H / (4 d^3)), c = sqrt(g (d + H)), is made by a
+  piston whose velocity is the wave's depth-averaged velocity at the paddle,
+  dX/dt = c eta(X, t) / (d + eta(X, t)). With u = c (t - t_c) - X + S/2 this integrates to
+      X = S/2 (1 + tanh(kappa u)),   c (t - t_c) = u + S/2 tanh(kappa u),   S = 2 H / (kappa d)
+  (the stroke, sqrt(16 H d / 3)), solved for u by Newton's method; t_c, when the crest would
+  pass the paddle's mid-stroke, puts kappa u = -3.8 at t = 0 (eta there 0.2 % of H), and the
+  paddle's displacement is counted from where it is then.
 """
 import math
 
@@ -155,3 +164,21 @@ def incident_and_reflected(t, eta_a, eta_b, x_a, x_b, period, k):
     m = np.array([[np.exp(-1j * k * x_a), np.exp(1j * k * x_a)], [np.exp(-1j * k * x_b), np.exp(1j * k * x_b)]])
     incident, reflected = np.linalg.solve(m, np.array(z))
     return abs(incident), abs(reflected)
+
+
+SOLITARY_TAIL = 3.8  # kappa u at the start of a solitary wave's stroke (sech^2 = 0.2 % of the crest)
+
+
+def solitary_piston(height, depth, g=G):
+    """(kappa, c, S, t_c) of Goring's piston for a solitary wave of `height` in `depth`."""
+    kappa = math.sqrt(3 * height / (4 * depth ** 3))
+    celerity = math.sqrt(g * (depth + height))
+    stroke = 2 * height / (kappa * depth)
+    t_crest = (SOLITARY_TAIL / kappa + 0.5 * stroke * math.tanh(SOLITARY_TAIL)) / celerity
+    return kappa, celerity, stroke, t_crest
+
+
+def solitary_surface(t, x, height, depth, g=G):
+    """eta(x, t) of the solitary wave that piston makes, x from the paddle's mid-stroke."""
+    kappa, celerity, _, t_crest = solitary_piston(height, depth, g)
+    return height / np.cosh(kappa * (np.asarray(x, dtype=float) - celerity * (np.asarray(t, dtype=float) - t_crest))) ** 2

@@ -17,7 +17,8 @@ import numpy as np
 from .schema import CaseError, Choice, ListOf, Number, Raw, Section, Vector, _join
 
 ROTATIONS = ("rotation", "flap", "flap_spectrum")
-WAVEMAKERS = ("piston", "flap", "piston_spectrum", "flap_spectrum")
+WAVEMAKERS = ("piston", "flap", "piston_spectrum", "flap_spectrum", "solitary")
+BREAKING = 0.78  # H/d at which a solitary wave breaks (McCowan 1894)
 TYPES = ("linear", "rotation", "sinusoidal", "table") + WAVEMAKERS
 
 MOTION = Section({
@@ -27,7 +28,8 @@ MOTION = Section({
                               "file; piston, flap: a wavemaker for regular waves of `wave_height` and "
                               "`period` (first-order theory of Biesel & Suquet 1951, docs/formulation.md); "
                               "piston_spectrum, flap_spectrum: the same for an irregular sea from a JONSWAP "
-                              "spectrum"),
+                              "spectrum; solitary: a piston's stroke that makes one solitary wave of "
+                              "`wave_height` (Goring 1978)"),
     "start": Number(0.0, low=0, doc="time the motion begins [s]"),
     "stop": Number(None, low=0, doc="time it ends [s]; default never"),
     "velocity": Vector(None, doc="linear: velocity [m/s]"),
@@ -46,7 +48,7 @@ MOTION = Section({
                 doc="table: a CSV of time and displacement (dim columns) or time and angle, `#` lines "
                     "and a header line allowed; times increasing"),
     "of": Choice(["displacement", "angle"], "displacement", doc="table: what the columns after time hold"),
-    "wave_height": Number(None, low=0, low_open=True, doc="piston, flap: target wave height H [m]"),
+    "wave_height": Number(None, low=0, low_open=True, doc="piston, flap, solitary: target wave height H [m]"),
     "depth": Number(None, low=0, low_open=True,
                     doc="wavemakers: still-water depth in front of the paddle [m]"),
     "order": Number(1, low=1, high=2, integer=True,
@@ -91,6 +93,7 @@ KEYS = {
     "piston_spectrum": (("significant_height", "peak_period", "depth"), SPECTRUM),
     "flap_spectrum": (("significant_height", "peak_period", "depth", "centre"),
                       SPECTRUM + ("hinge_depth", "axis")),
+    "solitary": (("wave_height", "depth"), ()),
 }
 
 
@@ -143,6 +146,9 @@ def _check_motion(m, raw, path, ctx, case_dir):
         m.frequency_range = _band(m.frequency_range, _join(path, "frequency_range"))
     if m.type.startswith("flap") and m.hinge_depth is not None and m.hinge_depth > m.depth + 1e-12:
         raise CaseError(_join(path, "hinge_depth"), m.hinge_depth, f"at most the depth ({m.depth} m)")
+    if m.type == "solitary" and m.wave_height >= BREAKING * m.depth:
+        raise CaseError(_join(path, "wave_height"), m.wave_height, f"a height below the breaking limit, "
+                                                                   f"{BREAKING:g} x depth ({BREAKING * m.depth:g} m)")
     if m.type == "table":
         m.times, m.values = _read_table(m, _join(path, "file"), ctx, case_dir)
         m.start, m.stop = float(m.times[0]), float(m.times[-1])
