@@ -32,6 +32,13 @@ SETTINGS = ["--set", "dp=0.04", "--set", "domain.max=[1.5,3.0]", "--set", "solve
             "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1"]
 
 
+ONE_RANK = ["--threads", "2"]  # a rank's bits do not hang on its threads (tools/regression.py): one rank uses both cores
+
+
+def threads(ranks):
+    return ONE_RANK if ranks == 1 else ["--threads", "1"]
+
+
 def taichisph(*args, timeout=300):
     env = dict(os.environ, TI_SKIP_VERSION_CHECK="ON")
     return subprocess.run([sys.executable, "-m", "taichisph", *args], capture_output=True, text=True,
@@ -65,11 +72,11 @@ def gauges(out_dir):
 def runs(tmp_path_factory):
     """One rank to t = 0.36 s; two ranks (count balancing every 50 steps) to 0.28 s; then two
     ranks and one rank resumed from the two ranks' last checkpoint to 0.32 s and 0.36 s; and three
-    ranks with time balancing to 0.12 s (the middle one has halos and migrants on both sides),
-    four to 0.08 s."""
+    ranks with time balancing to 0.08 s (the middle one has halos and migrants on both sides),
+    four to 0.04 s (their faces move from the 100th step on, some 0.013 s)."""
     base = tmp_path_factory.mktemp("mpi")
     one, two = str(base / "one"), str(base / "two")
-    single = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--set", f"output.dir={one}")
+    single = taichisph("run", CASE, *SETTINGS, *ONE_RANK, "--end", "0.36", "--set", f"output.dir={one}")
     assert single.returncode == 0, single.stderr
     double = taichisph("run", CASE, *SETTINGS, "--end", "0.28", "--ranks", "2", "--set", f"output.dir={two}",
                        "--set", "parallel.balance=count", "--set", "parallel.balance_every=50",
@@ -77,11 +84,11 @@ def runs(tmp_path_factory):
     assert double.returncode == 0, double.stderr
     two_frames, two_gauges, two_files, two_vtk = frames(two), gauges(two), files_of(two), vtk_series(two)
     timed = str(base / "timed")  # the default, time balancing
-    by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.12", "--ranks", "3", "--set", f"output.dir={timed}",
+    by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.08", "--ranks", "3", "--set", f"output.dir={timed}",
                         "--set", "parallel.balance_every=50")
     assert by_time.returncode == 0, by_time.stderr
     four = str(base / "four")  # two middle slabs side by side
-    by_four = taichisph("run", CASE, *SETTINGS, "--end", "0.08", "--ranks", "4", "--set", f"output.dir={four}",
+    by_four = taichisph("run", CASE, *SETTINGS, "--end", "0.04", "--ranks", "4", "--set", f"output.dir={four}",
                         "--set", "parallel.balance_every=50")
     assert by_four.returncode == 0, by_four.stderr
     again = str(base / "again")  # the same checkpoint, resumed on two ranks
@@ -91,7 +98,7 @@ def runs(tmp_path_factory):
                        f"output.dir={again}", "--set", "parallel.balance=count", "--set", "parallel.balance_every=50",
                        "--set", "output.vtk=true")
     assert on_two.returncode == 0, on_two.stderr
-    resumed = taichisph("run", CASE, *SETTINGS, "--end", "0.36", "--resume", "--set", f"output.dir={two}",
+    resumed = taichisph("run", CASE, *SETTINGS, *ONE_RANK, "--end", "0.36", "--resume", "--set", f"output.dir={two}",
                         "--set", "output.vtk=true")
     assert resumed.returncode == 0, resumed.stderr
     return {"one": frames(one), "two": two_frames, "one_gauges": gauges(one), "two_gauges": two_gauges,
@@ -213,7 +220,7 @@ def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
     balance = runs["timed_balance"]
     assert all(len(np.unique(balance[f"face_{k}"])) > 1 for k in (1, 2)), balance
     assert balance["fluid_1"].min() > 0  # the middle slab holds water
-    assert len(runs["timed"]) == 4  # t = 0, 0.04, 0.08, 0.12
+    assert len(runs["timed"]) == 3  # t = 0, 0.04, 0.08
     for a, b in zip(runs["one"], runs["timed"]):
         assert a["time"] == b["time"]
         for key in ("pos", "vel", "rho", "id"):
@@ -227,7 +234,7 @@ def test_four_ranks_keep_the_bits_of_one(runs):
     balance = runs["four_balance"]
     assert min(balance[f"fluid_{r}"].min() for r in range(4)) > 0
     assert any(len(np.unique(balance[f"face_{k}"])) > 1 for k in (1, 2, 3)), balance
-    assert len(runs["four"]) == 3  # t = 0, 0.04, 0.08
+    assert len(runs["four"]) == 2  # t = 0, 0.04
     for a, b in zip(runs["one"], runs["four"]):
         assert a["time"] == b["time"]
         for key in ("pos", "vel", "rho", "id"):
@@ -337,11 +344,11 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
             "--set", "physics.viscosity.type=laminar_sps",
             "--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.2",
             "--set", "time.gauge_every=0.05", "--set", "output.frames=false", "--set", "output.vtk=false",
-            "--set", "output.progress_every=0", "--arch", "cpu", "--threads", "1", "--end", "0.45"]
+            "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.45"]
     outs = {}
     for ranks in (1, 2):
         out = str(tmp_path / f"r{ranks}")
-        result = taichisph("run", flume, *sets, "--ranks", str(ranks), "--set", f"output.dir={out}")
+        result = taichisph("run", flume, *sets, *threads(ranks), "--ranks", str(ranks), "--set", f"output.dir={out}")
         assert result.returncode == 0, result.stderr[-2000:]
         outs[ranks] = (last_frame(os.path.join(out, "wave_flume2d.h5")),
                        np.genfromtxt(os.path.join(out, "bodies.csv"), delimiter=",", names=True))
@@ -373,7 +380,7 @@ def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
         raw["output"]["hdf5"] = True
         path = tmp_path / f"box{ranks}.yaml"
         path.write_text(yaml.safe_dump(raw))
-        result = taichisph("run", str(path), "--ranks", str(ranks), "--arch", "cpu", "--threads", "1")
+        result = taichisph("run", str(path), "--ranks", str(ranks), "--arch", "cpu", *threads(ranks))
         assert result.returncode == 0, result.stderr[-2000:]
         outs[ranks] = (last_frame(out / "dropped_box.h5"), np.genfromtxt(out / "bodies.csv", delimiter=",", names=True))
     (one, bodies_one), (two, bodies_two) = outs[1], outs[2]

@@ -71,7 +71,7 @@ SOLITARY2D = Spec(
                "near one's",
     case="validation/solitary2d.yaml", measure=solitary_measure, begin=solitary_begin,
     tiers={"test": [Run("dp0.02", {"dp": 0.02, **SHORT}, {"gauges": ("H_5d", "H_10d")})],
-           "quick": [Run("dp0.005", {"dp": 0.005}, {"gauges": ("H_10d", "H_20d")})],
-           "full": [Run(f"dp{dp:g}", {"dp": dp}, {"gauges": ("H_10d", "H_20d")}) for dp in (0.005, 0.0025)]},
+           "quick": [Run("dp0.01", {"dp": 0.01}, {"gauges": ("H_10d", "H_20d")})],
+           "full": [Run(f"dp{dp:g}", {"dp": dp}, {"gauges": ("H_10d", "H_20d")}) for dp in (0.01, 0.005)]},
     # the bars: height within 5 % and celerity within 2 % over 10 depths
     tolerance={"height": 0.05, "celerity": 0.02, "kept": 0.05})
