@@ -81,6 +81,9 @@ def test_overrides_take_dotted_keys_and_list_indices():
     assert case.geometry[2].name == "block"
     with pytest.raises(CaseError, match="'geometry.9'"):
         load_case(case_path("dambreak2d.yaml"), overrides={"geometry.9.name": "x"})
+    # an index as the errors write it, geometry[2].name
+    bracketed = load_case(case_path("dambreak2d.yaml"), overrides={"geometry[2].name": "block", "gauges[3].body": "block"})
+    assert bracketed.geometry[2].name == "block" and bracketed.gauges[3].body == "block"
 
 
 def test_defaults_fill_in():

@@ -9,6 +9,7 @@ from __future__ import annotations
 import copy
 import math
 import os
+import re
 
 import yaml
 
@@ -197,9 +198,10 @@ MAX_PARTICLES = 2 ** 31 - 1  # lattice nodes over the domain: particle slots are
 
 # ---------------------------------------------------------------------------- loading
 def apply_overrides(raw, overrides):
-    """Set dotted keys ('physics.rho0', 'geometry.0.name') in a nested dict, in place."""
+    """Set dotted keys ('physics.rho0', 'geometry.0.name') in a nested dict, in place; a list's
+    index may also be written as the errors name it ('geometry[0].name')."""
     for dotted, value in (overrides or {}).items():
-        keys = str(dotted).split(".")
+        keys = re.sub(r"\[(\d+)\]", r".\1", str(dotted)).split(".")
         node = raw
         for i, key in enumerate(keys):
             last = i == len(keys) - 1
