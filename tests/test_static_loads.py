@@ -1,11 +1,12 @@
 """The exact loads in still water (docs/loads.md), under dynamic and modified boundaries, as the
 validation specs static_loads2d and static_loads3d measure them at dp 0.04 (12 particles over the
-depth; in 3D under mDBC only, whose 3D mirror nodes and systems are 3D's own, while DBC's pair
-terms are those the 2D test judges): the thrust on a tank's wall, a submerged box's buoyancy as its force gauge reads it, as a
+depth): the thrust on a tank's wall, a submerged box's buoyancy as its force gauge reads it, as a
 floating body held in place feels it and (mDBC) as the sensors on its faces integrate to, a light
 box's Archimedes draft, each within 2 %, and no water lost (taichisph/validation/specs/loads.py).
-In 3D at dp 0.04 the draft (3 dp) is shorter than the kernel's support (3.46 dp) and is reported,
-not judged (the spec's full tier judges it at dp 0.02)."""
+In 3D the test tier runs mDBC only (its 3D mirror nodes and systems are 3D's own; DBC's pair terms
+are those the 2D test judges), in the tank's first 1.2 m without the light box: at dp 0.04 its
+draft (3 dp) is shorter than the kernel's support (3.46 dp), and the spec's full tier judges it at
+dp 0.02."""
 import pytest
 
 from conftest import validation

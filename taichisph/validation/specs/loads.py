@@ -7,6 +7,7 @@ import numpy as np
 from ...geometry.particles import smoothing_length
 from ..spec import Run, Spec, body_table, gauge_table
 
+SHORT_LENGTH = 1.2  # m: the 3D test tier's tank, 0.24 m (6 dp) past the held box
 LIFT = 0.04  # m: the dropped box's height above its draft (a whole number of dp at 0.04 and finer)
 SENSOR_SPACING = 0.04  # m: one face sensor at the middle of every SENSOR_SPACING along the box's faces
 
@@ -28,13 +29,13 @@ def with_face_sensors(raw):
     return {**raw, "gauges": raw["gauges"] + sensors}
 
 
-def loads_runs(dps, starts=("placed", "dropped"), boundaries=("dbc", "mdbc")):
+def loads_runs(dps, starts=("placed", "dropped")):
     """At each dp, under each wall model: the light box placed at its draft (to 1 s) and dropped
     (to 3 s, for its heave to die away); the face sensors in every run."""
     return [Run(f"{boundary}_{start}_dp{dp:g}",
                 {"dp": dp, "physics.boundary": boundary, "time.end": 1.0 if start == "placed" else 3.0},
                 {"boundary": boundary, "start": start}, edit=lift_light_box if start == "dropped" else with_face_sensors)
-            for dp in dps for boundary in boundaries for start in starts]
+            for dp in dps for boundary in ("dbc", "mdbc") for start in starts]
 
 
 def lift_light_box(raw):
@@ -45,6 +46,22 @@ def lift_light_box(raw):
         return {**e, "floating": {**e["floating"], "box": moved}}
     geometry = [lifted(e) if e.get("name") == "light" else e for e in raw["geometry"]]
     return with_face_sensors({**raw, "geometry": geometry})
+
+
+def short_tank(raw):
+    """The 3D test tier's case: the tank, its water and its wall to x = 1.2 m, without the light box
+    (at dp 0.04 its 0.12 m draft is 3 dp, shorter than the support, and not judged), with the face
+    sensors: some 30 % fewer particles than the whole tank."""
+    def cut(e):
+        for role in ("boundary", "fluid"):
+            for kind in ("tank", "box"):
+                shape = e.get(role, {}).get(kind)
+                if shape and e.get("name") in ("tank", "water"):
+                    return {**e, role: {**e[role], kind: {**shape, "max": [SHORT_LENGTH] + shape["max"][1:]}}}
+        return e
+    geometry = [cut(e) for e in raw["geometry"] if e.get("name") != "light"]
+    domain = {**raw["domain"], "max": [SHORT_LENGTH + 0.3] + raw["domain"]["max"][1:]}
+    return with_face_sensors({**raw, "geometry": geometry, "domain": domain})
 
 
 def extent(shape):
@@ -59,8 +76,8 @@ def loads_measure(report, run, case, sim):
     plan = extent(shapes["tank"])[:-1]  # the water's plan
     area, width = float(np.prod(plan)), float(np.prod(plan[1:]))  # width: across the wall (1 in 2D)
     volume = float(np.prod(extent(shapes["box"])))
-    light = sim.solver.floating.properties[index["light"]][0] / case.physics.rho0  # M / rho0
-    draft_expected = light / float(np.prod(extent(shapes["light"])[:-1]))
+    has_light = "light" in index  # the 3D test tier's short tank has none
+    light = sim.solver.floating.properties[index["light"]][0] / case.physics.rho0 if has_light else 0.0  # M / rho0
     depth = (sim.solver.n_fluid0 * dp ** dim + 2 * volume + light) / area  # the fixed and the held box too
     data, bodies = gauge_table(case), body_table(case)
     late, late_bodies = data["time"] >= case.time.end - 0.5, bodies["time"] >= case.time.end - 0.5
@@ -79,15 +96,17 @@ def loads_measure(report, run, case, sim):
     mdbc = run.params["boundary"] == "mdbc"
     report.row(f"the face sensors' pressure integrated over the box [N], {label}", faces, buoyancy,
                abs(faces / buoyancy - 1), key="face integral" if mdbc else None)
-    half = extent(shapes["light"])[-1] / 2
-    draft = float((depth - (bodies[f"light_{up}"][late_bodies] - half)).mean())  # the level less the bottom face
-    spans = draft_expected >= 2 * smoothing_length(case)  # the water under the box clear of the surface's reach
-    report.row(f"draft of the light box [m], {label}", draft, draft_expected, abs(draft / draft_expected - 1),
-               key="draft" if spans else None)
     t = data["time"]
     report.curve(f"thrust, {label}", t, data["F_wall_x"] / expected, panel=0)
     report.curve(f"buoyancy, {label}", t, data[f"F_box_{up}"] / weight, "--", panel=0)
-    report.curve(label, bodies["time"], (depth - (bodies[f"light_{up}"] - half)) / draft_expected, panel=1)
+    if has_light:
+        draft_expected = light / float(np.prod(extent(shapes["light"])[:-1]))
+        half = extent(shapes["light"])[-1] / 2
+        draft = float((depth - (bodies[f"light_{up}"][late_bodies] - half)).mean())  # the level less the bottom face
+        spans = draft_expected >= 2 * smoothing_length(case)  # the water under the box clear of the surface's reach
+        report.row(f"draft of the light box [m], {label}", draft, draft_expected, abs(draft / draft_expected - 1),
+                   key="draft" if spans else None)
+        report.curve(label, bodies["time"], (depth - (bodies[f"light_{up}"] - half)) / draft_expected, panel=1)
     report.row(f"water excluded, {label}", float(sim.excluded), 0.0, sim.excluded / sim.solver.n_fluid0,
                key="excluded")
 
@@ -123,9 +142,11 @@ STATIC_LOADS3D = Spec(
     name="static_loads3d", title="Loads in still water, 3D (cases/validation/static_loads3d.yaml)",
     definition=DEFINITION.replace("rho0 g d^2 / 2 per unit width", "rho0 g d^2 W / 2 over its width W"),
     case="validation/static_loads3d.yaml", measure=loads_measure, begin=loads_begin,
-    # the test tier runs mDBC only (3 minutes a run on 2 cores): its 3D mirror nodes and 4 x 4
+    # the test tier runs mDBC only, in the short tank (short_tank): its 3D mirror nodes and 4 x 4
     # systems are 3D's own, while DBC's pair terms are those static_loads2d tests in 2D (in 3D at
     # dp 0.04 they hold within 0.6 %, docs/loads.md; the quick tier judges them)
-    tiers={"test": loads_runs((0.04,), ("placed",), ("mdbc",)), "quick": loads_runs((0.04,)),
+    tiers={"test": [Run("mdbc_placed_dp0.04_short", {"dp": 0.04, "physics.boundary": "mdbc", "time.end": 1.0},
+                        {"boundary": "mdbc", "start": "placed"}, edit=short_tank)],
+           "quick": loads_runs((0.04,)),
            "full": loads_runs((0.04, 0.02))},
     tolerance=STATIC_LOADS2D.tolerance)
