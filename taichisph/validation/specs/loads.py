@@ -49,18 +49,20 @@ def lift_light_box(raw):
 
 
 def short_tank(raw):
-    """The 3D test tier's case: the tank, its water and its wall to x = 1.2 m, without the light box
+    """The 3D test tier's case: the tank and its water to x = SHORT_LENGTH, without the light box
     (at dp 0.04 its 0.12 m draft is 3 dp, shorter than the support, and not judged), with the face
     sensors: some 30 % fewer particles than the whole tank."""
+    shapes = {"tank": ("boundary", "tank"), "water": ("fluid", "box")}  # entry name -> (role, shape)
+
     def cut(e):
-        for role in ("boundary", "fluid"):
-            for kind in ("tank", "box"):
-                shape = e.get(role, {}).get(kind)
-                if shape and e.get("name") in ("tank", "water"):
-                    return {**e, role: {**e[role], kind: {**shape, "max": [SHORT_LENGTH] + shape["max"][1:]}}}
-        return e
+        if e.get("name") not in shapes:
+            return e
+        role, kind = shapes[e["name"]]
+        shape = e[role][kind]
+        return {**e, role: {**e[role], kind: {**shape, "max": [SHORT_LENGTH] + shape["max"][1:]}}}
+    tank_end = next(e for e in raw["geometry"] if e.get("name") == "tank")["boundary"]["tank"]["max"][0]
+    domain = {**raw["domain"], "max": [raw["domain"]["max"][0] - tank_end + SHORT_LENGTH] + raw["domain"]["max"][1:]}
     geometry = [cut(e) for e in raw["geometry"] if e.get("name") != "light"]
-    domain = {**raw["domain"], "max": [SHORT_LENGTH + 0.3] + raw["domain"]["max"][1:]}
     return with_face_sensors({**raw, "geometry": geometry, "domain": domain})
 
 
