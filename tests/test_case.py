@@ -1,6 +1,8 @@
 """Bad cases fail in the loader, before any kernel runs, naming key path, value and expectation."""
 import copy
+import json
 import os
+import pathlib
 import subprocess
 import sys
 
@@ -84,6 +86,13 @@ def test_overrides_take_dotted_keys_and_list_indices():
     # an index as the errors write it, geometry[2].name
     bracketed = load_case(case_path("dambreak2d.yaml"), overrides={"geometry[2].name": "block", "gauges[3].body": "block"})
     assert bracketed.geometry[2].name == "block" and bracketed.gauges[3].body == "block"
+
+
+def test_a_case_loads_from_a_pathlib_path_as_from_a_string():
+    """run.json records the case's source: a Path given to the Python API is kept as its string."""
+    case = load_case(pathlib.Path(case_path("dambreak2d.yaml")))
+    assert case.source == str(case_path("dambreak2d.yaml"))
+    json.dumps({"source": case.source})
 
 
 def test_defaults_fill_in():

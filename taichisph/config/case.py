@@ -246,7 +246,7 @@ def load_case(path, overrides=None):
             raise CaseError("<file>", path, f"valid YAML ({err})") from None
     if isinstance(raw, dict):
         raw.setdefault("name", os.path.splitext(os.path.basename(path))[0])
-    return case_from_dict(raw, overrides, source=path)
+    return case_from_dict(raw, overrides, source=os.fspath(path))
 
 
 def case_from_dict(raw, overrides=None, source="<dict>"):
