@@ -184,7 +184,8 @@ def test_the_spheric2_case_for_dualsphysics_moves_its_lattice_and_faces_with_dp(
     tank's faces for the normals lie dp/2 inside its walls (the far walls' first rows on the
     lattice past the tank, at x 3.24 and y 1.02), drawn with their normals towards the water
     (GenCase gives none to a particle in front of a face), and the box's dp/2 outside the hull of
-    its particles (x 0.69-0.81, y 0.30-0.69 on the lattice, up to z 0.15), its foot on the floor's face."""
+    its particles (x 0.69-0.81, y 0.30-0.69 on the lattice, up to z 0.15), its foot on the floor's face;
+    the box's particles are drawn on that hull."""
     import xml.etree.ElementTree as ET
 
     sys.path.insert(0, os.path.join(ROOT, "tools"))
@@ -205,6 +206,11 @@ def test_the_spheric2_case_for_dualsphysics_moves_its_lattice_and_faces_with_dp(
             if c.tag == "setnormalinvert"] == ["false"]
     np.testing.assert_allclose(coords(box, "point"), [0.675, 0.285, 0.015])
     np.testing.assert_allclose(coords(box, "size"), [0.15, 0.42, 0.15])
+    # the box's particles drawn on that hull: GenCase rounds a drawbox's corners to the nearest
+    # lattice point, which from the box as measured would add a column at x 0.84 at dp 0.04
+    solid = root.find(".//mainlist").findall("drawbox")[-1]
+    np.testing.assert_allclose(coords(solid, "point"), [0.69, 0.30, 0.0])
+    np.testing.assert_allclose(coords(solid, "size"), [0.12, 0.39, 0.15])
     assert root.find(".//parameter[@key='Boundary']").get("value") == "2"
 
 

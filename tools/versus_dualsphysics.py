@@ -101,7 +101,10 @@ SPHERIC2_GAUGES = {"H1": "H1_x0p496", "H2": "H2_x0p992", "H3": "H3_x1p488", "H4"
 def spheric2_xml(dp):
     """Spheric2_mDBC_Def.xml at `dp`: the lattice from -6 dp, and the faces GenCase computes the
     normals from dp/2 in front of the boundary particles (the tank's interior box shrunk by dp/2;
-    the hull of the box's particles, on the lattice, grown by dp/2; its foot on the floor's face)."""
+    the hull of the box's particles, on the lattice, grown by dp/2; its foot on the floor's face).
+    The box's particles are drawn on that hull itself: GenCase rounds a drawbox's corners to the
+    nearest lattice point, so the box as measured (x 0.6635-0.8245) would give a column at x 0.84
+    at dp 0.04, beyond the faces' hull, whose particles' normals point up or are zero."""
     text = open(SPHERIC2_XML).read()
     text = re.sub(r'<definition dp="[^"]*">', f'<definition dp="{dp:g}">', text)
     text = re.sub(r'<pointmin x="[^"]*" y="[^"]*" z="[^"]*" />',
@@ -120,7 +123,14 @@ def spheric2_xml(dp):
         return (f'<point x="{px:g}" y="{py:g}" z="{pz:g}" />{match.group(1)}'
                 f'<size x="{sx:g}" y="{sy:g}" z="{sz:g}" />')
     normals_at_dp = re.sub(r'<point [^/]*/>(\s*)<size [^/]*/>', placed, normals)
-    return text.replace(normals, normals_at_dp)
+    text = text.replace(normals, normals_at_dp)
+    (x0, x1), (y0, y1), (z0, z1) = hull
+    mainlist = text[text.index("<mainlist>"):text.index("</mainlist>")]
+    *_, box = re.finditer(r'<point [^/]*/>(\s*)<size [^/]*/>', mainlist)  # the box is drawn last
+    on_hull = (f'<point x="{x0:g}" y="{y0:g}" z="{z0:g}" />{box.group(1)}'
+               f'<size x="{x1 - x0:g}" y="{y1 - y0:g}" z="{z1 - z0:g}" />')
+    text = text.replace(mainlist, mainlist[:box.start()] + on_hull + mainlist[box.end():])
+    return text
 
 
 def spheric2(args):

@@ -5,13 +5,16 @@
      Wendland, symplectic, CFL 0.2, coefsound 20, coefh 1), four wall layers outwards. GenCase
      computes each wall particle's normal from the list GeometryForNormals: the wall faces dp/2 in
      front of the boundary particles (the tank's interior box shrunk by dp/2, the box's particles'
-     hull grown by dp/2). The tank's faces are drawn with their normals inverted (towards the
+     hull grown by dp/2). The box (x 0.6635-0.8245, y 0.295-0.698, z 0-0.161) is drawn by
+     its particles' hull on the lattice, x 0.68-0.80, y 0.32-0.68, z 0-0.16: GenCase rounds a
+     drawbox's corners to the nearest lattice point, and the box as measured gives a fifth column,
+     at x 0.84, outside the faces. The tank's faces are drawn with their normals inverted (towards the
      water inside): GenCase gives a normal only to a particle behind a face, so without it the
      tank's particles away from its edges get none and stay dynamic boundaries (GenCase's log:
      "Final zero normals"; with it, only the particles beyond 2h, the fourth layer and the box's
      core, have none). pointmax leaves room for the far walls' four layers. Gauges: the water's
-     surface at H1-H4 (swl) and the force on the box (GaugesForce_Fbox.csv). For another dp replace 0.04 in `dp`, `pointmin` (-6 dp) and the
-     GeometryForNormals sizes. `python tools/versus_dualsphysics.py spheric2` compares the runs. -->
+     surface at H1-H4 (swl) and the force on the box (GaugesForce_Fbox.csv). For another dp replace 0.04 in `dp`, `pointmin` (-6 dp), the
+     box's hull and the GeometryForNormals sizes. `python tools/versus_dualsphysics.py spheric2` compares the runs. -->
 <case>
     <casedef>
         <constantsdef>
@@ -73,8 +76,8 @@
                     <setmkbound mk="1" />
                     <drawbox>
                         <boxfill>solid</boxfill>
-                        <point x="0.6635" y="0.295" z="0" />
-                        <size x="0.161" y="0.403" z="0.161" />
+                        <point x="0.68" y="0.32" z="0" />
+                        <size x="0.12" y="0.36" z="0.16" />
                     </drawbox>
                 </mainlist>
             </commands>
