@@ -344,7 +344,11 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
             "--set", "physics.viscosity.type=laminar_sps",
             "--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.2",
             "--set", "time.gauge_every=0.05", "--set", "output.frames=false", "--set", "output.vtk=false",
-            "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.45"]
+            "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.45",
+            # the flume's first 3 m, its damping zone in the last metre
+            "--set", "domain.max=[3.0,0.8]", "--set", "geometry.0.fluid.box.max=[3.0,0.4]",
+            "--set", "geometry.1.boundary.tank.max=[3.0,0.8]", "--set", "damping.0.from=[2.0,0]",
+            "--set", "damping.0.to=[3.0,0]"]
     outs = {}
     for ranks in (1, 2):
         out = str(tmp_path / f"r{ranks}")

@@ -113,10 +113,14 @@ def test_a_solitary_wave_keeps_its_height_and_celerity(tmp_path):
 
 @pytest.fixture(scope="module")
 def flume(tmp_path_factory):
-    """cases/wave_flume2d.yaml at dp = 0.04 m (H/dp = 2.5) to t = 8.6 s."""
+    """cases/wave_flume2d.yaml at dp = 0.04 m (H/dp = 2.5) to t = 8.6 s, in the flume's first 5.6 m
+    with its damping zone in the last 2 m (the waves at one wavelength are within 0.5 % of the
+    whole flume's height and period, for 17 % less time)."""
     out = tmp_path_factory.mktemp("flume")
     case = ts.load_case(case_path("wave_flume2d.yaml"),
                         {"dp": 0.04, "time.end": 8.6, "solver.arch": "cpu", "solver.threads": 2,
+                         "domain.max": [5.6, 0.8], "geometry.0.fluid.box.max": [5.6, 0.4],
+                         "geometry.1.boundary.tank.max": [5.6, 0.8], "damping.0.from": [3.6, 0], "damping.0.to": [5.6, 0],
                          "output.progress_every": 0, "output.dir": str(out), "output.vtk": False,
                          "output.hdf5": False, "output.frames": False})
     ts.Simulation(case).run()
