@@ -135,14 +135,18 @@ def test_a_solitary_piston_moves_with_the_waves_own_velocity(quiet, height):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kind", ["piston_spectrum", "flap_spectrum"])
+@pytest.mark.parametrize("kind", ["piston_spectrum", "flap_spectrum", "piston_focused", "flap_focused"])
 def test_an_irregular_wavemaker_moves_as_the_sum_of_its_components(kind, quiet):
-    """A JONSWAP sea (Hs = 0.04 m, Tp = 0.8 s, 16 components) in d = 0.3 m: the paddle's surface
+    """A JONSWAP sea (Hs = 0.04 m, Tp = 0.8 s, 16 components) in d = 0.3 m, or a group of the same
+    spectrum focused 0.5 m from the paddle at 4 s (crest 0.03 m): the paddle's surface
     displacement is X(t) = r(t) sum a_i / m1(k_i) sin(omega_i t + phase_i), r the half-cosine ramp
     over a quarter of a peak period, m1 the piston's or the floor-hinged flap's H/S; a piston translates
     by X, a flap turns by -atan(X / d) (clockwise in 2D for X > 0)."""
-    motion = {"type": kind, "significant_height": 0.04, "peak_period": 0.8, "depth": 0.3, "components": 16,
-              "seed": 5, "ramp": 0.25, **({"centre": [0.0, 0.0]} if kind == "flap_spectrum" else {})}
+    focused = kind.endswith("_focused")
+    waves_of = ({"focus_amplitude": 0.03, "focus_distance": 0.5, "focus_time": 4.0} if focused
+                else {"significant_height": 0.04, "seed": 5})
+    motion = {"type": kind, "peak_period": 0.8, "depth": 0.3, "components": 16, "ramp": 0.25, **waves_of,
+              **({"centre": [0.0, 0.0]} if kind.startswith("flap") else {})}
     raw = {"dim": 2, "dp": 0.025, "domain": {"min": [-0.2, 0], "max": [2.0, 0.6]}, "time": {"end": 1.0},
            "solver": {"precision": "f64"}, "output": {"frames": False, "vtk": False, "hdf5": False},
            "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2.0, 0.3]}}},
@@ -151,8 +155,9 @@ def test_an_irregular_wavemaker_moves_as_the_sum_of_its_components(kind, quiet):
                          "motion": motion}]}
     sim = ts.Simulation(case_from_dict(raw, quiet), outputs=False)
     x0, _, _ = block_particles(sim)
-    omega, a, phase = waves.sea_components(0.04, 0.8, 3.3, 16, [0.5, 2.5], 5)
-    hinge = 0.3 if kind == "flap_spectrum" else None
+    omega, a, phase = (waves.focused_components(0.03, 0.8, 3.3, 16, [0.5, 2.5], 0.5, 4.0, 0.3) if focused
+                       else waves.sea_components(0.04, 0.8, 3.3, 16, [0.5, 2.5], 5))
+    hinge = 0.3 if kind.startswith("flap") else None
     paddle = a / np.array([waves.height_over_stroke(waves.wavenumber(2 * math.pi / w, 0.3), 0.3, hinge) for w in omega])
     for _ in range(6):
         sim.advance(200)
@@ -160,7 +165,7 @@ def test_an_irregular_wavemaker_moves_as_the_sum_of_its_components(kind, quiet):
         ramp = 0.5 * (1 - math.cos(math.pi * t / 0.2)) if t < 0.2 else 1.0
         surface = ramp * np.sum(paddle * np.sin(omega * t + phase))
         x, _, _ = block_particles(sim)
-        if kind == "piston_spectrum":
+        if kind.startswith("piston"):
             np.testing.assert_allclose(x[:, 0] - x0[:, 0], surface, rtol=0, atol=1e-13)
             np.testing.assert_array_equal(x[:, 1], x0[:, 1])
         else:
@@ -277,6 +282,13 @@ def test_a_run_with_a_moving_body_resumes_bit_identical(tmp_path, quiet):
      "a piston_spectrum motion needs it"),
     ({"type": "piston_spectrum", "wave_height": 0.1, "peak_period": 1.0, "depth": 0.3},
      "geometry[2].motion.wave_height", "no 'wave_height' for a piston_spectrum"),
+    ({"type": "piston_focused", "focus_amplitude": 0.03, "focus_distance": 2.0, "focus_time": 4.0,
+      "peak_period": 1.0, "depth": 0.3}, "geometry[2].motion.focus_time", "the slowest component's travel"),
+    ({"type": "piston_focused", "focus_amplitude": 0.03, "focus_time": 40.0, "peak_period": 1.0, "depth": 0.3},
+     "geometry[2].motion.focus_distance", "a piston_focused motion needs it"),
+    ({"type": "flap_focused", "focus_amplitude": 0.03, "focus_distance": 2.0, "focus_time": 40.0,
+      "peak_period": 1.0, "depth": 0.3, "centre": [0, 0], "seed": 1}, "geometry[2].motion.seed",
+     "no 'seed' for a flap_focused"),
     ({"type": "solitary", "wave_height": 0.25, "depth": 0.3}, "geometry[2].motion.wave_height",
      "below the breaking limit, 0.78 x depth (0.234 m)"),
     ({"type": "solitary", "wave_height": 0.05, "depth": 0.3, "period": 1.0}, "geometry[2].motion.period",

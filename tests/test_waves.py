@@ -69,6 +69,22 @@ def test_the_sea_repeats_and_its_surface_holds_its_energy_over_a_repeat():
     assert not np.array_equal(waves.sea_components(hs, tp, 2.0, n, [0.6, 2.0], seed=4)[2], phase)
 
 
+def test_a_focused_groups_components_meet_at_its_place_and_time():
+    """The components' linear sum (crest 0.03 m, Tp 1 s, focus 2 m from the paddle at 8 s, d = 0.2 m)
+    reaches its crest, the sum of the amplitudes, there and then, and is lower a wavelength away
+    or a period earlier; the amplitudes keep the JONSWAP shape, the same bins as a sea's."""
+    omega, a, phase = waves.focused_components(0.03, 1.0, 3.3, 32, [0.5, 2.5], 2.0, 8.0, 0.2)
+    assert a.sum() == pytest.approx(0.03, rel=1e-12)
+    f, energy = waves.spectrum_bins(1.0, 3.3, 32, [0.5, 2.5])
+    np.testing.assert_allclose(omega, 2 * math.pi * f, rtol=1e-15)
+    np.testing.assert_allclose(a / a.max(), energy / energy.max(), rtol=1e-12)
+    t = np.linspace(6.0, 10.0, 4001)
+    at_focus = waves.linear_surface(t, 2.0, omega, a, phase, 0.2)
+    assert at_focus.max() == pytest.approx(0.03, rel=1e-12) and t[np.argmax(at_focus)] == pytest.approx(8.0, abs=1e-9)
+    assert waves.linear_surface([7.0], 2.0, omega, a, phase, 0.2)[0] < 0.5 * 0.03
+    assert waves.linear_surface(t, 3.0, omega, a, phase, 0.2).max() < 0.9 * 0.03
+
+
 def test_wave_heights_are_crest_to_trough_of_each_whole_wave():
     """Waves of heights 0.1, 0.08, 0.12 (a sine each, half a period up, half down, on a level of
     0.4): the zero up-crossing method cuts three whole waves and gives their heights, not the

@@ -14,7 +14,8 @@ Wavemakers make first-order regular waves: the paddle's surface displacement is
 X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from bodies/waves.py, r(t) = (1 - cos(pi t / T_r)) / 2
 for t < T_r = ramp x period (then 1), plus Madsen's second harmonic for `order: 2` (piston); for
 an irregular sea (`piston_spectrum`, `flap_spectrum`) X is the sum of such motions over the
-spectrum's components, T_r in peak periods. A flap turns about its hinge by atan(X / l), l the
+spectrum's components, T_r in peak periods; a focused group (`piston_focused`, `flap_focused`)
+is such a sum whose phases bring every crest to one place at one time. A flap turns about its hinge by atan(X / l), l the
 hinge's depth below the still-water surface. A `solitary` piston pushes out one solitary wave
 by Goring's law (bodies/waves.py) and stays where its stroke ends.
 """
@@ -196,15 +197,21 @@ class Wavemaker(Segment):
 
 @ti.data_oriented
 class SpectrumWavemaker(Wavemaker):
-    """A piston or flap for an irregular sea from a JONSWAP spectrum (waves.sea_components): the
-    surface displacement is the sum over the components of a / (H/S)(k) sin(omega tau + phase)."""
+    """A piston or flap for an irregular sea from a JONSWAP spectrum (waves.sea_components) or a
+    focused wave group (waves.focused_components): the surface displacement is the sum over the
+    components of a / (H/S)(k) sin(omega tau + phase)."""
 
     def ramp_period(self, spec):
         return spec.peak_period
 
     def prepare_paddle(self, spec):
-        omega, amplitude, phase = waves.sea_components(spec.significant_height, spec.peak_period, spec.gamma,
-                                                       spec.components, spec.frequency_range, spec.seed)
+        if spec.type.endswith("_focused"):
+            omega, amplitude, phase = waves.focused_components(
+                spec.focus_amplitude, spec.peak_period, spec.gamma, spec.components, spec.frequency_range,
+                spec.focus_distance, spec.focus_time, spec.depth)
+        else:
+            omega, amplitude, phase = waves.sea_components(spec.significant_height, spec.peak_period, spec.gamma,
+                                                           spec.components, spec.frequency_range, spec.seed)
         ratio = [waves.height_over_stroke(waves.wavenumber(2 * math.pi / w, spec.depth), spec.depth,
                                           self.hinge_depth) for w in omega]
         self.n = len(omega)
@@ -254,6 +261,7 @@ class SolitaryPiston(Segment):
 SEGMENTS = {"linear": Linear, "rotation": Rotation, "sinusoidal": Sinusoidal, "table": Table,
             "piston": Wavemaker, "flap": Wavemaker,
             "piston_spectrum": SpectrumWavemaker, "flap_spectrum": SpectrumWavemaker,
+            "piston_focused": SpectrumWavemaker, "flap_focused": SpectrumWavemaker,
             "solitary": SolitaryPiston}
 
 

@@ -99,20 +99,39 @@ def jonswap_shape(f, fp, gamma):
     return f ** -5.0 * np.exp(-1.25 * (fp / f) ** 4) * peak
 
 
-def sea_components(hs, tp, gamma, n, band, seed):
-    """(omega [rad/s], amplitude [m], phase [rad]) of the `n` linear waves that make a JONSWAP sea of
-    significant height `hs` and peak period `tp`: equal bins over `band` (low and high frequency
-    in multiples of the peak's; the bins' centres whole multiples of their width df, the first
-    in (low, low + df]: the band moved by at most df / 2 to make them so), phases uniform on
-    [0, 2 pi) from numpy's default generator with `seed` (the same sea on every rank and run)."""
+def spectrum_bins(tp, gamma, n, band):
+    """(f [Hz], JONSWAP energy per bin, any scale) of `n` equal frequency bins over `band` (low and
+    high frequency in multiples of the peak's 1 / `tp`; the bins' centres whole multiples of their
+    width df, the first in (low, low + df]: the band moved by at most df / 2 to make them so, and
+    the components repeat after exactly 1 / df)."""
     fp = 1.0 / tp
     df = (band[1] - band[0]) * fp / n
     first = math.floor(band[0] * fp / df + 1e-9) + 1  # the first multiple of df above the low end
     f = (first + np.arange(n)) * df
-    energy = jonswap_shape(f, fp, gamma) * df
+    return f, jonswap_shape(f, fp, gamma) * df
+
+
+def sea_components(hs, tp, gamma, n, band, seed):
+    """(omega [rad/s], amplitude [m], phase [rad]) of the `n` linear waves (`spectrum_bins`) that
+    make a JONSWAP sea of significant height `hs` and peak period `tp`, phases uniform on
+    [0, 2 pi) from numpy's default generator with `seed` (the same sea on every rank and run)."""
+    f, energy = spectrum_bins(tp, gamma, n, band)
     amplitude = np.sqrt(2 * energy * (hs ** 2 / 16) / (energy.sum()))
     phase = np.random.default_rng(seed).uniform(0.0, 2 * math.pi, n)
     return 2 * math.pi * f, amplitude, phase
+
+
+def focused_components(crest, tp, gamma, n, band, distance, time, depth, g=G):
+    """(omega, amplitude, phase) of the `n` linear waves (`spectrum_bins`) of a focused wave group:
+    amplitudes in proportion to the JONSWAP spectrum, a_i = crest S_i / sum S (the "NewWave" shape
+    of Tromans, Anaturk & Hagemeijer 1991, "A new model for the kinematics of large ocean waves",
+    ISOPE), so that their linear sum's crest is `crest`, and phases phase_i = k_i x_f - omega_i t_f,
+    so that every component's crest (linear_surface: a cos(omega t - k x + phase)) is at `distance`
+    x_f from the paddle at `time` t_f."""
+    f, energy = spectrum_bins(tp, gamma, n, band)
+    omega = 2 * math.pi * f
+    k = np.array([wavenumber(1.0 / fi, depth, g) for fi in f])
+    return omega, crest * energy / energy.sum(), k * distance - omega * time
 
 
 def linear_surface(t, x, omega, amplitude, phase, depth):

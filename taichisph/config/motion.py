@@ -14,10 +14,13 @@ import os
 
 import numpy as np
 
+from ..bodies import waves
 from .schema import CaseError, Choice, ListOf, Number, Raw, Section, Vector, _join
 
-ROTATIONS = ("rotation", "flap", "flap_spectrum")
-WAVEMAKERS = ("piston", "flap", "piston_spectrum", "flap_spectrum", "solitary")
+ROTATIONS = ("rotation", "flap", "flap_spectrum", "flap_focused")
+WAVEMAKERS = ("piston", "flap", "piston_spectrum", "flap_spectrum", "piston_focused", "flap_focused",
+              "solitary")
+SPECTRA = ("piston_spectrum", "flap_spectrum", "piston_focused", "flap_focused")  # wavemakers of many components
 BREAKING = 0.78  # H/d at which a solitary wave breaks (McCowan 1894)
 TYPES = ("linear", "rotation", "sinusoidal", "table") + WAVEMAKERS
 
@@ -28,7 +31,9 @@ MOTION = Section({
                               "file; piston, flap: a wavemaker for regular waves of `wave_height` and "
                               "`period` (first-order theory of Biesel & Suquet 1951, docs/formulation.md); "
                               "piston_spectrum, flap_spectrum: the same for an irregular sea from a JONSWAP "
-                              "spectrum; solitary: a piston's stroke that makes one solitary wave of "
+                              "spectrum; piston_focused, flap_focused: a wave group whose components, "
+                              "shaped by a JONSWAP spectrum, meet at `focus_distance` at `focus_time`; "
+                              "solitary: a piston's stroke that makes one solitary wave of "
                               "`wave_height` (Goring 1978)"),
     "start": Number(0.0, low=0, doc="time the motion begins [s]"),
     "stop": Number(None, low=0, doc="time it ends [s]; default never"),
@@ -58,14 +63,20 @@ MOTION = Section({
     "significant_height": Number(None, low=0, low_open=True,
                                  doc="piston_spectrum, flap_spectrum: the sea's significant wave height "
                                      "Hm0 = 4 sqrt(m0) [m]"),
-    "peak_period": Number(None, low=0, low_open=True, doc="piston_spectrum, flap_spectrum: peak period Tp [s]"),
-    "gamma": Number(3.3, low=1, doc="piston_spectrum, flap_spectrum: JONSWAP peak enhancement (1: "
+    "peak_period": Number(None, low=0, low_open=True, doc="spectra and focused groups: peak period Tp [s]"),
+    "gamma": Number(3.3, low=1, doc="spectra and focused groups: JONSWAP peak enhancement (1: "
                                     "Pierson-Moskowitz)"),
     "components": Number(64, low=1, integer=True,
-                         doc="piston_spectrum, flap_spectrum: linear waves the spectrum is cut into (equal "
+                         doc="spectra and focused groups: linear waves the spectrum is cut into (equal "
                              "frequency bins: the sea repeats after components / (bandwidth) seconds)"),
     "frequency_range": Raw([0.5, 2.5], values="[low, high], multiples of the peak frequency, 0 < low < high",
-                           doc="piston_spectrum, flap_spectrum: the band the components cover"),
+                           doc="spectra and focused groups: the band the components cover"),
+    "focus_amplitude": Number(None, low=0, low_open=True,
+                              doc="piston_focused, flap_focused: the crest of the components' linear sum at "
+                                  "the focus [m]"),
+    "focus_distance": Number(None, low=0, doc="piston_focused, flap_focused: the focus's distance from the "
+                                              "paddle's rest position [m]"),
+    "focus_time": Number(None, low=0, doc="piston_focused, flap_focused: the time of the focus [s]"),
     "seed": Number(0, low=0, integer=True, doc="piston_spectrum, flap_spectrum: seed of the components' "
                                                "random phases"),
     "hinge_depth": Number(None, low=0, low_open=True,
@@ -82,6 +93,8 @@ DAMPING = Section({
 DAMPING_LIST = ListOf(DAMPING, default=[], doc="wave absorption zones")
 
 SPECTRUM = ("gamma", "components", "frequency_range", "seed", "ramp")
+FOCUSED = ("focus_amplitude", "focus_distance", "focus_time", "peak_period", "depth")
+FOCUSED_OPTIONS = ("gamma", "components", "frequency_range", "ramp")
 # the keys each type takes beyond type, start and stop (with the ones it needs first)
 KEYS = {
     "linear": (("velocity",), ("acceleration",)),
@@ -93,6 +106,8 @@ KEYS = {
     "piston_spectrum": (("significant_height", "peak_period", "depth"), SPECTRUM),
     "flap_spectrum": (("significant_height", "peak_period", "depth", "centre"),
                       SPECTRUM + ("hinge_depth", "axis")),
+    "piston_focused": (FOCUSED, FOCUSED_OPTIONS),
+    "flap_focused": (FOCUSED + ("centre",), FOCUSED_OPTIONS + ("hinge_depth", "axis")),
     "solitary": (("wave_height", "depth"), ()),
 }
 
@@ -142,8 +157,10 @@ def _check_motion(m, raw, path, ctx, case_dir):
     elif m.type == "rotation":
         m.acceleration = 0.0 if m.acceleration is None else Number().check(m.acceleration,
                                                                             _join(path, "acceleration"), ctx)
-    if m.type in ("piston_spectrum", "flap_spectrum"):
+    if m.type in SPECTRA:
         m.frequency_range = _band(m.frequency_range, _join(path, "frequency_range"))
+    if m.type.endswith("_focused"):
+        _check_focus(m, path)
     if m.type.startswith("flap") and m.hinge_depth is not None and m.hinge_depth > m.depth + 1e-12:
         raise CaseError(_join(path, "hinge_depth"), m.hinge_depth, f"at most the depth ({m.depth} m)")
     if m.type == "solitary" and m.wave_height >= BREAKING * m.depth:
@@ -153,6 +170,18 @@ def _check_motion(m, raw, path, ctx, case_dir):
         m.times, m.values = _read_table(m, _join(path, "file"), ctx, case_dir)
         m.start, m.stop = float(m.times[0]), float(m.times[-1])
     return m
+
+
+def _check_focus(m, path):
+    """A focused group's slowest component (the band's highest frequency) must leave the paddle
+    after its ramp: it meets the others at the focus only if it set out at t_f - x_f / c_g."""
+    slowest = waves.group_velocity(m.peak_period / m.frequency_range[1], m.depth)
+    earliest = m.focus_distance / slowest + m.ramp * m.peak_period
+    if m.focus_time < earliest:
+        raise CaseError(_join(path, "focus_time"), m.focus_time,
+                        f"at least {earliest:.3g} s: the ramp ({m.ramp:g} peak periods) and the slowest "
+                        f"component's travel to the focus ({m.focus_distance:g} m at {slowest:.3g} m/s, "
+                        f"frequency {m.frequency_range[1]:g} / Tp)")
 
 
 def _band(value, path):
