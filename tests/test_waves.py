@@ -85,6 +85,18 @@ def test_a_focused_groups_components_meet_at_its_place_and_time():
     assert waves.linear_surface(t, 3.0, omega, a, phase, 0.2).max() < 0.9 * 0.03
 
 
+def test_the_second_order_crest_has_stokes_deep_water_limit_and_grows_in_shallow_water():
+    """a + k a^2 / 2 in deep water (kd = 12); at kd = 1.05 (T = 1.4 s, d = 0.4 m) 2.5 times that
+    increment; the increment goes as a^2."""
+    a, period = 0.01, 1.0
+    k = waves.wavenumber(period, 20.0)
+    assert waves.second_order_crest(a, period, 20.0) == pytest.approx(a + k * a ** 2 / 2, rel=1e-9)
+    k = waves.wavenumber(1.4, 0.4)
+    rise = waves.second_order_crest(0.04, 1.4, 0.4) - 0.04
+    assert rise == pytest.approx(2.5 * k * 0.04 ** 2 / 2, rel=0.01)
+    assert waves.second_order_crest(0.02, 1.4, 0.4) - 0.02 == pytest.approx(rise / 4, rel=1e-9)
+
+
 def test_wave_heights_are_crest_to_trough_of_each_whole_wave():
     """Waves of heights 0.1, 0.08, 0.12 (a sine each, half a period up, half down, on a level of
     0.4): the zero up-crossing method cuts three whole waves and gives their heights, not the
@@ -125,6 +137,14 @@ def test_a_solitary_wave_keeps_its_height_and_celerity(tmp_path):
     the whole flume at H/dp = 8): the crest's height at 5 and 10 depths from the paddle, and its
     celerity between them against sqrt(g (d + H)) (taichisph/validation/specs/solitary.py)."""
     validation("solitary2d", tmp_path)
+
+
+@pytest.mark.slow
+def test_a_focused_group_focuses_at_its_place_and_time(tmp_path):
+    """cases/validation/focused2d.yaml at dp 0.04 m: where and when its crest is highest, within 2 %
+    of 3 m and 7 s (tools/validate.py focused2d judges the crest itself, at crest/dp = 2 and 4;
+    here it is one dp)."""
+    validation("focused2d", tmp_path, unjudged={"crest"})
 
 
 @pytest.fixture(scope="module")

@@ -91,6 +91,16 @@ def madsen_second_order(height, k, depth, ratio):
     return height ** 2 / (32 * depth) * (3 * math.cosh(kd) / math.sinh(kd) ** 3 - 2 / ratio)
 
 
+def second_order_crest(amplitude, period, depth, g=G):
+    """The crest of a wave of first-order `amplitude` with Stokes' second-order bound harmonic,
+    a + k a^2 / 4 cosh(kd) (2 + cosh 2kd) / sinh^3(kd) (Dean & Dalrymple 1991, "Water wave mechanics
+    for engineers and scientists", section 11.3; k a^2 / 2 in deep water). For a focused group
+    with its amplitude and peak period, the narrow-band estimate of its second-order crest."""
+    k = wavenumber(period, depth, g)
+    kd = k * depth
+    return amplitude + k * amplitude ** 2 / 4 * math.cosh(kd) * (2 + math.cosh(2 * kd)) / math.sinh(kd) ** 3
+
+
 def jonswap_shape(f, fp, gamma):
     """The JONSWAP spectrum's shape at frequencies `f` [Hz] (any scale), peak frequency `fp`."""
     f = np.asarray(f, dtype=float)
