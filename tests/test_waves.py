@@ -97,6 +97,20 @@ def test_the_second_order_crest_has_stokes_deep_water_limit_and_grows_in_shallow
     assert waves.second_order_crest(0.02, 1.4, 0.4) - 0.02 == pytest.approx(rise / 4, rel=1e-9)
 
 
+def test_the_peak_period_of_a_jonswap_record_is_its_tp():
+    """A whole repeat of a JONSWAP sea (Tp 1.4 s, 128 components over 0.5-2 fp) gives back Tp
+    within 2 % (1.388 s); a sine over whole periods gives its own period. (A 12 s piece of the
+    same sea gives 1.22-1.34 s, the spread of a short record: tools/validate.py irregular_flume2d
+    compares a record's with linear theory's over the same window.)"""
+    omega, a, phase = waves.sea_components(0.08, 1.4, 3.3, 128, [0.5, 2.0], seed=1)
+    repeat = 128 * 1.4 / 1.5
+    t = np.arange(0, repeat, 0.01)
+    eta = waves.linear_surface(t, 2.39, omega, a, phase, 0.4)
+    assert waves.peak_period(t, eta) == pytest.approx(1.4, rel=0.02)
+    t = np.arange(0, 14, 0.01)
+    assert waves.peak_period(t, np.sin(2 * math.pi * t / 1.4)) == pytest.approx(1.4, rel=1e-3)
+
+
 def test_wave_heights_are_crest_to_trough_of_each_whole_wave():
     """Waves of heights 0.1, 0.08, 0.12 (a sine each, half a period up, half down, on a level of
     0.4): the zero up-crossing method cuts three whole waves and gives their heights, not the

@@ -163,6 +163,18 @@ def harmonic_amplitudes(t, eta, omega, n):
     return np.hypot(coef[1::2], coef[2::2])
 
 
+def peak_period(t, eta):
+    """The peak period of the record `eta` over equally spaced `t`: 1 / f_p, f_p the frequencies of
+    its periodogram weighted by the fourth power of the spectral density, sum f S^4 / sum S^4
+    (Young 1995, "The determination of confidence limits associated with estimates of the spectral
+    peak frequency", Ocean Engineering 22), which a short record's ragged spectrum moves less than
+    its highest bin."""
+    t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
+    density = np.abs(np.fft.rfft(eta - eta.mean())) ** 2
+    f = np.fft.rfftfreq(eta.size, d=(t[-1] - t[0]) / (t.size - 1))
+    return float(np.sum(density ** 4) / np.sum(f * density ** 4))
+
+
 def up_crossings(t, eta):
     """Times where eta - mean(eta) crosses zero upwards, interpolated between samples."""
     t, x = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)

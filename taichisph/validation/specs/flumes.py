@@ -67,6 +67,8 @@ def sea_measure(report, run, case, sim):
         hm0, hm0_theory = 4 * float(np.std(eta)), 4 * float(np.std(theory))
         report.row(f"Hm0 at {name[2:]} [m], {res}", hm0, hm0_theory, abs(hm0 / hm0_theory - 1))
         report.row(f"correlation with linear theory at {name[2:]}, {res}", float(np.corrcoef(eta, theory)[0, 1]))
+        tp, tp_theory = waves.peak_period(t, eta), waves.peak_period(t, theory)
+        report.row(f"Tp at {name[2:]} [s], {res}", tp, tp_theory, abs(tp / tp_theory - 1))
         if name == "H_1L":
             report.curve(f"taichisph, {res}", t, eta)
             report.curve(f"linear theory, {res}", t, theory, "--")
@@ -83,7 +85,10 @@ IRREGULAR_FLUME2D = Spec(
                "t >= 12 s (once the slowest component's ramp has passed), against linear theory's surface at the "
                "same place over the same window (the paddle's 64 components, each travelling at its own "
                "wavenumber: a deterministic reference, free of the sampling spread of a short record); "
-               "correlation: Pearson's coefficient between the two records",
+               "correlation: Pearson's coefficient between the two records; Tp: the peak period, 1 / f_p with "
+               "f_p the periodogram's frequencies weighted by the fourth power of its density (Young 1995), "
+               "of each record over the same window (the paddle's Tp is 1.4 s; linear theory's record at one "
+               "wavelength over 8-20 s reads 1.32 s, the spread of a short record)",
     case="wave_flume2d.yaml", measure=sea_measure,
     begin=lambda report, tier: report.panel("t [s]", "free surface [m]", "surface elevation at one wavelength"),
     tiers={"quick": sea_runs((0.02,)), "full": sea_runs((0.02, 0.0125))})
