@@ -6,7 +6,7 @@ import os
 
 from conftest import ROOT
 
-LAYERS = ["geometry", "config", "output", "sph", "bodies", "measure", "parallel", "driver", "validation"]
+LAYERS = ["theory", "geometry", "config", "output", "sph", "bodies", "measure", "parallel", "driver", "validation"]
 PACKAGE = os.path.join(ROOT, "taichisph")
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.bodies import waves
+from taichisph.theory import waves
 from taichisph.config.case import CaseError, case_from_dict
 from conftest import case_path
 
@@ -80,7 +80,7 @@ def test_a_piston_follows_first_order_wavemaker_theory(quiet):
     x0, _, _ = block_particles(sim)
     omega, depth = 2 * math.pi / 0.8, 0.3
     k = omega ** 2 / G
-    for _ in range(60):  # Newton on the dispersion relation, independently of bodies/waves.py
+    for _ in range(60):  # Newton on the dispersion relation, independently of theory/waves.py
         k -= (G * k * math.tanh(k * depth) - omega ** 2) / (G * math.tanh(k * depth) + G * k * depth / math.cosh(k * depth) ** 2)
     m1 = 2 * (math.cosh(2 * k * depth) - 1) / (math.sinh(2 * k * depth) + 2 * k * depth)
     stroke = 0.05 / m1

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from taichisph.validation import radiation
-from taichisph.bodies import waves
+from taichisph.theory import waves
 
 RHO, G = 1000.0, 9.81
 BOX = (0.15, 0.1, 0.4)  # half-width, draft, depth of the validation's box

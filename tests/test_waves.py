@@ -1,4 +1,4 @@
-"""Waves from a paddle: wavemaker theory (bodies/waves.py) against its known limits, and the bundled
+"""Waves from a paddle: wavemaker theory (theory/waves.py) against its known limits, and the bundled
 flume at coarse resolution (tools/validate.py wave_flume2d runs it finer)."""
 import math
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import taichisph as ts
-from taichisph.bodies import waves
+from taichisph.theory import waves
 from conftest import case_path, validation
 
 

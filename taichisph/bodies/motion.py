@@ -11,13 +11,13 @@ pair terms see v_a - v_wall. SU places the particles at the times of its stages 
 t + dt/2, then t + dt); nothing is read back from the device.
 
 Wavemakers make first-order regular waves: the paddle's surface displacement is
-X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from bodies/waves.py, r(t) = (1 - cos(pi t / T_r)) / 2
+X(t) = r(t) S/2 sin(omega t + phase), S = H / (H/S) from theory/waves.py, r(t) = (1 - cos(pi t / T_r)) / 2
 for t < T_r = ramp x period (then 1), plus Madsen's second harmonic for `order: 2` (piston); for
 an irregular sea (`piston_spectrum`, `flap_spectrum`) X is the sum of such motions over the
 spectrum's components, T_r in peak periods; a focused group (`piston_focused`, `flap_focused`)
 is such a sum whose phases bring every crest to one place at one time. A flap turns about its hinge by atan(X / l), l the
 hinge's depth below the still-water surface. A `solitary` piston pushes out one solitary wave
-by Goring's law (bodies/waves.py) and stays where its stroke ends.
+by Goring's law (theory/waves.py) and stays where its stroke ends.
 """
 
 import math
@@ -25,7 +25,7 @@ import math
 import numpy as np
 import taichi as ti
 
-from . import waves
+from ..theory import waves
 
 
 @ti.data_oriented
@@ -230,7 +230,7 @@ class SpectrumWavemaker(Wavemaker):
 
 @ti.data_oriented
 class SolitaryPiston(Segment):
-    """Goring's piston for a solitary wave (bodies/waves.py): X = S/2 (1 + tanh(kappa u)) less its
+    """Goring's piston for a solitary wave (theory/waves.py): X = S/2 (1 + tanh(kappa u)) less its
     value at the start, u from c (tau - t_c) = u + S/2 tanh(kappa u) by Newton's method (its
     derivative lies between 1 and 1 + H/d), dX/dt = c eta / (d + eta), eta = H sech^2(kappa u)."""
 

@@ -14,7 +14,7 @@ import os
 
 import numpy as np
 
-from ..bodies import waves
+from ..theory import waves
 from .schema import CaseError, Choice, ListOf, Number, Raw, Section, Vector, _join
 
 ROTATIONS = ("rotation", "flap", "flap_spectrum", "flap_focused")

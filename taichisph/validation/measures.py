@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from ..bodies import waves
+from ..theory import waves
 from . import references
 
 

@@ -40,7 +40,7 @@ import math
 
 import numpy as np
 
-from ..bodies import waves
+from ..theory import waves
 
 
 def evanescent_wavenumbers(omega, depth, n, g=waves.G):

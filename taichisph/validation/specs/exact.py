@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from ...bodies import waves
+from ...theory import waves
 from .. import references as ref
 from ..measures import first_harmonic
 from ..spec import Run, Spec, gauge_table

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ...bodies import waves
+from ...theory import waves
 from .. import radiation
 from ..measures import heave_measures
 from ..spec import Run, Spec, body_table, gauge_table

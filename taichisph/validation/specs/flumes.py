@@ -2,7 +2,7 @@
 paddle's target, and an irregular JONSWAP sea against linear theory at the gauges."""
 import numpy as np
 
-from ...bodies import waves
+from ...theory import waves
 from ..measures import FLUME_D, FLUME_H, FLUME_T, flume_measures
 from ..spec import Run, Spec, gauge_table
 

@@ -2,7 +2,7 @@
 is made by: where and when it focuses, and its crest there against the components' linear sum."""
 import numpy as np
 
-from ...bodies import waves
+from ...theory import waves
 from ..spec import Run, Spec, gauge_table
 from .solitary import STILL, crest
 

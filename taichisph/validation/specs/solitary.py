@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from ...bodies import waves
+from ...theory import waves
 from ..spec import Run, Spec, gauge_table
 
 DEPTH, HEIGHT = 0.2, 0.04  # the case's
