@@ -12,18 +12,6 @@ def focused_motion(case):
     return next(m for b in case.geometry for m in (b.motion or ()) if m.type.endswith("_focused"))
 
 
-def peak(x, y):
-    """(x, y) of the largest of the equally spaced samples `y` at `x`, refined by the parabola
-    through it and its neighbours (an end sample as it is)."""
-    k = int(np.argmax(y))
-    if k in (0, len(y) - 1):
-        return float(x[k]), float(y[k])
-    a, b, c = y[k - 1:k + 2]
-    curve = a - 2 * b + c
-    shift = 0.5 * (a - c) / curve if curve < 0 else 0.0
-    return float(x[k] + shift * (x[k + 1] - x[k])), float(b - 0.25 * (a - c) * shift)
-
-
 def focused_measure(report, run, case, sim):
     sim.run()
     data = gauge_table(case)
@@ -33,7 +21,7 @@ def focused_measure(report, run, case, sim):
     x = np.array([g.at[0] for g in line])
     elevation = {g.name: data[g.name] - float(data[g.name][(t >= STILL[0]) & (t <= STILL[1])].mean()) for g in line}
     times, heights = np.array([crest(t, elevation[g.name]) for g in line]).T
-    place, height = peak(x, heights)
+    place, height = crest(x, heights)  # the highest crest along the flume, refined the same way
     when = float(np.interp(place, x, times))
     res = f"crest/dp = {m.focus_amplitude / case.dp:.0f}"
     report.row(f"focus place [m], {res}", place, m.focus_distance, abs(place / m.focus_distance - 1), key="place")
