@@ -16,7 +16,8 @@ class CaseError(ValueError):
 
     def __init__(self, path, value, expected):
         self.path, self.value, self.expected = path, value, expected
-        shown = repr(value) if not isinstance(value, str) or len(value) < 80 else repr(value[:77] + "...")
+        # a long string keeps its head and its tail: a path's file name is at its end
+        shown = repr(value) if not isinstance(value, str) or len(value) < 80 else repr(value[:38] + "..." + value[-38:])
         super().__init__(f"case key '{path or '<top>'}': got {shown}, expected {expected}")
 
 
