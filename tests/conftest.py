@@ -85,9 +85,10 @@ WALL_SENSORS = [{"type": "pressure", "name": "floor", "at": [0.5, 0.0], "wall_no
 
 @pytest.fixture(scope="session")
 def still_water(tmp_path_factory):
-    """run(kernel, integrator, boundary) -> (case, sim, gauges for t >= 0.5 s): cases/still_water.yaml
-    to t = 1 s, each variant run once for the whole session (test_hydrostatic.py and test_mdbc.py
-    read the same runs). Under mDBC with Fourtakas' diffusion and WALL_SENSORS besides the probes."""
+    """run(kernel, integrator, boundary) -> (case, fluid particles excluded, gauges for t >= 0.5 s):
+    cases/still_water.yaml to t = 1 s, each variant run once for the whole session (test_hydrostatic.py
+    and test_mdbc.py read the same runs). Under mDBC with Fourtakas' diffusion and WALL_SENSORS
+    besides the probes. Not the simulation itself: the next Taichi start frees its fields."""
     import numpy as np
     import yaml
 
@@ -109,7 +110,7 @@ def still_water(tmp_path_factory):
             sim = ts.Simulation(case)
             sim.run()
             data = np.genfromtxt(f"{case.output.dir}/gauges.csv", delimiter=",", names=True)
-            runs[kernel, integrator, boundary] = (case, sim, data[data["time"] >= 0.5])  # after the start-up
+            runs[kernel, integrator, boundary] = (case, sim.excluded, data[data["time"] >= 0.5])  # after the start-up
         return runs[kernel, integrator, boundary]
 
     return run

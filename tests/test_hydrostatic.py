@@ -36,11 +36,11 @@ def test_free_surface_stays_put(tank):
 
 @pytest.mark.slow
 def test_net_force_on_the_tank_is_the_weight_of_the_water(tank):
-    _, sim, data = tank
+    _, excluded, data = tank
     weight = RHO0 * G * DEPTH * WIDTH  # per metre of tank (2D)
     # on average the weight to 0.3 %; each sample to 1 %: the column still rings acoustically
     # (period 4H/c0 = 0.045 s), more so with Verlet, whose scheme damps less
     assert abs(data["F_tank_y"].mean() + weight) < 0.003 * weight
     assert np.all(np.abs(data["F_tank_y"] + weight) < 0.01 * weight)
     assert np.all(np.abs(data["F_tank_x"]) < 0.001 * weight)
-    assert sim.excluded == 0
+    assert excluded == 0
