@@ -208,6 +208,21 @@ def test_the_paddle_moves_with_the_wavemakers_stroke(flume):
     assert np.abs(bodies["paddle_Fx"][late]).max() > 100  # the water pushes back on it
 
 
+def test_a_line_of_gauges_splits_the_bound_and_the_free_second_harmonic():
+    """A wave of amplitude 0.05 with a bound harmonic of 8 mm and a free one of 3 mm (each its own
+    phase), sampled over 4 periods at gauges every 0.1 m from 0.5 to 2 m (0.7 of a beat length):
+    the least squares give both back, the first harmonic kept out."""
+    period, depth = 1.4, 0.4
+    omega = 2 * math.pi / period
+    k, k2 = waves.wavenumber(period, depth), waves.wavenumber(period / 2, depth)
+    t = np.arange(0, 4 * period, 0.01)[:, None]
+    x = np.arange(0.5, 2.05, 0.1)
+    eta = (0.05 * np.cos(omega * t - k * x) + 0.008 * np.cos(2 * omega * t - 2 * k * x + 0.4)
+           + 0.003 * np.cos(2 * omega * t - k2 * x - 1.1))
+    bound, free = waves.bound_and_free_second_harmonic(t[:, 0], eta.T, x, period, depth)
+    assert bound == pytest.approx(0.008, rel=0.02) and free == pytest.approx(0.003, rel=0.05)
+
+
 def test_two_gauges_split_a_known_standing_pattern():
     """Incident amplitude 0.05 and reflected 0.01 (20 %), sampled over 5 periods at two gauges
     L/4 apart: the two-gauge method gives both back."""

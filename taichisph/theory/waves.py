@@ -91,14 +91,20 @@ def madsen_second_order(height, k, depth, ratio):
     return height ** 2 / (32 * depth) * (3 * math.cosh(kd) / math.sinh(kd) ** 3 - 2 / ratio)
 
 
-def second_order_crest(amplitude, period, depth, g=G):
-    """The crest of a wave of first-order `amplitude` with Stokes' second-order bound harmonic,
-    a + k a^2 / 4 cosh(kd) (2 + cosh 2kd) / sinh^3(kd) (Dean & Dalrymple 1991, "Water wave mechanics
-    for engineers and scientists", section 11.3; k a^2 / 2 in deep water). For a focused group
-    with its amplitude and peak period, the narrow-band estimate of its second-order crest."""
+def bound_second_harmonic(amplitude, period, depth, g=G):
+    """The amplitude of Stokes' second-order bound harmonic of a regular wave of first-order
+    `amplitude`, k a^2 / 4 cosh(kd) (2 + cosh 2kd) / sinh^3(kd) (Dean & Dalrymple 1991, "Water wave
+    mechanics for engineers and scientists", section 11.3; k a^2 / 2 in deep water)."""
     k = wavenumber(period, depth, g)
     kd = k * depth
-    return amplitude + k * amplitude ** 2 / 4 * math.cosh(kd) * (2 + math.cosh(2 * kd)) / math.sinh(kd) ** 3
+    return k * amplitude ** 2 / 4 * math.cosh(kd) * (2 + math.cosh(2 * kd)) / math.sinh(kd) ** 3
+
+
+def second_order_crest(amplitude, period, depth, g=G):
+    """The crest of a wave of first-order `amplitude` with Stokes' second-order bound harmonic,
+    a + bound_second_harmonic(a). For a focused group with its amplitude and peak period, the
+    narrow-band estimate of its second-order crest."""
+    return amplitude + bound_second_harmonic(amplitude, period, depth, g)
 
 
 def jonswap_shape(f, fp, gamma):
@@ -197,14 +203,44 @@ def incident_and_reflected(t, eta_a, eta_b, x_a, x_b, period, k):
     Engineering 1976): each record's complex amplitude at omega over whole periods,
     Z = a_i exp(-i k x) + a_r exp(i k x), solved for a_i and a_r (k |x_b - x_a| must not be a
     multiple of pi; a quarter wavelength apart is best)."""
-    omega = 2 * math.pi / period
-    t = np.asarray(t, dtype=float)
-    whole = t < t[0] + period * math.floor((t[-1] - t[0]) / period)
-    phase = np.exp(-1j * omega * t[whole])
-    z = [2 * np.mean((np.asarray(e)[whole] - np.mean(np.asarray(e)[whole])) * phase) for e in (eta_a, eta_b)]
+    z = [complex_amplitude(t, e, 2 * math.pi / period) for e in (eta_a, eta_b)]
     m = np.array([[np.exp(-1j * k * x_a), np.exp(1j * k * x_a)], [np.exp(-1j * k * x_b), np.exp(1j * k * x_b)]])
     incident, reflected = np.linalg.solve(m, np.array(z))
     return abs(incident), abs(reflected)
+
+
+def whole_periods(t, period):
+    """The samples of equally spaced times `t` in the whole periods from its start (each sample
+    standing for the interval up to the next)."""
+    span = t[-1] - t[0] + (t[1] - t[0])
+    return t < t[0] + period * math.floor(span / period + 1e-9) - 1e-9 * period
+
+
+def complex_amplitude(t, eta, omega):
+    """The complex amplitude Z of the omega component of the record `eta` over equally spaced `t`,
+    over the whole periods of omega from its start: eta ~ Re(Z exp(i omega t)), so that a cos(omega t - k x)
+    gives a exp(-i k x)."""
+    t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
+    whole = whole_periods(t, 2 * math.pi / omega)
+    e = eta[whole] - eta[whole].mean()
+    return complex(2 * np.mean(e * np.exp(-1j * omega * t[whole])))
+
+
+def bound_and_free_second_harmonic(t, records, x, period, depth, g=G):
+    """Amplitudes (bound, free) of the second harmonic of a regular wave along a line of gauges at
+    `x`, from their `records` over `t`: each record's complex amplitude at 2 omega is
+    Z(x) = B exp(-i 2 k x) + F exp(-i k_2 x), the harmonic bound to the wave (wavenumber 2 k)
+    and a free wave of frequency 2 omega (its own wavenumber k_2, from the dispersion relation),
+    solved for B and F by least squares over whole periods of the wave (the gauges must span a good
+    part of the beat length 2 pi / (k_2 - 2 k); the free wave is what Madsen 1971's second-order
+    stroke removes)."""
+    k, k2 = wavenumber(period, depth, g), wavenumber(period / 2, depth, g)
+    x, t = np.asarray(x, dtype=float), np.asarray(t, dtype=float)
+    whole = whole_periods(t, period)  # of the wave itself, which the harmonic's then span too
+    z = np.array([complex_amplitude(t[whole], np.asarray(r)[whole], 4 * math.pi / period) for r in records])
+    m = np.column_stack([np.exp(-2j * k * x), np.exp(-1j * k2 * x)])
+    bound, free = np.linalg.lstsq(m, z, rcond=None)[0]
+    return abs(bound), abs(free)
 
 
 SOLITARY_TAIL = 3.8  # kappa u at the start of a solitary wave's stroke (sech^2 = 0.2 % of the crest)
