@@ -159,14 +159,21 @@ def linear_surface(t, x, omega, amplitude, phase, depth):
     return (amplitude * np.cos(omega * t - k * x + phase)).sum(axis=1)
 
 
-def harmonic_amplitudes(t, eta, omega, n):
-    """Amplitudes of the first `n` harmonics of `omega` in the record `eta` over `t`: least squares
-    on 1 and cos, sin of k omega t for k = 1..n (the mean level and the other harmonics kept out of
-    each amplitude)."""
+def harmonic_components(t, eta, omega, n):
+    """Complex amplitudes Z_k of the first `n` harmonics of `omega` in the record `eta` over `t`,
+    eta ~ mean + sum_k Re(Z_k exp(i k omega t)) (so that a cos(omega t - k x) gives a exp(-i k x)):
+    least squares on 1 and cos, sin of k omega t for k = 1..n (the mean level and the other
+    harmonics kept out of each)."""
     t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
     basis = np.column_stack([np.ones(t.size)] + [f(k * omega * t) for k in range(1, n + 1) for f in (np.cos, np.sin)])
     coef = np.linalg.lstsq(basis, eta, rcond=None)[0]
-    return np.hypot(coef[1::2], coef[2::2])
+    return coef[1::2] - 1j * coef[2::2]
+
+
+def harmonic_amplitudes(t, eta, omega, n):
+    """Amplitudes of the first `n` harmonics of `omega` in the record `eta` over `t`
+    (|harmonic_components|)."""
+    return np.abs(harmonic_components(t, eta, omega, n))
 
 
 def peak_period(t, eta):
@@ -203,27 +210,14 @@ def incident_and_reflected(t, eta_a, eta_b, x_a, x_b, period, k):
     Engineering 1976): each record's complex amplitude at omega over whole periods,
     Z = a_i exp(-i k x) + a_r exp(i k x), solved for a_i and a_r (k |x_b - x_a| must not be a
     multiple of pi; a quarter wavelength apart is best)."""
-    z = [complex_amplitude(t, e, 2 * math.pi / period) for e in (eta_a, eta_b)]
+    omega = 2 * math.pi / period
+    t = np.asarray(t, dtype=float)
+    whole = t < t[0] + period * math.floor((t[-1] - t[0]) / period)
+    phase = np.exp(-1j * omega * t[whole])
+    z = [2 * np.mean((np.asarray(e)[whole] - np.mean(np.asarray(e)[whole])) * phase) for e in (eta_a, eta_b)]
     m = np.array([[np.exp(-1j * k * x_a), np.exp(1j * k * x_a)], [np.exp(-1j * k * x_b), np.exp(1j * k * x_b)]])
     incident, reflected = np.linalg.solve(m, np.array(z))
     return abs(incident), abs(reflected)
-
-
-def whole_periods(t, period):
-    """The samples of equally spaced times `t` in the whole periods from its start (each sample
-    standing for the interval up to the next)."""
-    span = t[-1] - t[0] + (t[1] - t[0])
-    return t < t[0] + period * math.floor(span / period + 1e-9) - 1e-9 * period
-
-
-def complex_amplitude(t, eta, omega):
-    """The complex amplitude Z of the omega component of the record `eta` over equally spaced `t`,
-    over the whole periods of omega from its start: eta ~ Re(Z exp(i omega t)), so that a cos(omega t - k x)
-    gives a exp(-i k x)."""
-    t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
-    whole = whole_periods(t, 2 * math.pi / omega)
-    e = eta[whole] - eta[whole].mean()
-    return complex(2 * np.mean(e * np.exp(-1j * omega * t[whole])))
 
 
 def bound_and_free_second_harmonic(t, records, x, period, depth, g=G):
@@ -231,13 +225,14 @@ def bound_and_free_second_harmonic(t, records, x, period, depth, g=G):
     `x`, from their `records` over `t`: each record's complex amplitude at 2 omega is
     Z(x) = B exp(-i 2 k x) + F exp(-i k_2 x), the harmonic bound to the wave (wavenumber 2 k)
     and a free wave of frequency 2 omega (its own wavenumber k_2, from the dispersion relation),
-    solved for B and F by least squares over whole periods of the wave (the gauges must span a good
-    part of the beat length 2 pi / (k_2 - 2 k); the free wave is what Madsen 1971's second-order
-    stroke removes)."""
+    solved for B and F by least squares (the gauges must span a good part of the beat length
+    2 pi / (k_2 - 2 k); the free wave is what Madsen 1971's second-order stroke removes). Each Z is
+    fitted with the first and third harmonics beside it (harmonic_components), so a record need not
+    span whole periods: gauge samples are taken at the first step after each gauge time, and a
+    window cut at 2.999 periods leaks the first harmonic into a sum over whole half periods.)"""
     k, k2 = wavenumber(period, depth, g), wavenumber(period / 2, depth, g)
-    x, t = np.asarray(x, dtype=float), np.asarray(t, dtype=float)
-    whole = whole_periods(t, period)  # of the wave itself, which the harmonic's then span too
-    z = np.array([complex_amplitude(t[whole], np.asarray(r)[whole], 4 * math.pi / period) for r in records])
+    x = np.asarray(x, dtype=float)
+    z = np.array([harmonic_components(t, r, 2 * math.pi / period, 3)[1] for r in records])
     m = np.column_stack([np.exp(-2j * k * x), np.exp(-1j * k2 * x)])
     bound, free = np.linalg.lstsq(m, z, rcond=None)[0]
     return abs(bound), abs(free)
