@@ -18,7 +18,9 @@ experiment; `spheric2 --study`: the same at dp 0.05-0.02 for three settings), sp
 (its column released in the tank's 2D section: the converged arrivals and the reservoir's drawdown),
 wave_flume2d (a piston's and a flap's waves: period, height at one and two wavelengths, reflection),
 irregular_flume2d (a JONSWAP sea from a piston against linear theory at the gauges), solitary2d
-(a solitary wave from Goring's piston: its crest's height and celerity over 10 depths),
+(a solitary wave from Goring's piston: its crest's height and celerity over 10 depths), focused2d
+(a focused wave group: where and when it focuses, its crest), second_harmonic2d (the free second
+harmonic a piston sheds, driven to first and to second order),
 floating_still2d (a floating box's draft, placed and after a drop; a neutral box stays put),
 heave_decay2d (a box's heave decay in open water against linear potential theory),
 floating_box2d (a free box in waves: heave, surge, drift and roll), standing_wave (the method's own
