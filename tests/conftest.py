@@ -1,6 +1,5 @@
 import os
 import sys
-from time import monotonic as wall_clock  # bound here: tests may patch time.perf_counter
 
 import pytest
 
@@ -17,24 +16,25 @@ FAST_LIMIT = float(os.environ.get("TAICHISPH_FAST_LIMIT", "10"))
 _over_fast_limit = []  # (test id, phase, seconds)
 
 
-@pytest.hookimpl(wrapper=True)
-def pytest_runtest_setup(item):
-    return (yield from _timed(item, "setup"))
+def pytest_runtest_logreport(report):
+    """Each test's setup and call as the runner reports them (under pytest-xdist, the workers' reports
+    reach the controlling process, where the summary below is written)."""
+    if (FAST_LIMIT and report.when in ("setup", "call") and report.duration > FAST_LIMIT
+            and "slow" not in report.keywords):
+        _over_fast_limit.append((report.nodeid, report.when, report.duration))
 
 
-@pytest.hookimpl(wrapper=True)
-def pytest_runtest_call(item):
-    return (yield from _timed(item, "call"))
+# The longest files, longest first (their setup and calls summed, 2 cores, 2026-12-24): run first,
+# so that under pytest-xdist's --dist loadfile (one file to one worker) the workers end together.
+# A schedule only; a file missing here runs after them in the collection's order.
+LONGEST_FILES = ["test_waves.py", "test_mpi.py", "test_second_order_waves.py", "test_static_loads.py",
+                 "test_hydrostatic.py", "test_floating.py", "test_regression.py", "test_mdbc.py", "test_mesh.py",
+                 "test_dambreak.py"]
 
 
-def _timed(item, phase):
-    start = wall_clock()
-    try:
-        return (yield)
-    finally:
-        took = wall_clock() - start
-        if FAST_LIMIT and took > FAST_LIMIT and item.get_closest_marker("slow") is None:
-            _over_fast_limit.append((item.nodeid, phase, took))
+def pytest_collection_modifyitems(items):
+    rank = {name: i for i, name in enumerate(LONGEST_FILES)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: each file's own order kept
 
 
 def pytest_terminal_summary(terminalreporter):
