@@ -42,10 +42,15 @@ def harmonics_measure(report, run, case, sim):
                    free, first_order, free / first_order, key="free ratio")
 
 
-def order_runs(dp):
+def order_runs(dp, **overrides):
     """The piston driven to first order, then to second (in that order: the second is judged
     against the first)."""
-    return [Run(f"order{order}_dp{dp:g}", {"dp": dp, "geometry.2.motion.order": order}) for order in (1, 2)]
+    return [Run(f"order{order}_dp{dp:g}", {"dp": dp, "geometry.2.motion.order": order, **overrides})
+            for order in (1, 2)]
+
+
+# the test tier: a ramp one period long and two periods measured (from 4.8 s to 8 s), not three
+SHORT = {"geometry.2.motion.ramp": 1, "time.end": 8.0}
 
 
 SECOND_HARMONIC2D = Spec(
@@ -60,6 +65,6 @@ SECOND_HARMONIC2D = Spec(
                "under order 2 against the same under order 1",
     case="validation/second_harmonic2d.yaml", measure=harmonics_measure,
     begin=lambda report, tier: report.panel("x [m]", "second-harmonic amplitude [m]", "the second harmonic along the flume"),
-    tiers={"test": order_runs(0.04), "quick": order_runs(0.02), "full": order_runs(0.02) + order_runs(0.0125)},
+    tiers={"test": order_runs(0.04, **SHORT), "quick": order_runs(0.02), "full": order_runs(0.02) + order_runs(0.0125)},
     # the issue's bar: second-order generation leaves at most a third of first order's free harmonic
     tolerance={"free ratio": 1 / 3})
