@@ -32,6 +32,11 @@ LONGEST_FILES = ["test_waves.py", "test_mpi.py", "test_second_order_waves.py", "
                  "test_dambreak.py"]
 
 
+def pytest_configure(config):
+    if hasattr(config.option, "loadscopereorder"):
+        config.option.loadscopereorder = False  # xdist's own order (most tests first) would undo ours
+
+
 def pytest_collection_modifyitems(items):
     rank = {name: i for i, name in enumerate(LONGEST_FILES)}
     items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: each file's own order kept
