@@ -228,8 +228,7 @@ def bound_and_free_second_harmonic(t, records, x, period, depth, g=G):
     solved for B and F by least squares (the gauges must span a good part of the beat length
     2 pi / (k_2 - 2 k); the free wave is what Madsen 1971's second-order stroke removes). Each Z is
     fitted with the first and third harmonics beside it (harmonic_components), so a record need not
-    span whole periods: gauge samples are taken at the first step after each gauge time, and a
-    window cut at 2.999 periods leaks the first harmonic into a sum over whole half periods.)"""
+    span whole periods."""
     k, k2 = wavenumber(period, depth, g), wavenumber(period / 2, depth, g)
     x = np.asarray(x, dtype=float)
     z = np.array([harmonic_components(t, r, 2 * math.pi / period, 3)[1] for r in records])

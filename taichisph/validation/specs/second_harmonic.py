@@ -25,15 +25,14 @@ def harmonics_measure(report, run, case, sim):
     t = data["time"][late]
     records = [data[g.name][late] for g in line]
     bound, free = waves.bound_and_free_second_harmonic(t, records, x, m.period, m.depth)
-    omega = 2 * np.pi / m.period
-    first = float(np.mean([waves.harmonic_amplitudes(t, r, omega, 3)[0] for r in records]))
+    amplitudes = np.array([waves.harmonic_amplitudes(t, r, 2 * np.pi / m.period, 3) for r in records])
+    first = float(amplitudes[:, 0].mean())
     stokes = waves.bound_second_harmonic(first, m.period, m.depth)
     label = f"order {m.order}, H/dp = {m.wave_height / case.dp:.0f}"
     report.row(f"first harmonic along the gauges [m], {label}", first, m.wave_height / 2, abs(2 * first / m.wave_height - 1))
     report.row(f"bound second harmonic [m], {label}", bound, stokes, abs(bound / stokes - 1))
     report.row(f"free second harmonic [m], {label}", free)
-    report.curve(f"|Z(2 omega)| at each gauge, {label}", x,
-                 [waves.harmonic_amplitudes(t, r, omega, 3)[1] for r in records], "o-", panel=0)
+    report.curve(f"|Z(2 omega)| at each gauge, {label}", x, amplitudes[:, 1], "o-", panel=0)
     if m.order == 1:
         report.memo[case.dp] = free
     elif case.dp in report.memo:
