@@ -1,4 +1,5 @@
 import os
+import subprocess
 import sys
 
 import pytest
@@ -47,6 +48,13 @@ def pytest_terminal_summary(terminalreporter):
         terminalreporter.section(f"fast tier: tests not marked slow that took over {FAST_LIMIT:g} s")
         for nodeid, phase, took in _over_fast_limit:
             terminalreporter.line(f"{took:6.1f} s  {phase:5s}  {nodeid}  (mark it @pytest.mark.slow or make it cheaper)")
+
+
+def taichisph_cli(*args, timeout=600):
+    """`python -m taichisph ARGS` in a child process (its output captured)."""
+    env = dict(os.environ, TI_SKIP_VERSION_CHECK="ON")
+    return subprocess.run([sys.executable, "-m", "taichisph", *args], capture_output=True, text=True,
+                          timeout=timeout, env=env)
 
 
 def case_path(name):

@@ -4,8 +4,6 @@ linear field, the first-order consistency of the interpolation), and that a run 
 to the same bits (1 vs 2 ranks: test_mpi.py; still water: test_hydrostatic.py)."""
 import math
 import os
-import subprocess
-import sys
 
 import h5py
 import numpy as np
@@ -14,7 +12,7 @@ import yaml
 import taichisph as ts
 from taichisph.measure.gauges import offset_along_face
 from taichisph.geometry.particles import build_particles
-from conftest import WALL_SENSORS, case_path
+from conftest import WALL_SENSORS, case_path, taichisph_cli
 
 FLUME = case_path("wave_flume2d.yaml")
 
@@ -298,9 +296,7 @@ def test_a_floating_box_under_mdbc_turns_its_mirrors_rights_itself_and_floats_at
 
 
 def run_cli(*args):
-    env = dict(os.environ, TI_SKIP_VERSION_CHECK="ON")
-    result = subprocess.run([sys.executable, "-m", "taichisph", "run", *args], capture_output=True, text=True,
-                            timeout=600, env=env)
+    result = taichisph_cli("run", *args)
     assert result.returncode == 0, result.stderr[-2000:]
 
 

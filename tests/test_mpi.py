@@ -8,14 +8,12 @@ is a sum of per-rank partial sums, equal to the summation order's rounding.
 """
 import os
 import shutil
-import subprocess
-import sys
 
 import h5py
 import numpy as np
 import pytest
 
-from conftest import case_path
+from conftest import case_path, taichisph_cli
 from taichisph.output import checkpoint
 
 mpi4py = pytest.importorskip("mpi4py", reason="multi-process runs need pip install 'taichisph[mpi]'")
@@ -40,9 +38,7 @@ def threads(ranks):
 
 
 def taichisph(*args, timeout=300):
-    env = dict(os.environ, TI_SKIP_VERSION_CHECK="ON")
-    return subprocess.run([sys.executable, "-m", "taichisph", *args], capture_output=True, text=True,
-                          timeout=timeout, env=env)
+    return taichisph_cli(*args, timeout=timeout)
 
 
 def frames(out_dir):

@@ -198,15 +198,21 @@ class HeightGauge(Gauge):
         super().__init__(spec, [spec.name])
         v = case.dim - 1
         self.by_volume = spec.measure == "volume"
-        foot = case.domain.min[v] - (2 * smoothing_length(case) if self.by_volume else 0.0)
-        self.z = np.arange(foot, case.domain.max[v] + 0.125 * case.dp, 0.25 * case.dp)
-        self.points = np.column_stack([np.tile(spec.at, (len(self.z), 1)), self.z])
+        below = 2 * smoothing_length(case) if self.by_volume else 0.0
+        self.z, self.points = vertical_line(case, spec.at, case.domain.min[v] - below)
 
     def values(self, readings):
         frac = readings.probe[0][self.first:self.first + len(self.z)]
         if self.by_volume:
             return [float(np.sum(0.5 * (frac[1:] + frac[:-1]) * np.diff(self.z)))]
         return [surface_height(self.z, frac)]
+
+
+def vertical_line(case, at, foot):
+    """(z, points) of a height gauge's line over `at` (x, or x and y in 3D), from `foot` to the
+    domain's top every dp/4."""
+    z = np.arange(foot, case.domain.max[case.dim - 1] + 0.125 * case.dp, 0.25 * case.dp)
+    return z, np.column_stack([np.tile(at, (len(z), 1)), z])
 
 
 def surface_height(z, fraction, level=0.5):
