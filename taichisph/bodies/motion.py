@@ -17,7 +17,9 @@ an irregular sea (`piston_spectrum`, `flap_spectrum`) X is the sum of such motio
 spectrum's components, T_r in peak periods; a focused group (`piston_focused`, `flap_focused`)
 is such a sum whose phases bring every crest to one place at one time. A flap turns about its hinge by atan(X / l), l the
 hinge's depth below the still-water surface. A `solitary` piston pushes out one solitary wave
-by Goring's law (theory/waves.py) and stays where its stroke ends.
+by Goring's law (theory/waves.py) and stays where its stroke ends. An absorbing piston
+(`absorb: true`) adds the correction of bodies/absorption.py, X_c(t0) + U_c (t - t0), which the
+driver sets from the water between steps (the one state a motion reads besides the clock).
 """
 
 import math
@@ -146,7 +148,13 @@ class Wavemaker(Segment):
         self.ramp_rate = math.pi / self.ramp_time if self.ramp_time > 0 else 0.0
         # a flap's positive surface displacement (towards +x) turns it clockwise seen along +z in 2D
         self.turn = -1.0 if dim == 2 else 1.0
+        self.absorbs = bool(getattr(spec, "absorb", False))
+        self.correction = ti.field(ti.f64, 3) if self.absorbs else None  # X_c(t0), U_c, t0
         self.prepare_paddle(spec)
+
+    def correct(self, displacement, velocity, since):
+        """The absorbing correction from time `since` on (bodies/absorption.py)."""
+        self.correction.from_numpy(np.array([displacement, velocity, since], dtype=np.float64))
 
     def ramp_period(self, spec):
         """The period `ramp` counts in."""
@@ -183,6 +191,10 @@ class Wavemaker(Segment):
         r, dr = self.ramp(tau)
         x, dx = self.paddle(tau)
         surface, speed = r * x, dr * x + r * dx
+        if ti.static(self.absorbs):
+            u = self.correction[1]
+            surface += self.correction[0] + u * (self.start + tau - self.correction[2])
+            speed += u
         d = ti.Vector.zero(ti.f64, self.dim)
         v = ti.Vector.zero(ti.f64, self.dim)
         angle, omega = ti.cast(0.0, ti.f64), ti.cast(0.0, ti.f64)

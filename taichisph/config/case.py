@@ -408,6 +408,10 @@ def _check_consistency(case):
     fluids = [b for b in case.geometry if b.role == "fluid"]
     for body in moving:
         check_wavemaker_depth(body, fluids, case.dp)
+    absorbing = [m for b in moving for m in b.motion if m.absorb]
+    if len(absorbing) > 1:
+        raise CaseError(_join(absorbing[1].path, "absorb"), True, "one absorbing piston per case (the first is "
+                                                                  f"{absorbing[0].path})")
     scale = case.output.frame_range
     if scale is not None and not (isinstance(scale, list) and len(scale) == 2
                                   and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in scale)

@@ -15,7 +15,7 @@ import os
 import numpy as np
 
 from ..theory import waves
-from .schema import CaseError, Choice, ListOf, Number, Raw, Section, Vector, _join
+from .schema import CaseError, Choice, Flag, ListOf, Number, Raw, Section, Vector, _join
 
 ROTATIONS = ("rotation", "flap", "flap_spectrum", "flap_focused")
 WAVEMAKERS = ("piston", "flap", "piston_spectrum", "flap_spectrum", "piston_focused", "flap_focused",
@@ -58,6 +58,9 @@ MOTION = Section({
                     doc="wavemakers: still-water depth in front of the paddle [m]"),
     "order": Number(1, low=1, high=2, integer=True,
                     doc="piston: 1, or 2 for second-order generation (Madsen 1971)"),
+    "absorb": Flag(False, doc="piston: correct the paddle's velocity from the surface measured in front of it "
+                              "so that waves coming back leave through it (active absorption, Schäffer & "
+                              "Klopman 2000; bodies/absorption.py)"),
     "ramp": Number(2.0, low=0, doc="wavemakers: periods (peak periods for a spectrum) over which the "
                                    "motion grows from rest"),
     "significant_height": Number(None, low=0, low_open=True,
@@ -101,7 +104,7 @@ KEYS = {
     "rotation": (("omega", "centre"), ("acceleration", "axis")),
     "sinusoidal": (("period",), ("amplitude", "angle", "centre", "axis", "phase")),
     "table": (("file",), ("of", "centre", "axis")),
-    "piston": (("wave_height", "period", "depth"), ("phase", "order", "ramp")),
+    "piston": (("wave_height", "period", "depth"), ("phase", "order", "ramp", "absorb")),
     "flap": (("wave_height", "period", "depth", "centre"), ("phase", "ramp", "hinge_depth", "axis")),
     "piston_spectrum": (("significant_height", "peak_period", "depth"), SPECTRUM),
     "flap_spectrum": (("significant_height", "peak_period", "depth", "centre"),
@@ -166,6 +169,9 @@ def _check_motion(m, raw, path, ctx, case_dir):
     if m.type == "solitary" and m.wave_height >= BREAKING * m.depth:
         raise CaseError(_join(path, "wave_height"), m.wave_height, f"a height below the breaking limit, "
                                                                    f"{BREAKING:g} x depth ({BREAKING * m.depth:g} m)")
+    if m.absorb and m.order != 1:
+        raise CaseError(_join(path, "absorb"), m.absorb, "false with order 2 (the absorber's target wave is "
+                                                         "first order)")
     if m.type == "table":
         m.times, m.values = _read_table(m, _join(path, "file"), ctx, case_dir)
         m.start, m.stop = float(m.times[0]), float(m.times[-1])

@@ -32,6 +32,7 @@ from ..sph.params import params_from_case
 from ..sph.verlet_lists import ListTooLarge, VerletList
 from ..sph.viscosity import make_viscosity
 from ..sph.vorticity import Vorticity
+from .absorption import PaddleAbsorption
 from .particles import partition
 from .timers import STAGE_SAMPLE_EVERY, StageTimers
 
@@ -76,6 +77,7 @@ class Solver:
                                   self.integrator)
         self.gauges, points, normals = make_gauges(case)
         self.probes = Probes(self.state, self.forces, points, normals)
+        self.absorption = PaddleAbsorption(self)
         self._vorticity = None  # made on first use (frames of the vorticity, particles(vorticity=True))
         self.timers = StageTimers(ti.sync, STAGE_SAMPLE_EVERY if self.arch == "cuda" else 1)
         self.time, self.steps, self.dt = 0.0, 0, float("nan")
@@ -130,11 +132,19 @@ class Solver:
         return self.advance(1)
 
     def advance(self, steps):
-        """`steps` steps with no outputs and nothing read back from the device in between; then
-        the clock. Returns the last dt."""
-        for _ in range(steps):
-            self._advance()
-        self._read_clock()
+        """`steps` steps with no outputs and nothing read back from the device in between, except
+        at an absorbing paddle's updates (driver/absorption.py: the batch ends at the first step
+        past each); then the clock. Returns the last dt."""
+        absorption = self.absorption
+        while steps > 0:
+            batch = min(steps, absorption.steps_before(self.time, self.integrator.dt_cap)) if absorption.active \
+                else steps
+            for _ in range(batch):
+                self._advance()
+            steps -= batch
+            self._read_clock()
+            if absorption.due(self.time):
+                absorption.update()
         return self.dt
 
     def boundary_forces(self):
@@ -166,12 +176,13 @@ class Solver:
         force, torque = self.body_loads.loads(centres)
         return self.domain.sum_array(force), self.domain.sum_array(torque)
 
-    def probe_sums(self):
-        """The gauges' kernel sums at their points (sum V W, sum P V W, sum v V W, the first-order
+    def probe_sums(self, probes=None):
+        """The gauges' (or other `probes`') kernel sums at their points (sum V W, sum P V W, sum v V W, the first-order
         system [A | b], and in front of a face point the walls' sum V W and sum V W d), each point's
         from the rank that owns it (every rank must call it)."""
-        mine = self.domain.owns(self.probes.points_np)
-        return tuple(self.domain.sum_array(a * mine.reshape(-1, *[1] * (a.ndim - 1))) for a in self.probes.read())
+        probes = self.probes if probes is None else probes
+        mine = self.domain.owns(probes.points_np)
+        return tuple(self.domain.sum_array(a * mine.reshape(-1, *[1] * (a.ndim - 1))) for a in probes.read())
 
     def front(self):
         """The largest x of the fluid particles (NaN without fluid)."""
@@ -225,12 +236,13 @@ class Solver:
         return dict(time=np.float64(self.time), steps=np.int64(self.steps),
                     step_count=np.int64(self.integrator.step_count),
                     excluded=np.int64(self.domain.sum(int(self.integrator.n_excluded[None]))),
-                    **self.floating.save(), **self.domain.sharing())
+                    **self.floating.save(), **self.absorption.save(), **self.domain.sharing())
 
     def restore(self, arrays):
         """The particles and `bookkeeping` from a checkpoint's arrays."""
         self.state.load(arrays)
         self.floating.load(arrays)
+        self.absorption.load(arrays)
         self.time, self.steps = float(arrays["time"]), int(arrays["steps"])
         self.integrator.clock[None] = self.time
         self.integrator.step_count = int(arrays["step_count"])
