@@ -12,7 +12,7 @@ import pytest
 import taichisph as ts
 from taichisph.bodies.absorption import PistonAbsorber
 from taichisph.theory import waves
-from conftest import case_path, taichisph_cli, validation
+from conftest import case_path, validation
 
 G = 9.81
 
@@ -95,13 +95,10 @@ def frame_at_end(out):
 
 
 @pytest.mark.slow
-def test_an_absorbing_paddle_resumes_and_runs_on_two_ranks_to_the_same_bits(tmp_path):
-    """0 -> 0.4 s, against 0 -> 0.2 s and a resume (the absorber's state and history are in the
-    checkpoint: without them the resumed run strays), and against two ranks that split the paddle
-    and the measuring line between them (slabs along y: the level is summed over ranks, and every
-    rank moves its part of the paddle by it). The correction is under way by then (|U_c| > 1 mm/s).
-    (Each rank's halo here reaches the whole line's water, so this would not see ranks that read
-    the level from their own particles only; the sum over ranks is the gauges' and test_mpi.py's.)"""
+def test_an_absorbing_paddle_resumes_to_the_same_bits(tmp_path):
+    """0 -> 0.4 s against 0 -> 0.2 s and a resume: the absorber's state and history are in the
+    checkpoint (without them the resumed run strays). The correction is under way by then
+    (|U_c| > 1 mm/s). Two ranks against one: test_mpi.py's moving paddle, which absorbs."""
     case = case_path("validation/absorbing_flume2d.yaml")
     quiet = {**SHORT, "solver.arch": "cpu", "solver.threads": 2}
     whole = ts.Simulation(ts.load_case(case, {**quiet, "output.dir": str(tmp_path / "whole")})).run(until=0.4)
@@ -109,13 +106,6 @@ def test_an_absorbing_paddle_resumes_and_runs_on_two_ranks_to_the_same_bits(tmp_
     half = ts.load_case(case, {**quiet, "output.dir": str(tmp_path / "half")})
     ts.Simulation(half).run(until=0.2)
     ts.Simulation(half, resume=True).run(until=0.4)
-    pytest.importorskip("mpi4py", reason="multi-process runs need pip install 'taichisph[mpi]'")
-    sets = [a for key, value in SHORT.items() for a in ("--set", f"{key}={value}")]
-    two = taichisph_cli("run", case, *sets, "--set", "parallel.axis=y", "--set", f"output.dir={tmp_path / 'two'}",
-                        "--end", "0.4", "--ranks", "2", "--arch", "cpu", "--threads", "1", timeout=300)
-    assert two.returncode == 0, two.stderr[-2000:]
-    a = frame_at_end(tmp_path / "whole")
-    for other in ("half", "two"):
-        b = frame_at_end(tmp_path / other)
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{other}: {key}")
+    a, b = frame_at_end(tmp_path / "whole"), frame_at_end(tmp_path / "half")
+    for key in ("pos", "vel", "rho", "id"):
+        np.testing.assert_array_equal(a[key], b[key], err_msg=key)

@@ -329,14 +329,16 @@ def test_one_failing_rank_ends_the_run_with_its_message(tmp_path):
 
 @pytest.mark.slow
 def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
-    """The wave flume's piston on 1 and 2 ranks (slabs along x, the paddle moving on rank 0): the
-    same particles to the bit, the same paddle motion in bodies.csv and its
-    force to rounding (partial sums over ranks). Under mDBC the walls' copies near the face take
+    """The wave flume's piston, absorbing (driver/absorption.py), on 1 and 2 ranks (slabs along x,
+    the paddle moving on rank 0): the same particles to the bit, the same paddle motion in bodies.csv
+    and its force to rounding (partial sums over ranks); every rank takes each update of the
+    absorber in step, from the level summed over ranks. Under mDBC the walls' copies near the face take
     their densities and, with no-slip walls, the velocities they show from their mirror nodes'
     fluid, within the wider halo; the sub-particle stresses of laminar + SPS viscosity come to
     the ghosts with every halo refresh (sph/viscosity/laminar_sps.py). (The dam break above has DBC walls.)"""
     flume = case_path("wave_flume2d.yaml")
     sets = ["--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",
+            "--set", "geometry.2.motion.absorb=true",
             "--set", "physics.viscosity.type=laminar_sps",
             "--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.2",
             "--set", "time.gauge_every=0.05", "--set", "output.frames=false", "--set", "output.vtk=false",

@@ -82,8 +82,10 @@ class PistonAbsorber:
 
     def update(self, t, level):
         """A new correction at time t from the surface `level` [m] measured on the line (from any
-        datum); returns
-        (X_c(t), U_c) for the paddle."""
+        datum); returns (X_c(t), U_c) for the paddle (none before the piston's start)."""
+        self.next_time = (math.floor(t / self.every + 1e-9) + 1) * self.every
+        if t < self.start:
+            return self.displacement, self.velocity
         self.history = np.roll(self.history, -1, axis=0)
         raw = level - self.target(t)
         self.history[-1] = (t, raw, np.nan)
@@ -91,7 +93,6 @@ class PistonAbsorber:
         self.displacement += self.velocity * (t - self.since)
         self.velocity = -self.gain * self.returning(t - self.delay) - self.displacement / self.tau
         self.since = t
-        self.next_time = (math.floor(t / self.every + 1e-9) + 1) * self.every
         return self.displacement, self.velocity
 
     def mean_over_last_period(self, t):
