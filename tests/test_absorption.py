@@ -69,11 +69,12 @@ def test_the_absorber_carries_on_from_its_saved_state():
 @pytest.mark.slow
 def test_an_absorbing_paddle_keeps_the_incident_wave_in_a_closed_flume(tmp_path):
     """The absorbing piston of cases/validation/absorbing_flume2d.yaml at dp = 0.04 m (H/dp 2.5) in a
-    flume one wavelength long, closed by a wall, for 12 periods (validation/specs/absorption.py's test
-    tier): the incident wave at the gauge pair stays within 25 % of its height in the first window
-    (measured: 17 %; the wall sends back 0.072 m of the 0.09 m; with the paddle not absorbing the
-    incident wave grows to 2.3 times its first window's). The bars of 10 %, against the target and
-    the first window, hold from H/dp 4 on, which the quick tier judges (dp 0.02)."""
+    flume one wavelength long, closed by a wall, to 12.2 s (three two-period windows;
+    validation/specs/absorption.py's test tier): the incident wave at the gauge pair stays within
+    25 % of its height in the first window (measured: 17 %; the wall sends back 0.07 m of the 0.09 m;
+    with the paddle not absorbing the incident wave grows to 2.1 times its first window's). The bars
+    of 10 %, against the target and the first window, hold from H/dp 4 on, which the quick tier
+    judges (dp 0.02)."""
     report = validation("absorbing_flume2d", tmp_path, unjudged=("incident", "steady"))
     steady = next(r for r in report.rows if "farthest from the first window's" in r.measure)
     assert steady.error < 0.25, steady

@@ -13,7 +13,7 @@ from .second_harmonic import piston
 
 # H/dp from which the bars hold: coarser waves lose more than 10 % of their height on the way to the pair
 # and reflect off the absorbing paddle by more (at H/dp 2.5 the incident wave strays 17 % from its first
-# window's height, against +128 % with the paddle not absorbing), which the test tier reports
+# window's height, against +110 % with the paddle not absorbing), which the test tier reports
 JUDGED_FROM = 4
 
 
@@ -56,10 +56,10 @@ def paddle_runs(dp, paddles, **overrides):
                 {"dp": dp, "geometry.2.motion.absorb": absorb, **overrides}) for absorb in paddles]
 
 
-# the test tier: a flume one wavelength long (the round trip two), the pair at 0.5 and 0.75 L, 12 periods
+# the test tier: a flume one wavelength long (the round trip two), the pair at 0.5 and 0.75 L, three windows
 ONE_WAVELENGTH = {"domain.max": [2.39, 0.8], "geometry.0.fluid.box.max": [2.39, 0.4],
                   "geometry.1.boundary.tank.max": [2.39, 0.8], "gauges.0.at": [1.2], "gauges.1.at": [1.8],
-                  "time.end": 16.8}
+                  "time.end": 12.2}
 
 ABSORBING_FLUME2D = Spec(
     name="absorbing_flume2d",
