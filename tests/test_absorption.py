@@ -45,12 +45,14 @@ def test_the_paddle_moves_with_a_returning_wave_as_it_reaches_the_paddle():
 
 def test_the_gain_is_shallow_waters_in_long_waves():
     """G = omega / (H/S)(k) tends to sqrt(g/d) as kd -> 0 (Altomare et al. 2017's gain), and the target
-    is the first-order wave at the measuring line after the ramp."""
+    is the wave at the measuring line after the ramp, its bound second harmonic with it."""
     law = PistonAbsorber(piston(period=40.0, depth=0.4), face=0.0, h=0.05)
     assert law.gain == pytest.approx(math.sqrt(G / 0.4), rel=2e-3)
     law = PistonAbsorber(piston(), face=0.0, h=0.05)
     t = 5 * law.period
-    assert law.target(t) == pytest.approx(0.05 * math.cos(law.omega * t + 0.3 - law.k * law.line_x))
+    theta = law.omega * t + 0.3 - law.k * law.line_x
+    bound = waves.bound_second_harmonic(0.05, 1.4, 0.4)
+    assert law.target(t) == pytest.approx(0.05 * math.cos(theta) + bound * math.cos(2 * theta))
     assert law.target(0.0) == 0.0
 
 

@@ -293,8 +293,6 @@ def test_a_run_with_a_moving_body_resumes_bit_identical(tmp_path, quiet):
      "below the breaking limit, 0.78 x depth (0.234 m)"),
     ({"type": "solitary", "wave_height": 0.05, "depth": 0.3, "period": 1.0}, "geometry[2].motion.period",
      "no 'period' for a solitary"),
-    ({"type": "piston", "wave_height": 0.05, "period": 1.0, "depth": 0.3, "order": 2, "absorb": True},
-     "geometry[2].motion.absorb", "false with order 2"),
     ({"type": "flap", "wave_height": 0.05, "period": 1.0, "depth": 0.3, "centre": [0, 0], "absorb": True},
      "geometry[2].motion.absorb", "no 'absorb' for a flap"),
     ({"type": "piston", "wave_height": 0.05, "period": 1.0, "depth": 0.3, "absorb": "yes"},

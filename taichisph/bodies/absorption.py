@@ -9,8 +9,11 @@ measured in front of the paddle less the wave the paddle means to make there:
 
     eta_r(t) = eta_m(x_m, t) - eta_t(x_m, t),
 
-eta_t the first-order target r(t) H/2 cos(omega t + phase - k x_m) (the ramp r(t) of
-bodies/motion.py's Wavemaker), x_m the measuring line's distance from the paddle's rest face.
+eta_t the target there, r(t) a cos(theta) + r(t)^2 a_2 cos(2 theta), theta = omega t + phase - k x_m,
+a = H/2, a_2 Stokes' bound second harmonic of it (theory/waves.py; a steep wave carries it, and
+an absorber that took it for a returning wave would make a free second harmonic of its own), r(t)
+the ramp of bodies/motion.py's Wavemaker, x_m the measuring line's distance from the paddle's rest
+face.
 A paddle moving at U makes a progressive wave of elevation U / G, G = omega / (H/S)(k) (linear
 wavemaker theory, theory/waves.py; sqrt(g/d) in shallow water, Altomare et al.'s gain), so it
 lets the returning wave through, instead of reflecting it, by moving at
@@ -50,6 +53,7 @@ class PistonAbsorber:
     def __init__(self, motion, face, h):
         self.period, self.depth, self.height = motion.period, motion.depth, motion.wave_height
         self.omega = 2 * math.pi / motion.period
+        self.bound = waves.bound_second_harmonic(0.5 * motion.wave_height, motion.period, motion.depth)
         self.k = waves.wavenumber(motion.period, motion.depth)
         ratio = waves.height_over_stroke(self.k, motion.depth)
         self.gain = self.omega / ratio
@@ -71,7 +75,8 @@ class PistonAbsorber:
         if tau <= 0:
             return 0.0
         ramp = 0.5 * (1.0 - math.cos(math.pi * tau / self.ramp_time)) if tau < self.ramp_time else 1.0
-        return ramp * 0.5 * self.height * math.cos(self.omega * tau + self.phase - self.k * self.line_x)
+        theta = self.omega * tau + self.phase - self.k * self.line_x
+        return ramp * 0.5 * self.height * math.cos(theta) + ramp * ramp * self.bound * math.cos(2 * theta)
 
     def due(self, t):
         return t >= self.next_time - 1e-12

@@ -169,9 +169,6 @@ def _check_motion(m, raw, path, ctx, case_dir):
     if m.type == "solitary" and m.wave_height >= BREAKING * m.depth:
         raise CaseError(_join(path, "wave_height"), m.wave_height, f"a height below the breaking limit, "
                                                                    f"{BREAKING:g} x depth ({BREAKING * m.depth:g} m)")
-    if m.absorb and m.order != 1:
-        raise CaseError(_join(path, "absorb"), m.absorb, "false with order 2 (the absorber's target wave is "
-                                                         "first order)")
     if m.type == "table":
         m.times, m.values = _read_table(m, _join(path, "file"), ctx, case_dir)
         m.start, m.stop = float(m.times[0]), float(m.times[-1])
