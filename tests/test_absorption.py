@@ -73,13 +73,12 @@ def test_an_absorbing_paddle_keeps_the_incident_wave_in_a_closed_flume(tmp_path)
     """The absorbing piston of cases/validation/absorbing_flume2d.yaml at dp = 0.04 m (H/dp 2.5) in a
     flume one wavelength long, closed by a wall, to 12.2 s (three two-period windows;
     validation/specs/absorption.py's test tier): the incident wave at the gauge pair stays within
-    25 % of its height in the first window (measured: 17 %; the wall sends back 0.07 m of the 0.09 m;
-    with the paddle not absorbing the incident wave grows to 2.1 times its first window's). The bars
-    of 10 %, against the target and the first window, hold from H/dp 4 on, which the quick tier
-    judges (dp 0.02)."""
-    report = validation("absorbing_flume2d", tmp_path, unjudged=("incident", "steady"))
-    steady = next(r for r in report.rows if "farthest from the first window's" in r.measure)
-    assert steady.error < 0.25, steady
+    10 % of its height in the first window (measured: 3.7 %; the wall sends back 0.078 m of the
+    0.09 m; with the paddle not absorbing the incident wave grows to 2.1 times its first window's,
+    and with a target that left out the bound second harmonic it strayed by 17 %). Against the
+    target itself (10 %) the height is judged from H/dp 4 on, by the quick tier (dp 0.02): at this
+    resolution the wave has lost 11 % of it by the pair."""
+    validation("absorbing_flume2d", tmp_path, unjudged=("incident",))
 
 
 # the absorbing flume one wavelength long at dp = 0.08 m, f64, a frame at 0.2 s and 0.4 s

@@ -11,9 +11,10 @@ from ..spec import Run, Spec, gauge_table
 from .second_harmonic import piston
 
 
-# H/dp from which the bars hold: coarser waves lose more than 10 % of their height on the way to the pair
-# and reflect off the absorbing paddle by more (at H/dp 2.5 the incident wave strays 17 % from its first
-# window's height, against +110 % with the paddle not absorbing), which the test tier reports
+# H/dp from which the height is judged against the target: coarser waves lose more than 10 % of it on
+# their way to the pair whatever the paddle does (at H/dp 2.5, 11 %); the incident wave's steadiness, the
+# absorber's own error, is judged at every resolution (at H/dp 2.5 it strays 3.7 % from its first window's
+# height, against +110 % with the paddle not absorbing)
 JUDGED_FROM = 4
 
 
@@ -38,14 +39,14 @@ def absorption_measure(report, run, case, sim):
     target = motion.wave_height
     paddle = "absorbing" if motion.absorb else "reflecting"
     label = f"{paddle} paddle, H/dp = {target / case.dp:.0f}"
-    judged = motion.absorb and target / case.dp >= JUDGED_FROM
     worst = int(np.argmax(np.abs(incident / target - 1)))
     report.row(f"incident height, the window farthest from H [m], {label}", incident[worst], target,
-               abs(incident[worst] / target - 1), key="incident" if judged else None)
+               abs(incident[worst] / target - 1),
+               key="incident" if motion.absorb and target / case.dp >= JUDGED_FROM else None)
     drift = incident[1:] / incident[0] - 1
     farthest = int(np.argmax(np.abs(drift)))
     report.row(f"incident height, the window farthest from the first window's, over it, {label}",
-               1 + drift[farthest], 1.0, abs(drift[farthest]), key="steady" if judged else None)
+               1 + drift[farthest], 1.0, abs(drift[farthest]), key="steady" if motion.absorb else None)
     report.row(f"height the wall sends back, mean [m], {label}", float(reflected.mean()))
     report.curve(f"incident, {label}", starts + motion.period, incident, "o-")
     report.curve(f"reflected, {label}", starts + motion.period, reflected, "x--")
