@@ -29,8 +29,8 @@ velocity and walk it away. X_c, the correction's displacement, also relaxes to z
 tau = DRIFT_PERIODS periods (at the wave's frequency that changes U_c by 1 / (omega tau)^2 / 2,
 1e-3).
 
-The correction is updated every 1/UPDATES_PER_PERIOD of a period, at the end of the first step
-past each update time, and held in between: the paddle then sits at
+The correction is updated every 1/UPDATES_PER_PERIOD of a period (`every`; the driver calls
+`update` at the end of the first step past each update time) and held in between: the paddle then sits at
 X(t) = X_law(t) + X_c(t0) + U_c (t - t0), t0 the last update, and moves at X_law'(t) + U_c.
 Everything here is host-side numpy from one measured number per update, the same on every rank.
 """
@@ -51,7 +51,7 @@ class PistonAbsorber:
     the smoothing length."""
 
     def __init__(self, motion, face, h):
-        self.period, self.depth, self.height = motion.period, motion.depth, motion.wave_height
+        self.period, self.height = motion.period, motion.wave_height
         self.omega = 2 * math.pi / motion.period
         self.bound = waves.bound_second_harmonic(0.5 * motion.wave_height, motion.period, motion.depth)
         self.k = waves.wavenumber(motion.period, motion.depth)
@@ -67,7 +67,6 @@ class PistonAbsorber:
         keep = UPDATES_PER_PERIOD + int(math.ceil(self.delay / self.every)) + 3  # a period and the delay
         self.history = np.full((keep, 3), np.nan)  # (time, level - target, eta_r), oldest first
         self.displacement, self.velocity, self.since = 0.0, 0.0, 0.0  # X_c(t0), U_c, t0
-        self.next_time = 0.0
 
     def target(self, t):
         """eta_t at the measuring line at time t."""
@@ -78,17 +77,9 @@ class PistonAbsorber:
         theta = self.omega * tau + self.phase - self.k * self.line_x
         return ramp * 0.5 * self.height * math.cos(theta) + ramp * ramp * self.bound * math.cos(2 * theta)
 
-    def due(self, t):
-        return t >= self.next_time - 1e-12
-
-    def steps_before(self, t, dt_cap):
-        """Steps that certainly end before the next update (1 near it)."""
-        return max(1, int((self.next_time - t) / (dt_cap * (1 + 1e-6))))
-
     def update(self, t, level):
         """A new correction at time t from the surface `level` [m] measured on the line (from any
         datum); returns (X_c(t), U_c) for the paddle (none before the piston's start)."""
-        self.next_time = (math.floor(t / self.every + 1e-9) + 1) * self.every
         if t < self.start:
             return self.displacement, self.velocity
         self.history = np.roll(self.history, -1, axis=0)
@@ -109,8 +100,8 @@ class PistonAbsorber:
         if times[0] >= start:
             return float(values.mean())
         inside = times > start
-        times = np.concatenate([[start], times[inside]])
-        values = np.concatenate([[np.interp(start, self.history[known, 0], self.history[known, 1])], values[inside]])
+        times, values = (np.concatenate([[start], times[inside]]),
+                         np.concatenate([[np.interp(start, times, values)], values[inside]]))
         return float(np.sum(0.5 * (values[1:] + values[:-1]) * np.diff(times)) / self.period)
 
     def returning(self, t):
@@ -122,10 +113,9 @@ class PistonAbsorber:
         return float(np.interp(t, times[known], values[known]))
 
     def save(self):
-        return {"absorber_state": np.array([self.displacement, self.velocity, self.since, self.next_time]),
+        return {"absorber_state": np.array([self.displacement, self.velocity, self.since]),
                 "absorber_history": self.history.copy()}
 
     def load(self, arrays):
-        self.displacement, self.velocity, self.since, self.next_time = \
-            (float(v) for v in arrays["absorber_state"])
+        self.displacement, self.velocity, self.since = (float(v) for v in arrays["absorber_state"])
         self.history = np.array(arrays["absorber_history"], dtype=np.float64)

@@ -148,7 +148,7 @@ class Wavemaker(Segment):
         self.ramp_rate = math.pi / self.ramp_time if self.ramp_time > 0 else 0.0
         # a flap's positive surface displacement (towards +x) turns it clockwise seen along +z in 2D
         self.turn = -1.0 if dim == 2 else 1.0
-        self.absorbs = bool(getattr(spec, "absorb", False))
+        self.absorbs = spec.absorb
         self.correction = ti.field(ti.f64, 3) if self.absorbs else None  # X_c(t0), U_c, t0
         self.prepare_paddle(spec)
 

@@ -12,10 +12,11 @@ import numpy as np
 from ..bodies.absorption import PistonAbsorber
 from ..geometry.particles import smoothing_length
 from ..measure.gauges import Probes, surface_height, vertical_line
+from .observers import EPS, next_multiple, steps_that_fit
 
 
 class PaddleAbsorption:
-    """The case's absorbing piston, if it has one (`active`)."""
+    """The case's absorbing piston, if it has one (`active`), and when its next update is due."""
 
     def __init__(self, solver):
         self.solver = solver
@@ -32,12 +33,14 @@ class PaddleAbsorption:
         at = [self.law.line_at] + [0.5 * (shape.min[1] + shape.max[1])] * (case.dim == 3)
         self.z, points = vertical_line(case, at, case.domain.min[case.dim - 1])
         self.probes = Probes(solver.state, solver.forces, points, np.zeros_like(points))
+        self.next_time = 0.0
 
     def steps_before(self, t, dt_cap):
-        return self.law.steps_before(t, dt_cap)
+        """Steps that certainly end before the next update (1 near it)."""
+        return max(1, steps_that_fit(t, self.next_time, dt_cap))
 
     def due(self, t):
-        return self.active and self.law.due(t)
+        return self.active and t >= self.next_time - EPS
 
     def update(self):
         """A new correction from the water now (the neighbour list brought up to date first)."""
@@ -45,11 +48,13 @@ class PaddleAbsorption:
         solver.update_neighbours(step=False)
         fraction = solver.probe_sums(self.probes)[0]
         self.segment.correct(*self.law.update(solver.time, surface_height(self.z, fraction)), solver.time)
+        self.next_time = next_multiple(solver.time, self.law.every)
 
     def save(self):
-        return self.law.save() if self.active else {}
+        return {**self.law.save(), "absorber_next": np.float64(self.next_time)} if self.active else {}
 
     def load(self, arrays):
         if self.active:
             self.law.load(arrays)
+            self.next_time = float(arrays["absorber_next"])
             self.segment.correct(self.law.displacement, self.law.velocity, self.law.since)

@@ -41,6 +41,11 @@ def next_multiple(t, every):
     return (math.floor(t / every + 1e-9) + 1) * every
 
 
+def steps_that_fit(t, event, dt_cap):
+    """Steps that certainly end before `event` from t: none is longer than `dt_cap`."""
+    return int((event - t) / (dt_cap * (1 + 1e-6)))
+
+
 class GaugeLog:
     """gauges.csv and bodies.csv: a row at every gauge time (and at a forced output between them)."""
 

@@ -24,7 +24,7 @@ from contextlib import contextmanager
 from .. import __version__
 from ..output import atomic_path, checkpoint, remove_partials
 from ..sph.integrate import UnstableRun
-from .observers import EPS, Checkpoints, GaugeLog, HealthCheck, ProgressLine, Snapshots
+from .observers import EPS, Checkpoints, GaugeLog, HealthCheck, ProgressLine, Snapshots, steps_that_fit
 from .solver import Solver
 
 log = logging.getLogger("taichisph")
@@ -97,7 +97,7 @@ class Simulation:
         than the integrator's dt_cap) and at or before the next health check: 1 near an event."""
         solver = self.solver
         next_event = min([until] + [o.next_time for o in self.observers])
-        fit = int((next_event - solver.time) / (solver.integrator.dt_cap * (1 + 1e-6)))
+        fit = steps_that_fit(solver.time, next_event, solver.integrator.dt_cap)
         return max(1, min(fit, self.health.steps_to_next()))
 
     def run(self, until=None):

@@ -177,9 +177,9 @@ class Solver:
         return self.domain.sum_array(force), self.domain.sum_array(torque)
 
     def probe_sums(self, probes=None):
-        """The gauges' (or other `probes`') kernel sums at their points (sum V W, sum P V W, sum v V W, the first-order
-        system [A | b], and in front of a face point the walls' sum V W and sum V W d), each point's
-        from the rank that owns it (every rank must call it)."""
+        """The gauges' (or other `probes`') kernel sums at their points (sum V W, sum P V W, sum v V W,
+        the first-order system [A | b], and in front of a face point the walls' sum V W and sum V W d),
+        each point's from the rank that owns it (every rank must call it)."""
         probes = self.probes if probes is None else probes
         mine = self.domain.owns(probes.points_np)
         return tuple(self.domain.sum_array(a * mine.reshape(-1, *[1] * (a.ndim - 1))) for a in probes.read())
