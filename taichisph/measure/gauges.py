@@ -80,7 +80,7 @@ class Probes:
             self.weight[k], self.press[k], self.vel[k] = sums.weight, sums.press, sums.vel
             normal = self.normal[k]
             if normal.dot(normal) > 0:
-                self.system[k] = self.face_fit.system(x, normal)
+                self.system[k] = self.face_fit.system(x, normal, 0.0)
                 walls = ti.Struct(normal=normal, sums=ti.Vector.zero(s.real, self.dim + 1))
                 self.neighbours.around(x, BOUNDARY_GROUP, f.support2, -1, self.wall_in_front_pair, walls)
                 self.walls[k] = walls.sums

@@ -61,11 +61,41 @@ class FirstOrderFit:
         self.columns = state.dim + 2 + (state.dim if velocity else 0)
 
     @ti.func
-    def system(self, node, normal):
+    def system(self, node, normal, behind):
+        """[A | b] at `node`; with in_front, over the fluid in front of the plane `behind` the node
+        along `normal` (0: the plane through the node)."""
         s = self.state
-        fit = ti.Struct(matrix=ti.Matrix.zero(s.real, s.dim + 1, self.columns), normal=normal)
+        fit = ti.Struct(matrix=ti.Matrix.zero(s.real, s.dim + 1, self.columns), normal=normal, behind=behind)
         self.neighbours.around(node, FLUID_GROUP, self.neighbours.support2, -1, self.pair, fit)
         return fit.matrix
+
+    @ti.func
+    def solve(self, system, offset, rho, vel):
+        """(rho_g - offset . grad rho_g, v_g) from `system` (`offset` = r_g - r_b: the density
+        extrapolated from a node to the point it mirrors; 0 for the node's own): the first-order
+        solution, or where |det A| < DET_LIMIT the Shepard averages, or where no fluid is near
+        `rho` and `vel` (v_g only with `velocity`; `vel` otherwise)."""
+        s = self.state
+        n = ti.static(s.dim + 1)
+        a = ti.Matrix([[system[p, q] for q in range(n)] for p in range(n)])
+        b = ti.Vector([system[p, n] for p in range(n)])
+        if ti.abs(a.determinant()) >= DET_LIMIT:
+            inverse = a.inverse()
+            u = inverse @ b
+            rho = u[0]
+            for p in ti.static(range(s.dim)):
+                rho -= u[1 + p] * offset[p]  # (r_b - r_g) . grad rho_g
+            if ti.static(self.velocity):
+                for c in ti.static(range(s.dim)):
+                    vel[c] = 0.0
+                    for p in ti.static(range(n)):
+                        vel[c] += inverse[0, p] * system[p, n + 1 + c]
+        elif a[0, 0] > 0:
+            rho = b[0] / a[0, 0]
+            if ti.static(self.velocity):
+                for c in ti.static(range(s.dim)):
+                    vel[c] = system[0, n + 1 + c] / a[0, 0]
+        return rho, vel
 
     @ti.func
     def pair(self, group: ti.template(), i, j, r, r2, fit: ti.template()):
@@ -74,7 +104,7 @@ class FirstOrderFit:
         n = ti.static(s.dim + 1)
         near = True
         if ti.static(self.in_front):
-            near = r.dot(fit.normal) < 0  # d_j . n > 0
+            near = r.dot(fit.normal) < fit.behind  # d_j . n > -behind
         if near:
             w = self.kernel.w(r2)
             grad = self.kernel.grad_factor(r2) * r  # grad_g W
@@ -108,30 +138,11 @@ class WallDensity:
     @ti.kernel
     def update(self):
         s = self.state
-        n = ti.static(self.dim + 1)
         for i in range(s.n_fluid[None], s.n_live[None]):
             if s.has_mirror(i):
-                system = self.fit.system(s.pos[i] + s.wall[i], s.wall[i])
-                a = ti.Matrix([[system[p, q] for q in range(n)] for p in range(n)])
-                b = ti.Vector([system[p, n] for p in range(n)])
-                rho = self.rho0
-                v_g = s.vel[i]  # the node's fluid velocity (with slip), the wall's where no fluid is near
-                if ti.abs(a.determinant()) >= DET_LIMIT:
-                    inverse = a.inverse()
-                    u = inverse @ b
-                    rho = u[0]
-                    for p in ti.static(range(self.dim)):
-                        rho -= u[1 + p] * s.wall[i][p]  # (r_b - r_g) . grad rho_g
-                    if ti.static(s.has_slip):
-                        for c in ti.static(range(self.dim)):
-                            v_g[c] = 0.0
-                            for p in ti.static(range(n)):
-                                v_g[c] += inverse[0, p] * system[p, n + 1 + c]
-                elif a[0, 0] > 0:
-                    rho = b[0] / a[0, 0]
-                    if ti.static(s.has_slip):
-                        for c in ti.static(range(self.dim)):
-                            v_g[c] = system[0, n + 1 + c] / a[0, 0]
+                system = self.fit.system(s.pos[i] + s.wall[i], s.wall[i], 0.0)
+                # the node's fluid velocity (with slip), the wall's where no fluid is near
+                rho, v_g = self.fit.solve(system, s.wall[i], self.rho0, s.vel[i])
                 self.integrator.set_wall_density(i, rho)
                 if ti.static(s.has_slip):
                     s.wall_vel[i] = self.shown_velocity(s.vel[i], v_g, s.wall[i])
