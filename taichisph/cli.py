@@ -74,6 +74,8 @@ def cmd_check(args):
     p = build_particles(case)
     print(f"{case.name}: valid; {p.n} particles ({p.n_fluid} fluid, {p.n - p.n_fluid} boundary), "
           f"h = {smoothing_length(case):.4g} m, c0 = {sound_speed(case):.4g} m/s")
+    if case.open_boundaries:
+        _print_zones(case, p.n)
     if args.preview:
         import numpy as np
 
@@ -86,6 +88,22 @@ def cmd_check(args):
         names = ", ".join(f"{i} {b.name or b.role}" for i, b in enumerate(case.geometry))
         print(f"wrote {args.preview}: the initial particles with body ({names}), kind (0 fluid, 1 boundary), "
               f"the boundary particles' outward normal and density")
+
+
+def _print_zones(case, n):
+    """`check`'s lines for the open boundaries: each zone, and the particle slots planned."""
+    from .geometry.buffers import layered_points
+    from .sph.open_boundary import planned_capacity
+
+    for zone in case.open_boundaries:
+        what = f"{zone.type} {zone.name or ''}".strip()
+        line = f"  {zone.path}: {what}, box {zone.box.min} - {zone.box.max}, flow {zone.flow}, {zone.density} density"
+        if zone.type == "inlet":
+            columns = layered_points(zone, case.dp).shape[1]
+            line += f", {columns} columns x {zone.layers} layers, speed {zone.velocity}"
+        print(line)
+    source = "solver.max_particles" if case.solver.max_particles else "the inlets' inflow to time.end, x 1.25"
+    print(f"  particle slots: {planned_capacity(case, n)} ({source})")
 
 
 def cmd_movie(args):

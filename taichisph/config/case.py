@@ -17,6 +17,7 @@ from .floating import BODY_KEYS, FLOATING, check_floating
 from .mesh import MeshEntry, TerrainEntry, check_closed
 from .models import DIFFUSION, VISCOSITY, WALLS
 from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
+from .open_boundaries import OPEN_BOUNDARY_LIST, check_open_boundaries
 from ..geometry.particles import default_layers, smoothing_length
 from ..geometry.shapes import make_shape
 from .schema import (Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join)
@@ -150,6 +151,9 @@ SCHEMA = Section({
             "free_surface": Number(0.0, low=0, doc="no shifting where div r is below this "
                                                   "(1.5 in 2D, 2.75 in 3D); 0: no free surface"),
         }, default={}, doc="particle shifting"),
+        "max_particles": Number(None, low=1, integer=True,
+                                doc="particle slots with open_boundaries; default the initial particles and "
+                                    "1.25 times what the inlets bring in by time.end (none leaving)"),
         "max_excluded": Number(0.05, low=0, high=1, doc="fraction of the fluid that may be excluded "
                                                        "before the run stops as unstable"),
     }, default={}, doc="numerical settings"),
@@ -163,6 +167,7 @@ SCHEMA = Section({
     "geometry": ListOf(GEOMETRY_ENTRY, min_items=1, doc="the bodies of the case, fluid and boundary"),
     "gauges": ListOf(GAUGE, default=[], doc="measurements"),
     "damping": DAMPING_LIST,
+    "open_boundaries": OPEN_BOUNDARY_LIST,
     "parallel": Section({
         "axis": Choice(["auto", "x", "y", "z"], "auto",
                        doc="slab axis of a multi-process run; auto: the domain's longest non-periodic axis"),
@@ -419,6 +424,7 @@ def _check_consistency(case):
                                   and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in scale)
                                   and scale[0] < scale[1]):
         raise CaseError("output.frame_range", scale, "[low, high] with low < high")
+    check_open_boundaries(case, 2 * smoothing_length(case))
     for k, zone in enumerate(case.damping):
         if zone.to == getattr(zone, "from"):
             raise CaseError(f"damping[{k}].to", zone.to, "a point other than 'from'")

@@ -2,10 +2,13 @@
 rank's slab of them, built without holding the others (parallel/build.py, parallel/slabs.py)."""
 import numpy as np
 
+from ..config.schema import CaseError
+from ..geometry.buffers import zone_body
 from ..geometry.particles import build_particles
 from ..geometry.roles import moves
 from ..parallel.build import BuildSummary, Census
 from ..parallel.slabs import plan_slabs, slab_axis
+from ..sph.open_boundary import planned_capacity
 from ..sph.params import grid_bounds
 from ..sph.state import ParticleState
 from ..sph.viscosity import MODELS as VISCOSITY_MODELS
@@ -19,12 +22,17 @@ def partition(comm, case, params, real):
     shifting = params.shift_coef != 0
     options = dict(shifting=shifting, layout=case.solver.layout,
                    reference=any(moves(b) for b in case.geometry), slip=params.wall_velocity != "body",
-                   fields=VISCOSITY_MODELS[params.viscosity].fields(case.dim))
+                   fields=VISCOSITY_MODELS[params.viscosity].fields(case.dim),
+                   zone_bodies=zone_body(case, 0) if case.open_boundaries else None)
     if comm is None:
         particles = build_particles(case)
         summary = BuildSummary.of(case, particles)
         grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
-        return ParticleState(particles, real, **options), None, summary, grid
+        capacity = planned_capacity(case, particles.n)
+        return ParticleState(particles, real, capacity=capacity, **options), None, summary, grid
+    if case.open_boundaries:
+        raise CaseError("open_boundaries", f"{len(case.open_boundaries)} zones",
+                        "a run on one process: open boundaries over several ranks are not built yet")
     census = Census(case, slab_axis(case))
     summary, walls = census.summary, census.wall_offsets
     grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)

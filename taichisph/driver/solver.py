@@ -28,6 +28,7 @@ from ..sph.cells import CellGrid
 from ..sph.diffusion import make_diffusion
 from ..sph.forces import Interaction
 from ..sph.integrate import UnstableRun, make_integrator
+from ..sph.open_boundary import OpenBoundaries
 from ..sph.params import params_from_case
 from ..sph.verlet_lists import ListTooLarge, VerletList
 from ..sph.viscosity import make_viscosity
@@ -73,6 +74,7 @@ class Solver:
                                   self.verlet, self.floating)
         self.body_loads = BodyLoads(self.state, list(self.body_names), len(case.geometry))
         self.walls = WALL_MODELS[case.physics.boundary].wall_pass(self.state, self.forces, self.integrator)
+        self.open = OpenBoundaries(case, self.state, self.params, self.forces)
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
                                   self.integrator)
         self.gauges, points, normals = make_gauges(case)
@@ -269,8 +271,14 @@ class Solver:
     def _advance(self):
         """One step, queued on the device: nothing is read back."""
         self.timers.begin_step()
+        if self.open.active:
+            with self.timers("SU"):
+                self.open.exchange()  # water in and out of the zones, before the sort
         with self.timers("NL"):
             self.update_neighbours()
+        if self.open.active:
+            with self.timers("PI"):
+                self.open.impose()  # the zones' velocities and densities, before the walls read them
         if self.walls is not None:
             with self.timers("PI"):
                 self.walls.update()  # before the step's first PI, with this step's cells and ghosts
@@ -287,6 +295,10 @@ class Solver:
         """Time and dt from the device; UnstableRun if a failure froze the run, with its step."""
         self.time = float(self.integrator.clock[None])
         self.dt = float(self.integrator.dt[None])
+        if self.open.active and self.open.overflowed():
+            raise UnstableRun(f"the open boundaries needed more than the {self.state.capacity} particle slots "
+                              f"planned, at t = {self.time:.6g} s, step {self.steps}: raise solver.max_particles "
+                              "(more water comes in than goes out)")
         failure = self.integrator.failure_message()
         if failure:
             self.steps = self.integrator.step_count = int(self.integrator.failure_step[None])

@@ -3,8 +3,8 @@
 Each entry's shape (geometry/shapes.py) says which lattice points it holds: a fluid box its inside, a
 boundary box (an obstacle) or a floating box the same, filled, so its faces lie on the box faces; a
 tank the layers outside its interior box, so a fluid box that touches a tank wall sits dp from the
-first wall layer, as the particles inside the fluid do. Fluid points that a solid covers are
-removed (a fluid box may contain an obstacle or a floating body).
+first wall layer, as the particles inside the fluid do. Fluid points that a solid or an inlet's
+buffer covers are removed (a fluid box may contain an obstacle or a floating body).
 
 The fluid starts at hydrostatic density (DualSPHysics does the same): depth is measured from the top
 of each fluid box, P = rho0 g depth (g the downward component of gravity), and rho follows from inverting the Tait equation of state.
@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .buffers import in_inlet, inlet_parts, zone_body
 from .shapes import ball_offsets, fill_pieces, windowed
 from .walls import mirror_offsets
 
@@ -60,8 +61,8 @@ def default_layers(case):
 
 def particle_parts(case, window=None):
     """The initial particles in pieces, in the order of the joined set (fluid entries first, then
-    the solids, each in the case's order): (positions, densities, kind, geometry index, initial
-    velocity or None). A solid is one piece; a fluid block may come in several (shapes.fill_pieces).
+    the solids, each in the case's order, then the inlets' buffers, geometry/buffers.py):
+    (positions, densities, kind, geometry index (a zone's: zone_body), initial velocity or None). A solid is one piece; a fluid block may come in several (shapes.fill_pieces).
     A piece needs none of another's particles, so a caller may keep what it wants of each and let
     the rest go. With `window` (axis, keep: which coordinates along axis to keep), only the
     particles whose coordinates it keeps, in the same order (a fluid block's others are not made)."""
@@ -81,6 +82,7 @@ def particle_parts(case, window=None):
         for pts in fill_pieces(body.shape, dp, window):  # a large block a few planes at a time
             for _, solid in boundaries:
                 pts = pts[~solid.shape.covers(pts, dp)]
+            pts = pts[~in_inlet(case, pts)]
             yield pts, hydrostatic(body.shape.max[dim - 1] - pts[:, dim - 1]), FLUID, index, body.velocity
     reach = 2 * smoothing_length(case)
     for index, body in boundaries:
@@ -91,6 +93,9 @@ def particle_parts(case, window=None):
             near = np.all((pts[:, :-1] > lo - reach) & (pts[:, :-1] < hi + reach), axis=1)
             depth = np.where(near, np.maximum(depth, fluid.shape.max[-1] - pts[:, -1]), depth)
         yield pts, hydrostatic(depth), BOUNDARY, index, None
+    for pts, k, zone in inlet_parts(case):  # last: their ids follow every other particle's
+        pts = windowed(pts, window)
+        yield pts, hydrostatic(zone.elevation - pts[:, dim - 1]), FLUID, zone_body(case, k), None
 
 
 def build_particles(case):

@@ -21,6 +21,12 @@ import yaml
 from . import atomic_path, remove_partials
 
 FIELDS = ("pos", "vel", "rho", "press", "mass", "kind", "id", "body")
+OPTIONAL = ("zone",)  # written when the run has them: the open boundaries' zone of each particle
+
+
+def fields_of(snap):
+    """The datasets a frame of `snap` holds: FIELDS, and the OPTIONAL ones it carries."""
+    return FIELDS + tuple(key for key in OPTIONAL if key in snap)
 
 
 def write_joined(path, time, parts, counts, like):
@@ -29,7 +35,7 @@ def write_joined(path, time, parts, counts, like):
     with atomic_path(path) as tmp:
         with h5py.File(tmp, "w") as f:
             f.attrs["time"] = time
-            for key in FIELDS:
+            for key in fields_of(like):
                 trailing = like[key].shape[1:]
                 if not sum(counts):
                     f.create_dataset(key, shape=(0,) + trailing, dtype=like[key].dtype)
@@ -80,7 +86,7 @@ class HDF5Writer:
         with atomic_path(self._part(frame, None if single else self.ranks.rank)) as tmp:
             with h5py.File(tmp, "w") as f:
                 f.attrs["time"] = time
-                for key in FIELDS:
+                for key in fields_of(snap):
                     f.create_dataset(key, data=snap[key], compression="gzip", compression_opts=1)
         if not single:
             counts = self.ranks.allgather(len(snap["id"]))  # and every part is complete

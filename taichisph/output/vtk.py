@@ -38,7 +38,7 @@ def write_points(path, points, point_data):
 
 def point_data(snap):
     """What each particle carries into ParaView, in VTK's types (float32, int32)."""
-    return {
+    data = {
         "velocity": as_3d(snap["vel"].astype(np.float32)),
         "speed": np.linalg.norm(snap["vel"], axis=1).astype(np.float32),
         "density": snap["rho"].astype(np.float32),
@@ -48,6 +48,9 @@ def point_data(snap):
         "id": snap["id"].astype(np.int32),
         "body": snap["body"].astype(np.int32),
     }
+    if "zone" in snap:  # open boundaries: 0 water, k + 1 a buffer particle of zone k
+        data["zone"] = snap["zone"].astype(np.int32)
+    return data
 
 
 def write_parallel_index(path, data, pieces):

@@ -19,6 +19,9 @@
   density follows continuity, kept >= rho0 (DBC), or with `physics.boundary: mdbc` the fluid at
   their mirror nodes (sph/boundary/mdbc.py, before the step's first PI).
 - Ghosts (copies of another rank's particles, parallel/domain.py) are left to their owner.
+- A buffer particle of an open boundary (sph/open_boundary.py) moves at the velocity its zone
+  gives it, r^{n+1} = r^n + dt v^n, and keeps the density set there; its zone decides when it
+  joins the water or leaves.
 - Along a periodic axis a particle that leaves through one face comes back through the other.
 - A fluid particle is excluded when it leaves the domain by more than half a particle spacing (past
   the first row of the walls a tank puts dp/2 outside its faces: under mDBC the water comes to
@@ -244,8 +247,9 @@ class Symplectic(Integrator):
             if i < s.n_fluid[None]:
                 self.pos_n[i], self.vel_n[i] = s.pos[i], s.vel[i]
                 s.pos[i] += half * s.vel[i]
-                s.vel[i] += half * (s.acc[i] + g)
-                s.rho[i] += half * s.drho[i]
+                if not s.in_buffer(i):
+                    s.vel[i] += half * (s.acc[i] + g)
+                    s.rho[i] += half * s.drho[i]
             else:
                 self.boundary_density(i, s.rho[i] + half * s.drho[i])
                 self.motions.move(i, self.clock[None] + half)
@@ -263,7 +267,9 @@ class Symplectic(Integrator):
                 continue
             eps = -s.drho[i] / s.rho[i] * dt
             rho = self.rho_n[i] * (2.0 - eps) / (2.0 + eps)
-            if i < s.n_fluid[None]:
+            if s.in_buffer(i):  # at its zone's velocity and density (sph/open_boundary.py)
+                s.pos[i] = self.pos_n[i] + dt * self.vel_n[i]
+            elif i < s.n_fluid[None]:
                 vel = self.vel_n[i] + dt * (s.acc[i] + g)
                 moved = dt * 0.5 * (vel + self.vel_n[i]) + self.shift(i, vel, dt)
                 s.pos[i] = self.pos_n[i] + moved
@@ -307,6 +313,10 @@ class Verlet(Integrator):
             rigid.verlet_step(self.floating, dt, self.failure[None])
         for i in range(self.live_count()):
             if s.is_ghost(i):  # another rank's particle: its owner integrates it
+                continue
+            if s.in_buffer(i):  # at its zone's velocity and density (sph/open_boundary.py)
+                self.vel_prev[i], self.rho_prev[i] = s.vel[i], s.rho[i]
+                s.pos[i] += dt * s.vel[i]
                 continue
             rho_base = s.rho[i] if euler else self.rho_prev[i]
             rho = rho_base + (1.0 if euler else 2.0) * dt * s.drho[i]

@@ -58,7 +58,7 @@ class ParticleField:
 @ti.data_oriented
 class ParticleState:
     def __init__(self, particles, real, shifting=False, capacity=None, ids=None, roles=False,
-                 layout="packed", reference=False, slip=False, fields=()):
+                 layout="packed", reference=False, slip=False, fields=(), zone_bodies=None):
         """`capacity`: slots to allocate (default the particle count); `ids`: the particles'
         ids (default 0..N-1); `roles`: allocate the role field (a multi-process run); `layout`:
         'packed' interleaves (position, density) and (velocity, mass) per particle, the
@@ -67,7 +67,10 @@ class ParticleState:
         particle's place at t = 0 (`pos_ref`, where a moving body's motion starts; bodies/motion.py).
         `slip`: keep the velocity each mDBC wall particle shows the fluid (`wall_vel`, sph/boundary/mdbc.py).
         `fields`: the ParticleFields the models declare (a viscosity's sub-particle stress), each an
-        attribute of its name, zero at the start."""
+        attribute of its name, zero at the start. `zone_bodies`: with open boundaries, the body index
+        of the first zone's particles (geometry/buffers.py): a `zone` field then says, per particle,
+        0 for water and k + 1 for a buffer particle of zone k (sph/open_boundary.py), and the role
+        field is allocated (a particle made in a free slot carries its kind there)."""
         n, dim = particles.n, particles.pos.shape[1]
         capacity = capacity or n
         self.capacity, self.dim, self.real = capacity, dim, real
@@ -90,6 +93,7 @@ class ParticleState:
         if shifting:  # PI output for particle shifting: grad C and div r (Lind et al. 2012)
             self.grad_c = ti.Vector.field(dim, real, cap)
             self.div_r = ti.field(real, cap)
+        roles = roles or zone_bodies is not None
         self.has_roles = roles
         if roles:
             self.role = ti.field(ti.i32, cap)
@@ -100,6 +104,10 @@ class ParticleState:
                         "pid": self.pid, "body": self.body}
         if roles:
             self.carried["role"] = self.role
+        self.has_zones = zone_bodies is not None
+        if self.has_zones:
+            self.zone = ti.field(ti.i32, cap)
+            self.carried["zone"] = self.zone
         if reference:
             self.pos_ref = ti.Vector.field(dim, real, cap)
             self.carried["pos_ref"] = self.pos_ref
@@ -132,6 +140,9 @@ class ParticleState:
             initial[spec.name] = np.zeros((n, spec.components))
         if roles:
             initial["role"] = np.where(particles.kind == BOUNDARY, ROLE_BOUNDARY, 0)
+        if self.has_zones:
+            initial["zone"] = np.where((particles.kind == FLUID) & (particles.body >= zone_bodies),
+                                       particles.body - zone_bodies + 1, 0)
         for name, field in self.carried.items():
             self._fill(field, initial[name], n, order)
         self.excluded.fill(0)
@@ -178,6 +189,15 @@ class ParticleState:
             if self.has_mirror(i):
                 vel = self.wall_vel[i]
         return vel
+
+    @ti.func
+    def in_buffer(self, i):
+        """A buffer particle of an open boundary's zone: it moves at its zone's velocity, which
+        sph/open_boundary.py sets, and keeps the density set there (never without zones)."""
+        buffer = False
+        if ti.static(self.has_zones):
+            buffer = self.zone[i] != 0
+        return buffer
 
     @ti.func
     def is_ghost(self, i):
@@ -253,7 +273,7 @@ class ParticleState:
 
     def snapshot(self, extra=None):
         """Owned particles as numpy arrays, ordered by particle id: pos, vel, rho, mass, kind, id,
-        body, and the fields in `extra` ({name: per-slot field}) under their names."""
+        body, with open boundaries zone (0 water, k + 1 a buffer particle of zone k), and the fields in `extra` ({name: per-slot field}) under their names."""
         n_live, n_fluid = self.counts()
         keep = self.owned()
         pid = self.pid.to_numpy()[:n_live][keep]
@@ -266,5 +286,7 @@ class ParticleState:
         snap = {"pos": live(self.pos), "vel": live(self.vel), "rho": live(self.rho),
                 "mass": live(self.mass), "kind": kind[order], "id": pid[order],
                 "body": live(self.body)}
+        if self.has_zones:
+            snap["zone"] = live(self.zone)
         snap.update({name: live(field) for name, field in (extra or {}).items()})
         return snap

@@ -1,0 +1,233 @@
+"""Open boundaries: inlet and outlet zones (config/open_boundaries.py), after Tafuni et al. 2018
+("A versatile algorithm for the treatment of open boundary conditions in smoothed particle
+hydrodynamics GPU models", Computer Methods in Applied Mechanics and Engineering 342).
+
+A zone's buffer particles are water to their neighbours (they sort with the fluid and PI treats
+them as fluid), but their own state is the zone's: the integrator moves them at their velocity and
+keeps their density (sph/integrate.py). Two passes a step:
+
+- `exchange`, before NL: an inlet particle past its zone's inner face becomes fluid, and a new
+  buffer particle takes its place `layers` dp behind it (its id `layers` C larger,
+  geometry/buffers.py), in the first free slot; a fluid particle behind an outlet's inner face
+  becomes that outlet's buffer particle, and one past the outlet's outer face is freed (the sort drops it, its slot is free again). The sort that follows puts every particle
+  in its place by (cell, x, id), so which thread took which slot leaves no trace.
+- `impose`, after NL and before the first PI: an inlet particle takes the zone's velocity
+  along the flow (uniform or a profile over the vertical), an outlet particle the water's velocity
+  at its mirror image across the inner face (its part along the flow); every buffer particle
+  takes the zone's density: `hydrostatic`, at an inlet rho0 g (elevation - z) through the
+  inverse equation of state, at an outlet the water's density at the mirror image with its
+  pressure shifted by rho0 g (elevation - eta), eta the surface measured just in front of the
+  zone (`held`: the level is held without imposing a pressure profile SPH's water does not have);
+  `constant`, rho0; `extrapolated`, the water's at the mirror image. The values at the mirror
+  image are the first-order consistent fit's over the fluid in front of the face
+  (sph/boundary/mdbc.py's), without their gradients: a gradient extrapolated across the face
+  feeds back on itself (a pressure falling towards an outlet falls further in its buffer, and the
+  channel drains).
+
+The slots never grow: a run holds the capacity planned at its start (driver/particles.py), and a
+zone that would make a particle past it stops the run, naming solver.max_particles.
+"""
+import math
+from dataclasses import dataclass
+
+import taichi as ti
+
+from ..geometry.buffers import flow_axis, inlet_columns, inner_face, inward_normal, layered_points
+from .boundary.mdbc import FirstOrderFit
+
+INLET, OUTLET = 1, 2
+
+
+@dataclass(frozen=True)
+class Zone:
+    """What the kernels need of one zone, as plain numbers (a ti.static loop unrolls over zones)."""
+    value: int            # the zone field's value of its particles (its index + 1)
+    kind: int             # INLET or OUTLET
+    axis: int             # the flow's axis
+    sign: float           # the inward normal's sign along it
+    inner: float          # the inner face's coordinate along the axis
+    thickness: float      # the box's size along the axis
+    lo: tuple             # the box's corners (an outlet takes the water within its lateral bounds)
+    hi: tuple
+    shift: float          # an inlet's recycling distance, layers dp
+    id_step: int          # an inlet's id increment, layers C
+    speed: tuple          # an inlet's (heights, speeds): one pair for a uniform speed
+    density: str
+    elevation: float
+
+
+def zones_of(case):
+    """The case's zones as Zone records."""
+    columns = inlet_columns(case)
+    zones = []
+    for k, z in enumerate(case.open_boundaries):
+        axis, _ = flow_axis(z)
+        normal = inward_normal(z, case.dim)
+        inlet = z.type == "inlet"
+        if inlet and z.speed[0] == "profile":
+            speed = (tuple(z.speed[1]), tuple(z.speed[2]))
+        else:
+            speed = ((0.0,), (z.speed[1] if inlet else 0.0,))
+        zones.append(Zone(k + 1, INLET if inlet else OUTLET, axis, float(normal[axis]), float(inner_face(z)),
+                          float(z.box.max[axis] - z.box.min[axis]), tuple(z.box.min), tuple(z.box.max),
+                          z.layers * case.dp, z.layers * columns, speed, z.density, float(z.elevation)))
+    return zones
+
+
+def planned_capacity(case, n):
+    """Slots for a run of `n` initial particles: solver.max_particles, or n and 1.25 times what the
+    inlets bring in by time.end if nothing left (each column brings speed / dp particles a second)."""
+    if case.solver.max_particles is not None:
+        return case.solver.max_particles
+    inflow, columns = 0.0, 0
+    for z in case.open_boundaries:
+        if z.type == "inlet":
+            count = layered_points(z, case.dp).shape[1]
+            fastest = z.speed[1] if z.speed[0] == "uniform" else max(z.speed[2])
+            inflow += count * fastest / case.dp
+            columns += count
+    return n + int(math.ceil(1.25 * inflow * case.time.end)) + columns
+
+
+@ti.data_oriented
+class OpenBoundaries:
+    def __init__(self, case, state, params, forces):
+        """`forces`: PI (sph/forces.py), whose kernel and neighbour walk the extrapolation shares."""
+        self.state, self.p = state, params
+        self.zones = zones_of(case) if case.open_boundaries else []
+        self.active = bool(self.zones)
+        self.dim = case.dim
+        self.g = max(0.0, -params.gravity[case.dim - 1])
+        self.rho0, self.eos_b, self.gamma = params.rho0, params.eos_b, params.gamma
+        self.overflow = ti.field(ti.i32, ())
+        self.level = ti.field(state.real, max(1, len(self.zones)))  # an outlet's surface in front of it, -1e30 if dry
+        self.reach = 2.0 * params.h
+        self.half_dp = 0.5 * params.dp
+        if any(z.kind == OUTLET or z.density != "constant" for z in self.zones):
+            self.fit = FirstOrderFit(state, forces.kernel, forces.neighbours, True, True)
+
+    def exchange(self):
+        """The first pass (the module's docstring), before NL."""
+        self._exchange(tuple(self.state.carried.values()))
+
+    def overflowed(self):
+        """Whether a zone found no free slot for a new particle (one flag read)."""
+        return bool(self.overflow[None])
+
+    @ti.kernel
+    def _exchange(self, carried: ti.template()):
+        s = self.state
+        for k in range(self.level.shape[0]):
+            self.level[k] = -1e30
+        for i in range(s.n_fluid[None]):
+            if s.is_ghost(i):
+                continue
+            zone, p = s.zone[i], s.pos[i]
+            for z in ti.static(self.zones):
+                depth = (p[z.axis] - z.inner) * z.sign  # > 0 in front of the inner face, in the water
+                if zone == 0 and 0 <= depth < self.reach and self.laterally_inside(p, z):
+                    ti.atomic_max(self.level[z.value - 1], p[self.dim - 1])  # the surface in front
+                if ti.static(z.kind == INLET):
+                    if zone == z.value and depth >= 0:
+                        s.zone[i] = 0
+                        self.spawn(i, z, carried)
+                else:
+                    if zone == 0 and depth < 0 and self.laterally_inside(p, z):
+                        s.zone[i] = z.value
+                        zone = z.value
+                    if zone == z.value and depth <= -z.thickness:
+                        s.excluded[i] = 1  # freed: the sort drops it (not counted as lost water)
+        for _ in range(1):
+            if s.n_live[None] > s.capacity:
+                s.n_live[None] = s.capacity
+                self.overflow[None] = 1
+
+    @ti.func
+    def spawn(self, i, z: ti.template(), carried: ti.template()):
+        """A new buffer particle of inlet z, a copy of particle i `shift` behind it, in a free slot."""
+        s = self.state
+        slot = ti.atomic_add(s.n_live[None], 1)
+        if slot < s.capacity:
+            for field in ti.static(carried):
+                field[slot] = field[i]
+            s.pos[slot][z.axis] -= z.shift * z.sign
+            s.pid[slot] = s.pid[i] + z.id_step
+            s.zone[slot] = z.value
+            s.role[slot] = 0
+            s.excluded[slot] = 0
+
+    @ti.func
+    def laterally_inside(self, p, z: ti.template()):
+        inside = True
+        for a in ti.static(range(self.dim)):
+            if ti.static(a != z.axis):
+                inside = inside and z.lo[a] <= p[a] <= z.hi[a]
+        return inside
+
+    @ti.kernel
+    def impose(self):
+        """The second pass (the module's docstring), after NL and before the first PI."""
+        s = self.state
+        for i in range(s.n_fluid[None]):
+            zone = s.zone[i]
+            if zone == 0 or s.is_ghost(i):
+                continue
+            p = s.pos[i]
+            for z in ti.static(self.zones):
+                if zone == z.value:
+                    rho, vel = s.rho[i], s.vel[i]
+                    if ti.static(z.kind == OUTLET or z.density != "constant"):
+                        rho, vel = self.extrapolated(p, z, rho, vel)
+                    speed = vel[z.axis]  # an outlet's: the water's, along the flow only
+                    if ti.static(z.kind == INLET):
+                        speed = self.speed(p[self.dim - 1], z) * z.sign
+                    s.vel[i] = ti.Vector.unit(self.dim, z.axis, s.real) * speed
+                    if ti.static(z.density == "hydrostatic"):
+                        rho = self.held(rho, z)
+                    elif ti.static(z.density == "constant"):
+                        rho = self.rho0
+                    s.rho[i] = rho
+
+    @ti.func
+    def held(self, rho, z: ti.template()):
+        """An outlet's hydrostatic density: the water's own `rho` at the mirror image, its pressure
+        raised by rho0 g (elevation - eta), eta the surface just in front of the zone (the highest
+        water particle within 2h of its face, plus dp/2), so that a surface above the elevation
+        drains and one below it fills: SPH's own pressure near a free surface and a wall is not
+        rho0 g depth (at 10 particles deep, +20 Pa in the top row, -50 Pa at the floor), and
+        the formula itself would push the water back from the zone."""
+        level = self.level[z.value - 1]
+        if level > -1e29:  # water in front of the zone
+            pressure = self.eos_b * (ti.pow(rho / self.rho0, self.gamma) - 1.0) \
+                + self.rho0 * self.g * (z.elevation - level - self.half_dp)
+            rho = self.rho0 * ti.pow(ti.max(1.0 + pressure / self.eos_b, 0.5), 1.0 / self.gamma)
+        return rho
+
+    @ti.func
+    def speed(self, height, z: ti.template()):
+        """An inlet's speed at `height`: linear between its profile's points, constant beyond."""
+        heights, speeds = ti.static(z.speed)
+        value = speeds[-1]
+        if height < heights[0]:
+            value = speeds[0]
+        for k in ti.static(range(len(heights) - 1)):
+            if heights[k] <= height < heights[k + 1]:
+                value = speeds[k] + (height - heights[k]) / (heights[k + 1] - heights[k]) * (speeds[k + 1] - speeds[k])
+        return value
+
+    @ti.func
+    def hydrostatic(self, depth):
+        """rho from P = rho0 g depth (none above the surface) by the inverse of the Tait equation."""
+        pressure = self.rho0 * self.g * ti.max(depth, 0.0)
+        return self.rho0 * ti.pow(1.0 + pressure / self.eos_b, 1.0 / self.gamma)
+
+    @ti.func
+    def extrapolated(self, p, z: ti.template(), rho, vel):
+        """(density, velocity) of the water at p's mirror image g across zone z's inner face, by
+        the first-order fit over the water in front of the face, without their gradients (the
+        module's docstring); `rho`, `vel` where no water is near."""
+        s = self.state
+        behind = -(p[z.axis] - z.inner) * z.sign
+        normal = ti.Vector.unit(self.dim, z.axis, s.real) * z.sign
+        system = self.fit.system(p + 2.0 * behind * normal, normal, behind)
+        return self.fit.solve(system, ti.Vector.zero(s.real, self.dim), rho, vel)
