@@ -30,6 +30,7 @@ def pytest_runtest_logreport(report):
 # A schedule only; a file missing here runs after them in the collection's order.
 LONGEST_FILES = ["test_waves.py", "test_mpi.py", "test_second_order_waves.py", "test_static_loads.py",
                  "test_hydrostatic.py", "test_floating.py", "test_regression.py", "test_absorption.py",
+                 "test_open_boundaries.py",
                  "test_mdbc.py", "test_mesh.py", "test_dambreak.py"]
 
 

@@ -1,0 +1,178 @@
+"""Open boundaries (sph/open_boundary.py, config/open_boundaries.py): inlets that make water,
+outlets that free it, in fixed slots, with ids that follow from the lattice, and the flows they
+must carry: a steady open channel (cases/open_channel2d.yaml) and plane Poiseuille flow fed by an
+inlet and drained by an outlet (cases/validation/poiseuille_open.yaml).
+"""
+import h5py
+import numpy as np
+import pytest
+
+import yaml
+
+import taichisph as ts
+from taichisph.config.case import case_from_dict
+from taichisph.config.schema import CaseError
+from taichisph.sph.integrate import UnstableRun
+from conftest import case_path
+
+CHANNEL = case_path("open_channel2d.yaml")
+NO_FILES = {"output.vtk": False, "output.hdf5": False, "output.frames": False}
+DP, U, DEPTH, COLUMNS, LAYERS = 0.01, 0.2, 0.1, 10, 4  # the channel's spacing, inflow, depth, inlet lattice
+
+
+def channel(quiet, **overrides):
+    return ts.Simulation(ts.load_case(CHANNEL, {**quiet, **NO_FILES, **overrides}), outputs=False)
+
+
+@pytest.fixture(scope="module")
+def at_one_tenth(tmp_path_factory):
+    """The channel's particles at the start and at t = 0.1 s, and the water excluded by then."""
+    quiet = {"solver.arch": "cpu", "solver.threads": 2, "output.progress_every": 0,
+             "output.dir": str(tmp_path_factory.mktemp("channel"))}
+    sim = channel(quiet)
+    first = sim.particles()
+    sim.run(until=0.1)
+    return first, sim.particles(), sim.excluded
+
+
+def test_inlet_particles_join_the_water_and_new_ones_take_their_place(at_one_tenth):
+    """By t = 0.1 s each inlet column's front particle (x = 0.035 m at 0.2 m/s) has crossed the
+    face at x = 0.04 m twice (t = 0.025 and 0.075 s): 20 new particles, each `layers` dp behind the
+    one it replaces, with the id `layers` C larger, so an id names its column; the buffer keeps
+    its 40 particles on the lattice, and the ids stay unique."""
+    first, p, _ = at_one_tenth
+    base = first["id"].max() + 1 - COLUMNS * LAYERS  # the first inlet particle's id
+    new = p["id"] > first["id"].max()
+    assert new.sum() == 2 * COLUMNS
+    assert len(np.unique(p["id"])) == len(p["id"])
+    inlet = p["zone"] == 1
+    assert inlet.sum() == COLUMNS * LAYERS
+    assert np.all(p["id"][inlet] >= base)
+    column = (p["id"][inlet] - base) % COLUMNS
+    np.testing.assert_allclose(p["pos"][inlet, 1], (column + 0.5) * DP, atol=1e-4 * DP)
+    x = p["pos"][inlet, 0]
+    assert x.min() >= 0 and x.max() < LAYERS * DP
+    np.testing.assert_allclose(np.sort(x)[::COLUMNS], np.sort(x)[COLUMNS - 1::COLUMNS], atol=1e-6)  # whole layers
+    np.testing.assert_allclose(p["vel"][inlet], [[U, 0.0]] * inlet.sum(), rtol=1e-6)
+
+
+def test_an_outlet_frees_the_water_that_leaves(at_one_tenth):
+    """The water past x = 0.96 m becomes the outlet's (zone 2) and is freed at x = 1 m: the
+    particle count stays that of the start while 20 particles come in."""
+    first, p, excluded = at_one_tenth
+    outlet = p["zone"] == 2
+    assert outlet.any() and p["pos"][outlet, 0].min() >= 0.96 - 1e-6 and p["pos"][outlet, 0].max() <= 1.0 + 0.02 * DP
+    assert abs(len(p["id"]) - len(first["id"])) <= 2
+    assert excluded == 0
+
+
+def test_running_out_of_slots_stops_the_run_naming_the_key(quiet):
+    sim = channel(quiet, **{"solver.max_particles": 1305})
+    with pytest.raises(UnstableRun, match=r"solver\.max_particles"):
+        sim.run(until=0.1)
+
+
+@pytest.mark.parametrize("change, key, expected", [
+    ({"open_boundaries.0.box.max": [0.045, 0.1]}, "open_boundaries[0].box", "whole number of dp"),
+    ({"open_boundaries.0.box.max": [0.02, 0.1]}, "open_boundaries[0].box", "kernel support"),
+    ({"open_boundaries.0.velocity": -0.1}, "open_boundaries[0].velocity", "> 0"),
+    ({"open_boundaries.0.velocity": {"profile": [[0.1, 0.2], [0.0, 0.1]]}}, "open_boundaries[0].velocity.profile",
+     "increasing"),
+    ({"open_boundaries.1.velocity": 0.2}, "open_boundaries[1].velocity", "no velocity at an outlet"),
+    ({"open_boundaries.1.box.min": [0.02, 0]}, "open_boundaries[1].box", "does not overlap"),
+    ({"open_boundaries.0.box.min": [0, -0.02]}, "open_boundaries[0].box", "inside the domain"),
+    ({"open_boundaries.0.flow": "+z"}, "open_boundaries[0].flow", "2D case"),
+    ({"solver.neighbour_list": "verlet"}, "solver.neighbour_list", "cells with open_boundaries"),
+])
+def test_zones_are_checked_before_any_work(change, key, expected):
+    with pytest.raises(CaseError) as error:
+        ts.load_case(CHANNEL, change)
+    assert error.value.path == key and expected in error.value.expected
+
+
+def test_a_zone_inside_a_wall_is_refused():
+    with open(CHANNEL) as f:
+        raw = yaml.safe_load(f)
+    raw["geometry"].append({"boundary": {"box": {"min": [0.01, 0.03], "max": [0.03, 0.05]}}})
+    with pytest.raises(CaseError, match=r"geometry\[2\]'s box lies in it") as error:
+        case_from_dict(raw)
+    assert error.value.path == "open_boundaries[0].box"
+
+
+@pytest.mark.slow
+def test_an_open_channel_stays_steady(quiet):
+    """Uniform flow, 0.1 m deep at 0.2 m/s, 0.5 to 2.5 s: what comes in goes out (the count of
+    water particles changes by under 1 % of the 400 that enter), the depth halfway stays within
+    1 % of 0.1 m and the speed there within 3 % of 0.2 m/s in every row of particles."""
+    sim = channel(quiet)
+    sim.run(until=0.5)
+    n_start = len(sim.particles()["id"])
+    for t in (1.0, 1.5, 2.0, 2.5):
+        sim.run(until=t)
+        p = sim.particles()
+        water = (p["kind"] == 0) & (p["zone"] == 0)
+        mid = water & (np.abs(p["pos"][:, 0] - 0.5) < 0.05)
+        assert abs(len(p["id"]) - n_start) <= 0.01 * 2.0 * U / DP * COLUMNS, t
+        assert abs(p["pos"][mid, 1].max() + DP / 2 - DEPTH) <= 0.01 * DEPTH, t
+        rows = np.round(p["pos"][mid, 1] / DP - 0.5).astype(int)
+        profile = np.bincount(rows, p["vel"][mid, 0]) / np.bincount(rows)  # the mean speed of each row
+        np.testing.assert_allclose(profile, U, rtol=0.03, err_msg=f"t = {t}")
+    assert sim.excluded == 0
+
+
+@pytest.mark.slow
+def test_an_open_channel_resumes_to_the_same_bits(quiet, tmp_path):
+    """0 -> 0.1 s whole against 0 -> 0.05 s and a resume: particles made and freed on both sides
+    of the checkpoint, whose arrays hold the zones' state."""
+    def frame(out):
+        with h5py.File(out / "open_channel2d.h5") as f:
+            last = f["frames"][sorted(f["frames"])[-1]]
+            arrays = {k: last[k][()] for k in ("pos", "vel", "rho", "id", "zone")}
+        order = np.argsort(arrays["id"])
+        return {k: v[order] for k, v in arrays.items()}
+
+    runs = {}
+    for name in ("whole", "half"):
+        runs[name] = ts.load_case(CHANNEL, {**quiet, "output.vtk": False, "output.frames": False,
+                                            "output.dir": str(tmp_path / name), "time.output_every": 0.025})
+    ts.Simulation(runs["whole"]).run(until=0.1)
+    ts.Simulation(runs["half"]).run(until=0.05)
+    ts.Simulation(runs["half"], resume=True).run(until=0.1)
+    a, b = frame(tmp_path / "whole"), frame(tmp_path / "half")
+    assert (a["id"] > 1299).sum() == 2 * COLUMNS  # a crossing per column before the checkpoint, one after
+    for key in a:
+        np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+
+
+@pytest.mark.slow
+def test_poiseuille_flow_through_an_inlet_and_an_outlet(quiet):
+    """Uniform inflow U = 0.01 m/s between no-slip plates H = 20 mm apart (Re = 1): halfway
+    along, the profile averaged over 1.0-1.3 s is 6 U (y/H)(1 - y/H) within 3 % of its peak
+    (the mDBC no-slip walls put the plates at their faces), and it carries U H within 2 %."""
+    case = ts.load_case(case_path("validation/poiseuille_open.yaml"), quiet)
+    sim = ts.Simulation(case, outputs=False)
+    height, speed = 0.02, 0.01
+    profiles = []
+    for t in np.arange(1.0, 1.3 + 1e-9, 0.05):
+        sim.run(until=t)
+        p = sim.particles()
+        water = (p["kind"] == 0) & (np.abs(p["pos"][:, 0] - 0.05) < 0.005)
+        rows = np.round(p["pos"][water, 1] / case.dp - 0.5).astype(int)
+        profiles.append(np.bincount(rows, p["vel"][water, 0]) / np.bincount(rows))
+    u = np.mean(profiles, axis=0)
+    y = (np.arange(len(u)) + 0.5) * case.dp
+    exact = 6 * speed * (y / height) * (1 - y / height)
+    assert np.abs(u - exact).max() <= 0.03 * 1.5 * speed
+    assert abs(u.mean() / speed - 1) <= 0.02
+
+
+def test_zones_over_several_ranks_stop_before_the_build():
+    """Not built yet: a rank of a multi-process run refuses the case, naming the key, before it
+    makes a particle (the communicator is not touched)."""
+    from taichisph.driver.particles import partition
+    from taichisph.sph.params import params_from_case
+
+    case = ts.load_case(CHANNEL)
+    with pytest.raises(CaseError, match="several ranks") as error:
+        partition(object(), case, params_from_case(case), None)
+    assert error.value.path == "open_boundaries"
