@@ -6,12 +6,14 @@
 # Fourtakas' density diffusion: Molteni's would smooth the hydrostatic density of the water that
 # has been in the channel longest, against the buffers' (by 4 s the speed is 3 % off and a drift
 # grows). docs/open_boundaries.md says how to set zones up and what accuracy to expect.
-# About 1,300 particles: some 10 seconds on 2 cores per simulated second.
+# coefsound 10: c0 = 9.9 m/s, 50 times the flow and 10 times the long waves' speed (the water's
+# density varies by 1 %); the same channel at coefsound 20 holds as well and takes twice as long.
+# About 1,300 particles: some 12 seconds on 2 cores per simulated second.
 name: open_channel2d
 dim: 2
 dp: 0.01
 domain: {min: [0, 0], max: [1.0, 0.3]}
-physics: {gravity: [0, -9.81], hswl: 0.1, boundary: mdbc, wall_velocity: free_slip,
+physics: {gravity: [0, -9.81], hswl: 0.1, coefsound: 10, boundary: mdbc, wall_velocity: free_slip,
           viscosity: {type: artificial, alpha: 0.01}, density_diffusion: {type: fourtakas, delta: 0.1}}
 time: {end: 4.0, output_every: 0.1, gauge_every: 0.02}
 geometry:
