@@ -75,7 +75,7 @@ def cmd_check(args):
     print(f"{case.name}: valid; {p.n} particles ({p.n_fluid} fluid, {p.n - p.n_fluid} boundary), "
           f"h = {smoothing_length(case):.4g} m, c0 = {sound_speed(case):.4g} m/s")
     if case.open_boundaries:
-        _print_zones(case, p.n)
+        _print_zones(case, p.n, p.n_fluid)
     if args.preview:
         import numpy as np
 
@@ -90,7 +90,7 @@ def cmd_check(args):
               f"the boundary particles' outward normal and density")
 
 
-def _print_zones(case, n):
+def _print_zones(case, n, n_fluid):
     """`check`'s lines for the open boundaries: each zone, and the particle slots planned."""
     from .geometry.buffers import layered_points
     from .sph.open_boundary import planned_capacity
@@ -102,8 +102,9 @@ def _print_zones(case, n):
             columns = layered_points(zone, case.dp).shape[1]
             line += f", {columns} columns x {zone.layers} layers, speed {zone.velocity}"
         print(line)
-    source = "solver.max_particles" if case.solver.max_particles else "the inlets' inflow to time.end, x 1.25"
-    print(f"  particle slots: {planned_capacity(case, n)} ({source})")
+    source = ("solver.max_particles" if case.solver.max_particles
+              else "the inlets' inflow to time.end x 1.25, or what the domain holds")
+    print(f"  particle slots: {planned_capacity(case, n, n_fluid)} ({source})")
 
 
 def cmd_movie(args):

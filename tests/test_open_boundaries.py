@@ -176,3 +176,14 @@ def test_zones_over_several_ranks_stop_before_the_build():
     with pytest.raises(CaseError, match="several ranks") as error:
         partition(object(), case, params_from_case(case), None)
     assert error.value.path == "open_boundaries"
+
+
+def test_the_slots_planned_cover_the_inflow_up_to_what_the_domain_holds():
+    """1,300 particles and 200 a second for 4 s, x 1.25, with the 40 buffer particles; for 100 s
+    that would be 26,340, past what the 1 m x 0.3 m domain holds: its 300 wall particles, 1.1 x
+    3,000 lattice cells of water and the buffers."""
+    from taichisph.sph.open_boundary import planned_capacity
+
+    assert planned_capacity(ts.load_case(CHANNEL), 1300, 1000) == 1300 + 1000 + 40
+    assert planned_capacity(ts.load_case(CHANNEL, {"time.end": 100.0}), 1300, 1000) == 300 + 3300 + 40
+    assert planned_capacity(ts.load_case(CHANNEL, {"solver.max_particles": 5000}), 1300, 1000) == 5000

@@ -153,7 +153,8 @@ SCHEMA = Section({
         }, default={}, doc="particle shifting"),
         "max_particles": Number(None, low=1, integer=True,
                                 doc="particle slots with open_boundaries; default the initial particles and "
-                                    "1.25 times what the inlets bring in by time.end (none leaving)"),
+                                    "1.25 times what the inlets bring in by time.end (none leaving), at most "
+                                    "what the domain holds"),
         "max_excluded": Number(0.05, low=0, high=1, doc="fraction of the fluid that may be excluded "
                                                        "before the run stops as unstable"),
     }, default={}, doc="numerical settings"),

@@ -28,7 +28,7 @@ def partition(comm, case, params, real):
         particles = build_particles(case)
         summary = BuildSummary.of(case, particles)
         grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
-        capacity = planned_capacity(case, particles.n)
+        capacity = planned_capacity(case, particles.n, particles.n_fluid)
         return ParticleState(particles, real, capacity=capacity, **options), None, summary, grid
     if case.open_boundaries:
         raise CaseError("open_boundaries", f"{len(case.open_boundaries)} zones",

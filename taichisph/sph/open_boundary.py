@@ -74,19 +74,24 @@ def zones_of(case):
     return zones
 
 
-def planned_capacity(case, n):
-    """Slots for a run of `n` initial particles: solver.max_particles, or n and 1.25 times what the
-    inlets bring in by time.end if nothing left (each column brings speed / dp particles a second)."""
+def planned_capacity(case, n, n_fluid):
+    """Slots for a run of `n` initial particles (`n_fluid` of them water): solver.max_particles,
+    or n and 1.25 times what the inlets bring in by time.end if nothing left (each column brings
+    speed / dp particles a second), but no more than the domain holds: its walls and 1.1 times
+    its volume over dp^dim (water past the domain is excluded), with the buffers."""
     if case.solver.max_particles is not None:
         return case.solver.max_particles
-    inflow, columns = 0.0, 0
+    inflow, buffers = 0.0, 0
     for z in case.open_boundaries:
         if z.type == "inlet":
             count = layered_points(z, case.dp).shape[1]
             fastest = z.speed[1] if z.speed[0] == "uniform" else max(z.speed[2])
             inflow += count * fastest / case.dp
-            columns += count
-    return n + int(math.ceil(1.25 * inflow * case.time.end)) + columns
+            buffers += count * z.layers
+    plan = n + int(math.ceil(1.25 * inflow * case.time.end)) + buffers
+    volume = math.prod(round((hi - lo) / case.dp, 6) for lo, hi in zip(case.domain.min, case.domain.max))
+    full = n - n_fluid + int(math.ceil(round(1.1 * volume, 6))) + buffers
+    return max(n, min(plan, full))
 
 
 @ti.data_oriented
