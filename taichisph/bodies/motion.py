@@ -27,6 +27,7 @@ import math
 import numpy as np
 import taichi as ti
 
+from ..sph.series import Series
 from ..theory import waves
 
 
@@ -102,28 +103,12 @@ class Table(Segment):
     def __init__(self, spec, dim):
         super().__init__(spec, dim)
         self.rotates = spec.of == "angle"
-        self.n = len(spec.times)
         values = np.asarray(spec.values, dtype=np.float64)
-        values = values - values[0]
-        self.times = ti.field(ti.f64, self.n)
-        self.times.from_numpy(np.asarray(spec.times, dtype=np.float64))
-        self.values = ti.Vector.field(values.shape[1], ti.f64, self.n)
-        self.values.from_numpy(values)
+        self.series = Series(spec.times, values - values[0])
 
     @ti.func
     def law(self, tau):
-        t = self.start + tau
-        lo, hi = 0, self.n - 1
-        while hi - lo > 1:  # the row interval that holds t
-            mid = (lo + hi) // 2
-            if self.times[mid] <= t:
-                lo = mid
-            else:
-                hi = mid
-        span = self.times[hi] - self.times[lo]
-        w = ti.min(ti.max((t - self.times[lo]) / span, 0.0), 1.0)
-        value = self.values[lo] * (1.0 - w) + self.values[hi] * w
-        slope = (self.values[hi] - self.values[lo]) / span
+        value, slope = self.series.at(self.start + tau)
         d = ti.Vector.zero(ti.f64, self.dim)
         v = ti.Vector.zero(ti.f64, self.dim)
         angle, omega = ti.cast(0.0, ti.f64), ti.cast(0.0, ti.f64)

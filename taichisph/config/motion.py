@@ -10,11 +10,9 @@ is read here, so that a missing or unordered file stops the run before any work.
 from __future__ import annotations
 
 import math
-import os
-
-import numpy as np
 
 from ..theory import waves
+from .series import read_series
 from .schema import CaseError, Choice, Flag, ListOf, Number, Raw, Section, Vector, _join
 
 ROTATIONS = ("rotation", "flap", "flap_spectrum", "flap_focused")
@@ -210,29 +208,8 @@ def _axis(m, path, ctx):
 
 def _read_table(m, path, ctx, case_dir):
     """(times, values (n, columns)) of a motion table; columns = dim for displacements, 1 for angles."""
-    file = m.file if isinstance(m.file, str) else None
-    full = os.path.join(case_dir, file) if file and not os.path.isabs(file) else file
-    if full is None or not os.path.isfile(full):
-        raise CaseError(path, m.file, "an existing CSV file (relative to the case file)")
     columns = ctx["dim"] if m.of == "displacement" else 1
-    rows = []
-    with open(full) as f:
-        for line in f:
-            cells = [c.strip() for c in line.split(",")]
-            if not line.strip() or line.lstrip().startswith("#"):
-                continue
-            try:
-                rows.append([float(c) for c in cells])
-            except ValueError:
-                if rows:
-                    raise CaseError(path, m.file, f"numbers on every line after the header (line {line.strip()!r})")
-    data = np.array(rows, dtype=np.float64)
-    if data.ndim != 2 or data.shape[0] < 2 or data.shape[1] != 1 + columns or not np.all(np.isfinite(data)):
-        raise CaseError(path, m.file, f"at least 2 rows of {1 + columns} finite numbers (time and "
-                                      f"{'the displacement' if columns > 1 else 'the angle'})")
-    if np.any(np.diff(data[:, 0]) <= 0):
-        raise CaseError(path, m.file, "times that increase from row to row")
-    return data[:, 0], data[:, 1:]
+    return read_series(m.file, path, case_dir, columns, "the displacement" if columns > 1 else "the angle")
 
 
 def check_wavemaker_depth(body, fluids, dp):

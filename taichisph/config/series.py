@@ -1,0 +1,34 @@
+"""Time series read from CSV files at check time (a motion's table, an inlet's speed): a header
+line, then rows of numbers, time first; a missing or malformed file stops the run before any work,
+naming the key."""
+import os
+
+import numpy as np
+
+from .schema import CaseError
+
+
+def read_series(file, path, case_dir, columns, what):
+    """(times, values (n, columns)) of the CSV `file` (relative to `case_dir`), at key `path`;
+    `what` names the value columns in the error ('the angle')."""
+    name = file if isinstance(file, str) else None
+    full = os.path.join(case_dir, name) if name and not os.path.isabs(name) else name
+    if full is None or not os.path.isfile(full):
+        raise CaseError(path, file, "an existing CSV file (relative to the case file)")
+    rows = []
+    with open(full) as f:
+        for line in f:
+            cells = [c.strip() for c in line.split(",")]
+            if not line.strip() or line.lstrip().startswith("#"):
+                continue
+            try:
+                rows.append([float(c) for c in cells])
+            except ValueError:
+                if rows:
+                    raise CaseError(path, file, f"numbers on every line after the header (line {line.strip()!r})")
+    data = np.array(rows, dtype=np.float64)
+    if data.ndim != 2 or data.shape[0] < 2 or data.shape[1] != 1 + columns or not np.all(np.isfinite(data)):
+        raise CaseError(path, file, f"at least 2 rows of {1 + columns} finite numbers (time and {what})")
+    if np.any(np.diff(data[:, 0]) <= 0):
+        raise CaseError(path, file, "times that increase from row to row")
+    return data[:, 0], data[:, 1:]
