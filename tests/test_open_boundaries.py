@@ -66,6 +66,29 @@ def test_an_outlet_frees_the_water_that_leaves(at_one_tenth):
     assert excluded == 0
 
 
+def test_an_inlet_speed_from_a_series_moves_the_buffer_by_its_integral(quiet, tmp_path):
+    """A speed ramped from 0 to 0.2 m/s over 0.1 s, then held (a CSV series): the buffer has moved
+    d(t) = t^2 by 0.1 s and 0.01 + 0.2 (t - 0.1) m after, so at 0.05 s no particle has crossed (its
+    front layer at 0.035 + 0.0025 m, moving at 0.1 m/s) and by 0.15 s two per column have (at
+    d = 0.005 and 0.015 m: 0.071 and 0.125 s), each to within the lag of a step."""
+    series = tmp_path / "speed.csv"
+    series.write_text("time, speed\n0, 0\n0.1, 0.2\n1.0, 0.2\n")
+    sim = channel(quiet, **{"open_boundaries.0.velocity": {"series": str(series)},
+                            "geometry.0.fluid.velocity": [0.0, 0.0]})
+    n0 = len(sim.particles()["id"])
+    sim.run(until=0.05)
+    p = sim.particles()
+    inlet = p["zone"] == 1
+    assert p["id"].max() == n0 - 1
+    t = sim.time  # the first step past 0.05 s; the speed is the series' at the step's start
+    np.testing.assert_allclose(p["vel"][inlet, 0], 2 * t, rtol=0.01)
+    np.testing.assert_allclose(p["pos"][inlet, 0].max(), 0.035 + t ** 2, atol=0.01 * DP)
+    sim.run(until=0.15)
+    p = sim.particles()
+    assert (p["id"] >= n0).sum() == 2 * COLUMNS
+    np.testing.assert_allclose(p["vel"][p["zone"] == 1, 0], U, rtol=1e-6)
+
+
 def test_running_out_of_slots_stops_the_run_naming_the_key(quiet):
     sim = channel(quiet, **{"solver.max_particles": 1305})
     with pytest.raises(UnstableRun, match=r"solver\.max_particles"):
@@ -79,6 +102,8 @@ def test_running_out_of_slots_stops_the_run_naming_the_key(quiet):
     ({"open_boundaries.0.velocity": {"profile": [[0.1, 0.2], [0.0, 0.1]]}}, "open_boundaries[0].velocity.profile",
      "increasing"),
     ({"open_boundaries.1.velocity": 0.2}, "open_boundaries[1].velocity", "no velocity at an outlet"),
+    ({"open_boundaries.0.velocity": {"series": "missing.csv"}}, "open_boundaries[0].velocity.series",
+     "an existing CSV file"),
     ({"open_boundaries.1.box.min": [0.02, 0]}, "open_boundaries[1].box", "does not overlap"),
     ({"open_boundaries.0.box.min": [0, -0.02]}, "open_boundaries[0].box", "inside the domain"),
     ({"open_boundaries.0.flow": "+z"}, "open_boundaries[0].flow", "2D case"),

@@ -275,6 +275,7 @@ def case_from_dict(raw, overrides=None, source="<dict>"):
                      for i, entry in enumerate(case.geometry)]
     _check_gauges(case, ctx)
     _check_consistency(case)
+    check_open_boundaries(case, 2 * smoothing_length(case), ctx["case_dir"])
     return case
 
 
@@ -425,7 +426,6 @@ def _check_consistency(case):
                                   and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in scale)
                                   and scale[0] < scale[1]):
         raise CaseError("output.frame_range", scale, "[low, high] with low < high")
-    check_open_boundaries(case, 2 * smoothing_length(case))
     for k, zone in enumerate(case.damping):
         if zone.to == getattr(zone, "from"):
             raise CaseError(f"damping[{k}].to", zone.to, "a point other than 'from'")

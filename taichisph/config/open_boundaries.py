@@ -18,6 +18,7 @@ import numpy as np
 from ..geometry.buffers import flow_axis
 from ..geometry.shapes import lattice
 from .schema import Box, CaseError, Choice, ListOf, Number, Raw, Section, Text, _join
+from .series import read_series
 
 FLOWS = ("+x", "-x", "+y", "-y", "+z", "-z")
 DENSITIES = ("hydrostatic", "extrapolated", "constant")
@@ -29,9 +30,11 @@ OPEN_BOUNDARY = Section({
                    "thickness along the flow a whole number of dp and at least the kernel support 2h"),
     "flow": Choice(FLOWS, doc="the direction the water flows through the zone: into the domain at an "
                               "inlet, out of it at an outlet"),
-    "velocity": Raw(None, values="a number, or `{profile: [[height, speed], ...]}`",
-                    doc="inlet: the speed along `flow` [m/s], one number or a profile over the vertical "
-                        "coordinate (linear between the points, constant beyond them); outlet: none, a "
+    "velocity": Raw(None, values="a number, `{profile: [[height, speed], ...]}` or `{series: file.csv}`",
+                    doc="inlet: the speed along `flow` [m/s], one number, a profile over the vertical "
+                        "coordinate (linear between the points, constant beyond them), or a series in time "
+                        "(a CSV file of time, speed after a header line; linear between rows, held beyond "
+                        "them); outlet: none, a "
                         "buffer particle takes the water's velocity at its mirror image across the inner face"),
     "density": Choice(DENSITIES, "hydrostatic",
                       doc="the buffer particles' density: hydrostatic holds the surface at `elevation` (an "
@@ -45,9 +48,10 @@ OPEN_BOUNDARY = Section({
 OPEN_BOUNDARY_LIST = ListOf(OPEN_BOUNDARY, default=[], doc="zones where water enters or leaves the domain")
 
 
-def check_open_boundaries(case, support):
+def check_open_boundaries(case, support, case_dir):
     """The zones against each other, the domain, the geometry and the solver; `support` is the
-    kernel's 2h. Sets each zone's `path`, `layers` (an inlet's thickness in dp) and `elevation`."""
+    kernel's 2h, `case_dir` where a speed series' file is found. Sets each zone's `path`, `layers`
+    (an inlet's thickness in dp), `speed` (an inlet's) and `elevation`."""
     zones, dim, dp = case.open_boundaries, case.dim, case.dp
     lo, hi = case.domain.min, case.domain.max
     for k, zone in enumerate(zones):
@@ -67,7 +71,7 @@ def check_open_boundaries(case, support):
                 raise CaseError(_join(path, "box"), vars(zone.box),
                                 f"a thickness along {zone.flow} that is a whole number of dp ({thickness:g} m "
                                 f"is {thickness / dp:.4f} dp)")
-            zone.speed = _speed(zone.velocity, _join(path, "velocity"), dim)
+            zone.speed = _speed(zone.velocity, _join(path, "velocity"), case_dir)
         elif zone.velocity is not None:
             raise CaseError(_join(path, "velocity"), zone.velocity,
                             "no velocity at an outlet (it comes from the water in front of it)")
@@ -97,8 +101,9 @@ def check_open_boundaries(case, support):
                         "cells with open_boundaries (the particles change every step)")
 
 
-def _speed(value, path, dim):
-    """An inlet's `velocity` as ('uniform', speed) or ('profile', heights, speeds)."""
+def _speed(value, path, case_dir):
+    """An inlet's `velocity` as ('uniform', speed), ('profile', heights, speeds) or ('series',
+    times, speeds)."""
     if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
         if value <= 0:
             raise CaseError(path, value, "a speed > 0 along the zone's flow (into the domain)")
@@ -118,4 +123,10 @@ def _speed(value, path, dim):
         if min(speeds) < 0:
             raise CaseError(_join(path, "profile"), table, "speeds >= 0 along the zone's flow")
         return ("profile", heights, speeds)
-    raise CaseError(path, value, "a speed [m/s] or {profile: [[height, speed], ...]} (an inlet needs one)")
+    if isinstance(value, dict) and list(value) == ["series"]:
+        times, speeds = read_series(value["series"], _join(path, "series"), case_dir, 1, "the speed [m/s]")
+        if speeds.min() < 0:
+            raise CaseError(_join(path, "series"), value["series"], "speeds >= 0 along the zone's flow")
+        return ("series", times.tolist(), speeds[:, 0].tolist())
+    raise CaseError(path, value, "a speed [m/s], {profile: [[height, speed], ...]} or {series: file.csv} "
+                                 "(an inlet needs one)")

@@ -74,7 +74,7 @@ class Solver:
                                   self.verlet, self.floating)
         self.body_loads = BodyLoads(self.state, list(self.body_names), len(case.geometry))
         self.walls = WALL_MODELS[case.physics.boundary].wall_pass(self.state, self.forces, self.integrator)
-        self.open = OpenBoundaries(case, self.state, self.params, self.forces)
+        self.open = OpenBoundaries(case, self.state, self.params, self.forces, self.integrator.clock)
         self.domain = make_domain(self.comm, self.plan, case, self.state, self.grid, self.forces, self.verlet,
                                   self.integrator)
         self.gauges, points, normals = make_gauges(case)

@@ -12,7 +12,8 @@ keeps their density (sph/integrate.py). Two passes a step:
   becomes that outlet's buffer particle, and one past the outlet's outer face is freed (the sort drops it, its slot is free again). The sort that follows puts every particle
   in its place by (cell, x, id), so which thread took which slot leaves no trace.
 - `impose`, after NL and before the first PI: an inlet particle takes the zone's velocity
-  along the flow (uniform or a profile over the vertical), an outlet particle the water's velocity
+  along the flow (uniform, a profile over the vertical, or a series in time read at the step's
+  start), an outlet particle the water's velocity
   at its mirror image across the inner face (its part along the flow); every buffer particle
   takes the zone's density: `hydrostatic`, at an inlet rho0 g (elevation - z) through the
   inverse equation of state, at an outlet the water's density at the mirror image with its
@@ -30,10 +31,12 @@ zone that would make a particle past it stops the run, naming solver.max_particl
 import math
 from dataclasses import dataclass
 
+import numpy as np
 import taichi as ti
 
 from ..geometry.buffers import flow_axis, inlet_columns, inner_face, inward_normal, layered_points
 from .boundary.mdbc import FirstOrderFit
+from .series import Series
 
 INLET, OUTLET = 1, 2
 
@@ -54,6 +57,11 @@ class Zone:
     speed: tuple          # an inlet's (heights, speeds): one pair for a uniform speed
     density: str
     elevation: float
+    series: object = None  # an inlet's speed in time (sph/series.py), or None
+
+    @property
+    def timed(self):
+        return self.series is not None
 
 
 def zones_of(case):
@@ -64,13 +72,16 @@ def zones_of(case):
         axis, _ = flow_axis(z)
         normal = inward_normal(z, case.dim)
         inlet = z.type == "inlet"
+        series = None
         if inlet and z.speed[0] == "profile":
             speed = (tuple(z.speed[1]), tuple(z.speed[2]))
         else:
-            speed = ((0.0,), (z.speed[1] if inlet else 0.0,))
+            speed = ((0.0,), (z.speed[1] if inlet and z.speed[0] == "uniform" else 0.0,))
+        if inlet and z.speed[0] == "series":
+            series = Series(z.speed[1], np.asarray(z.speed[2])[:, None])
         zones.append(Zone(k + 1, INLET if inlet else OUTLET, axis, float(normal[axis]), float(inner_face(z)),
                           float(z.box.max[axis] - z.box.min[axis]), tuple(z.box.min), tuple(z.box.max),
-                          z.layers * case.dp, z.layers * columns, speed, z.density, float(z.elevation)))
+                          z.layers * case.dp, z.layers * columns, speed, z.density, float(z.elevation), series))
     return zones
 
 
@@ -96,9 +107,10 @@ def planned_capacity(case, n, n_fluid):
 
 @ti.data_oriented
 class OpenBoundaries:
-    def __init__(self, case, state, params, forces):
-        """`forces`: PI (sph/forces.py), whose kernel and neighbour walk the extrapolation shares."""
-        self.state, self.p = state, params
+    def __init__(self, case, state, params, forces, clock):
+        """`forces`: PI (sph/forces.py), whose kernel and neighbour walk the extrapolation shares;
+        `clock`: the simulated time on the device (an inlet's speed series is read at it)."""
+        self.state, self.p, self.clock = state, params, clock
         self.zones = zones_of(case) if case.open_boundaries else []
         self.active = bool(self.zones)
         self.dim = case.dim
@@ -186,6 +198,9 @@ class OpenBoundaries:
                     speed = vel[z.axis]  # an outlet's: the water's, along the flow only
                     if ti.static(z.kind == INLET):
                         speed = self.speed(p[self.dim - 1], z) * z.sign
+                        if ti.static(z.timed):
+                            value, _ = z.series.at(self.clock[None])
+                            speed = ti.cast(value[0], s.real) * z.sign
                     s.vel[i] = ti.Vector.unit(self.dim, z.axis, s.real) * speed
                     if ti.static(z.density == "hydrostatic"):
                         rho = self.held(rho, z)
