@@ -13,7 +13,7 @@ import taichisph as ts
 from taichisph.config.case import case_from_dict
 from taichisph.config.schema import CaseError
 from taichisph.sph.integrate import UnstableRun
-from conftest import case_path
+from conftest import case_path, taichisph_cli
 
 CHANNEL = case_path("open_channel2d.yaml")
 NO_FILES = {"output.vtk": False, "output.hdf5": False, "output.frames": False}
@@ -191,16 +191,29 @@ def test_poiseuille_flow_through_an_inlet_and_an_outlet(quiet):
     assert abs(u.mean() / speed - 1) <= 0.02
 
 
-def test_zones_over_several_ranks_stop_before_the_build():
-    """Not built yet: a rank of a multi-process run refuses the case, naming the key, before it
-    makes a particle (the communicator is not touched)."""
-    from taichisph.driver.particles import partition
-    from taichisph.sph.params import params_from_case
-
-    case = ts.load_case(CHANNEL)
-    with pytest.raises(CaseError, match="several ranks") as error:
-        partition(object(), case, params_from_case(case), None)
-    assert error.value.path == "open_boundaries"
+@pytest.mark.slow
+def test_two_ranks_give_the_bits_of_one(tmp_path):
+    """The channel to 0.1 s on two ranks, cut across the flow halfway: water made at the inlet on
+    rank 0, freed at the outlet on rank 1, migrating between them; the particles bit for bit those
+    of one process. (No slab face crosses a zone here: the level's maximum over ranks and the
+    buffers' ghost refresh are exercised, not tested.)"""
+    out = tmp_path / "two"
+    run = taichisph_cli("run", CHANNEL, "--end", "0.1", "--ranks", "2", "--set", f"output.dir={out}",
+                        "--set", "output.vtk=false", "--set", "output.frames=false", "--set", "time.output_every=0.1",
+                        "--set", "parallel.balance=none", "--set", "solver.threads=1", timeout=300)
+    assert run.returncode == 0, run.stderr
+    with h5py.File(out / "open_channel2d.h5") as f:
+        last = f["frames"][sorted(f["frames"])[-1]]
+        two = {k: last[k][()] for k in ("pos", "vel", "rho", "id", "zone")}
+    order = np.argsort(two["id"])
+    two = {k: v[order] for k, v in two.items()}
+    sim = channel({"solver.arch": "cpu", "solver.threads": 1, "output.progress_every": 0,
+                   "output.dir": str(tmp_path / "one")})
+    sim.run(until=0.1)
+    one = sim.particles()
+    assert (one["id"] > 1299).sum() == 2 * COLUMNS
+    for key in two:
+        np.testing.assert_array_equal(two[key], one[key], err_msg=key)
 
 
 def test_the_slots_planned_cover_the_inflow_up_to_what_the_domain_holds():

@@ -2,8 +2,7 @@
 rank's slab of them, built without holding the others (parallel/build.py, parallel/slabs.py)."""
 import numpy as np
 
-from ..config.schema import CaseError
-from ..geometry.buffers import zone_body
+from ..geometry.buffers import zone_body, zone_thickness
 from ..geometry.particles import build_particles
 from ..geometry.roles import moves
 from ..parallel.build import BuildSummary, Census
@@ -30,13 +29,11 @@ def partition(comm, case, params, real):
         grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
         capacity = planned_capacity(case, particles.n, particles.n_fluid)
         return ParticleState(particles, real, capacity=capacity, **options), None, summary, grid
-    if case.open_boundaries:
-        raise CaseError("open_boundaries", f"{len(case.open_boundaries)} zones",
-                        "a run on one process: open boundaries over several ranks are not built yet")
     census = Census(case, slab_axis(case))
     summary, walls = census.summary, census.wall_offsets
     grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
     mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
+    mirrors = max([mirrors] + [2 * zone_thickness(z) for z in case.open_boundaries])  # a buffer's mirror images
     plan = plan_slabs(case, params.h, comm.Get_size(), census.axis, census.coords, census.fluid, *grid,
                       mirror_reach=mirrors)
     particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))

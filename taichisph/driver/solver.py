@@ -274,11 +274,13 @@ class Solver:
         if self.open.active:
             with self.timers("SU"):
                 self.open.exchange()  # water in and out of the zones, before the sort
+                self.domain.max_field(self.open.level)  # the surfaces in front of them, over ranks
         with self.timers("NL"):
             self.update_neighbours()
         if self.open.active:
             with self.timers("PI"):
                 self.open.impose()  # the zones' velocities and densities, before the walls read them
+                self.domain.refresh_ghosts()  # ... and before other ranks' copies are read
         if self.walls is not None:
             with self.timers("PI"):
                 self.walls.update()  # before the step's first PI, with this step's cells and ghosts
@@ -295,7 +297,7 @@ class Solver:
         """Time and dt from the device; UnstableRun if a failure froze the run, with its step."""
         self.time = float(self.integrator.clock[None])
         self.dt = float(self.integrator.dt[None])
-        if self.open.active and self.open.overflowed():
+        if self.open.active and self.domain.max(int(self.open.overflowed())):
             raise UnstableRun(f"the open boundaries needed more than the {self.state.capacity} particle slots "
                               f"planned, at t = {self.time:.6g} s, step {self.steps}: raise solver.max_particles "
                               "(more water comes in than goes out)")

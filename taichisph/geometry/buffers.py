@@ -37,6 +37,12 @@ def inward_normal(zone, dim):
     return normal
 
 
+def zone_thickness(zone):
+    """The zone's box along its flow: a buffer particle's mirror image lies up to twice that away."""
+    axis, _ = flow_axis(zone)
+    return zone.box.max[axis] - zone.box.min[axis]
+
+
 def inner_face(zone):
     """The coordinate along the flow axis of the zone's face towards the water."""
     axis, _ = flow_axis(zone)

@@ -82,11 +82,11 @@ class Census:
         made (the faces are placed by then)."""
         case, offsets = self.case, self.wall_offsets
         keep = mine(self.coords)
+        walls_kept = keep[~self.fluid]  # the census's walls, in its order (inlets' buffers come after them)
         self.coords = self.fluid = None
         parts = [list(part) for part in particle_parts(case, window=(self.axis, mine))]
         particles = joined_particles(case, parts)
         if offsets is not None:
-            fluid = int(np.count_nonzero(particles.kind == FLUID))
-            walls = offsets[keep[self.summary.n_fluid:]]
-            particles.wall = np.concatenate([np.zeros((fluid, case.dim)), walls])
+            particles.wall = np.zeros((particles.n, case.dim))
+            particles.wall[particles.kind != FLUID] = offsets[walls_kept]
         return particles, np.flatnonzero(keep)

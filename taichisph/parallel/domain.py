@@ -406,7 +406,24 @@ class SlabDomain:
         """Post the halo refresh, evaluate the interior, wait, update the ghosts, evaluate the
         particles next to the faces."""
         start = wallclock.perf_counter()
-        requests, received, sent = [], {}, []
+        requests, received = self._post_refresh()
+        posted = wallclock.perf_counter()
+        self._timed_compute(INTERIOR)
+        waited = wallclock.perf_counter()
+        self._finish_refresh(requests, received)
+        self.seconds["halo"] += (posted - start) + (wallclock.perf_counter() - waited)
+        self._timed_compute(FACE)
+
+    def refresh_ghosts(self):
+        """The ghosts' positions, velocities and densities from their owners now (after a pass that
+        set owned particles' values between NL and PI: the open boundaries' buffers)."""
+        start = wallclock.perf_counter()
+        self._finish_refresh(*self._post_refresh())
+        self.seconds["halo"] += wallclock.perf_counter() - start
+
+    def _post_refresh(self):
+        """Post the halo refresh's sends and receives: (requests, {side: receive buffer})."""
+        requests, received, self._sent = [], {}, []
         for side, other in self.neighbours.items():
             if other is None:
                 continue
@@ -416,17 +433,17 @@ class SlabDomain:
             if len(out):
                 self._pack_motion(self.send_slots[side], out)
             self.bytes_sent += out.nbytes
-            sent.append(out)  # alive until the send completes
+            self._sent.append(out)  # alive until the send completes
             requests.append(self.comm.Isend(out, dest=other, tag=TAG[side]))
-        posted = wallclock.perf_counter()
-        self._timed_compute(INTERIOR)
-        waited = wallclock.perf_counter()
+        return requests, received
+
+    def _finish_refresh(self, requests, received):
+        """Wait for the refresh and write the ghosts' new values."""
         self.MPI.Request.Waitall(requests)
         for side, buf in received.items():
             if len(buf):
                 self._unpack_motion(self.ghost_slots[side], buf)
-        self.seconds["halo"] += (posted - start) + (wallclock.perf_counter() - waited)
-        self._timed_compute(FACE)
+        self._sent = []
 
     # ------------------------------------------------------------------ balancing
     def rebalance(self, step, crowded=False):
@@ -507,6 +524,13 @@ class SlabDomain:
         array = np.ascontiguousarray(array, dtype=np.float64)
         self.comm.Allreduce(self.MPI.IN_PLACE, array, op=self.MPI.SUM)
         return array
+
+    def max_field(self, field):
+        """The largest of a small device field's entries over ranks, in place (an open boundary's
+        surface levels)."""
+        values = np.ascontiguousarray(field.to_numpy(), dtype=np.float64)
+        self.comm.Allreduce(self.MPI.IN_PLACE, values, op=self.MPI.MAX)
+        field.from_numpy(values.astype(field.to_numpy().dtype))
 
     def sum_field(self, field):
         """Sum a small device field over ranks, in place (the floating bodies' integer loads: exact)."""

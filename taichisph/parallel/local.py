@@ -54,6 +54,12 @@ class LocalDomain:
     def sum_field(self, field):
         """Sum a small device field over ranks, in place (one process: nothing to add)."""
 
+    def max_field(self, field):
+        """The largest of a small device field's entries over ranks, in place (one process: as it is)."""
+
+    def refresh_ghosts(self):
+        """The ghosts from their owners (one process: no ghosts)."""
+
     def bcast(self, value):
         return value
 

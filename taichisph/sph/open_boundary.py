@@ -26,7 +26,9 @@ keeps their density (sph/integrate.py). Two passes a step:
   channel drains).
 
 The slots never grow: a run holds the capacity planned at its start (driver/particles.py), and a
-zone that would make a particle past it stops the run, naming solver.max_particles.
+zone that would make a particle past it stops the run, naming solver.max_particles. Over several
+ranks each rank makes and frees its own particles; the solver takes each zone's surface level's
+maximum over ranks after `exchange` and refreshes the ghosts after `impose` (driver/solver.py).
 """
 import math
 from dataclasses import dataclass
@@ -34,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 import taichi as ti
 
-from ..geometry.buffers import flow_axis, inlet_columns, inner_face, inward_normal, layered_points
+from ..geometry.buffers import flow_axis, inlet_columns, inner_face, inward_normal, layered_points, zone_thickness
 from .boundary.mdbc import FirstOrderFit
 from .series import Series
 
@@ -80,7 +82,7 @@ def zones_of(case):
         if inlet and z.speed[0] == "series":
             series = Series(z.speed[1], np.asarray(z.speed[2])[:, None])
         zones.append(Zone(k + 1, INLET if inlet else OUTLET, axis, float(normal[axis]), float(inner_face(z)),
-                          float(z.box.max[axis] - z.box.min[axis]), tuple(z.box.min), tuple(z.box.max),
+                          float(zone_thickness(z)), tuple(z.box.min), tuple(z.box.max),
                           z.layers * case.dp, z.layers * columns, speed, z.density, float(z.elevation), series))
     return zones
 
