@@ -37,9 +37,9 @@ OPEN_BOUNDARY = Section({
                         "them); outlet: none, a "
                         "buffer particle takes the water's velocity at its mirror image across the inner face"),
     "density": Choice(DENSITIES, "hydrostatic",
-                      doc="the buffer particles' density: hydrostatic holds the surface at `elevation` (an "
-                          "inlet's pressure rho0 g (elevation - z); an outlet's the water's in front of it, "
-                          "raised or lowered by the surface's distance from the elevation), extrapolated "
+                      doc="the buffer particles' density: hydrostatic holds the surface at `elevation` (the "
+                          "water's in front of the zone, its pressure raised or lowered by the surface's "
+                          "distance from the elevation), extrapolated "
                           "takes the water's in front of the zone (at the mirror image across the inner "
                           "face; Tafuni et al. 2018: for flows driven by pressure, with no free surface), "
                           "constant is rho0 (zero pressure)"),

@@ -9,21 +9,21 @@ keeps their density (sph/integrate.py). Two passes a step:
 - `exchange`, before NL: an inlet particle past its zone's inner face becomes fluid, and a new
   buffer particle takes its place `layers` dp behind it (its id `layers` C larger,
   geometry/buffers.py), in the first free slot; a fluid particle behind an outlet's inner face
-  becomes that outlet's buffer particle, and one past the outlet's outer face is freed (the sort drops it, its slot is free again). The sort that follows puts every particle
-  in its place by (cell, x, id), so which thread took which slot leaves no trace.
-- `impose`, after NL and before the first PI: an inlet particle takes the zone's velocity
-  along the flow (uniform, a profile over the vertical, or a series in time read at the step's
-  start), an outlet particle the water's velocity
-  at its mirror image across the inner face (its part along the flow); every buffer particle
-  takes the zone's density: `hydrostatic`, at an inlet rho0 g (elevation - z) through the
-  inverse equation of state, at an outlet the water's density at the mirror image with its
-  pressure shifted by rho0 g (elevation - eta), eta the surface measured just in front of the
-  zone (`held`: the level is held without imposing a pressure profile SPH's water does not have);
-  `constant`, rho0; `extrapolated`, the water's at the mirror image. The values at the mirror
-  image are the first-order consistent fit's over the fluid in front of the face
-  (sph/boundary/mdbc.py's), without their gradients: a gradient extrapolated across the face
-  feeds back on itself (a pressure falling towards an outlet falls further in its buffer, and the
-  channel drains).
+  becomes that outlet's buffer particle, and one past the outlet's outer face is freed (the sort
+  drops it, its slot is free again). The sort that follows puts every particle in its place by
+  (cell, x, id), so which thread took which slot leaves no trace. Each zone's surface just in front
+  of it (the highest water particle within 2h of its face) is measured on the way.
+- `impose`, after NL and before the first PI: an inlet particle takes the zone's velocity along
+  the flow (uniform, a profile over the vertical, or a series in time read at the step's start),
+  an outlet particle the water's velocity at its mirror image across the inner face (its part
+  along the flow); every buffer particle takes the zone's density: `hydrostatic` (`held`), the
+  water's density at the mirror image with its pressure shifted by rho0 g (elevation - eta), eta
+  the surface measured in front of the zone plus dp/2, so that the level is held without imposing
+  a pressure profile SPH's water does not have; `extrapolated`, the water's at the mirror image;
+  `constant`, rho0. The values at the mirror image are the first-order consistent fit's over the
+  fluid in front of the face (sph/boundary/mdbc.py's), without their gradients: a gradient
+  extrapolated across the face feeds back on itself (a pressure falling towards an outlet falls
+  further in its buffer, and the channel drains).
 
 The slots never grow: a run holds the capacity planned at its start (driver/particles.py), and a
 zone that would make a particle past it stops the run, naming solver.max_particles. Over several
@@ -119,7 +119,7 @@ class OpenBoundaries:
         self.g = max(0.0, -params.gravity[case.dim - 1])
         self.rho0, self.eos_b, self.gamma = params.rho0, params.eos_b, params.gamma
         self.overflow = ti.field(ti.i32, ())
-        self.level = ti.field(state.real, max(1, len(self.zones)))  # an outlet's surface in front of it, -1e30 if dry
+        self.level = ti.field(state.real, max(1, len(self.zones)))  # each zone's surface in front of it, -1e30 if dry
         self.reach = 2.0 * params.h
         self.half_dp = 0.5 * params.dp
         if any(z.kind == OUTLET or z.density != "constant" for z in self.zones):
@@ -212,7 +212,7 @@ class OpenBoundaries:
 
     @ti.func
     def held(self, rho, z: ti.template()):
-        """An outlet's hydrostatic density: the water's own `rho` at the mirror image, its pressure
+        """A zone's hydrostatic density: the water's own `rho` at the mirror image, its pressure
         raised by rho0 g (elevation - eta), eta the surface just in front of the zone (the highest
         water particle within 2h of its face, plus dp/2), so that a surface above the elevation
         drains and one below it fills: SPH's own pressure near a free surface and a wall is not
@@ -236,12 +236,6 @@ class OpenBoundaries:
             if heights[k] <= height < heights[k + 1]:
                 value = speeds[k] + (height - heights[k]) / (heights[k + 1] - heights[k]) * (speeds[k + 1] - speeds[k])
         return value
-
-    @ti.func
-    def hydrostatic(self, depth):
-        """rho from P = rho0 g depth (none above the surface) by the inverse of the Tait equation."""
-        pressure = self.rho0 * self.g * ti.max(depth, 0.0)
-        return self.rho0 * ti.pow(1.0 + pressure / self.eos_b, 1.0 / self.gamma)
 
     @ti.func
     def extrapolated(self, p, z: ti.template(), rho, vel):
