@@ -198,11 +198,11 @@ class OpenBoundaries:
                     if ti.static(z.kind == OUTLET or z.density != "constant"):
                         rho, vel = self.extrapolated(p, z, rho, vel)
                     speed = vel[z.axis]  # an outlet's: the water's, along the flow only
-                    if ti.static(z.kind == INLET):
+                    if ti.static(z.kind == INLET and z.timed):
+                        value, _ = z.series.at(self.clock[None])
+                        speed = ti.cast(value[0], s.real) * z.sign
+                    elif ti.static(z.kind == INLET):
                         speed = self.speed(p[self.dim - 1], z) * z.sign
-                        if ti.static(z.timed):
-                            value, _ = z.series.at(self.clock[None])
-                            speed = ti.cast(value[0], s.real) * z.sign
                     s.vel[i] = ti.Vector.unit(self.dim, z.axis, s.real) * speed
                     if ti.static(z.density == "hydrostatic"):
                         rho = self.held(rho, z)

@@ -273,7 +273,8 @@ class ParticleState:
 
     def snapshot(self, extra=None):
         """Owned particles as numpy arrays, ordered by particle id: pos, vel, rho, mass, kind, id,
-        body, with open boundaries zone (0 water, k + 1 a buffer particle of zone k), and the fields in `extra` ({name: per-slot field}) under their names."""
+        body, with open boundaries zone (0 water, k + 1 a buffer particle of zone k), and the
+        fields in `extra` ({name: per-slot field}) under their names."""
         n_live, n_fluid = self.counts()
         keep = self.owned()
         pid = self.pid.to_numpy()[:n_live][keep]
