@@ -100,7 +100,13 @@ def _print_zones(case, n, n_fluid):
         line = f"  {zone.path}: {what}, box {zone.box.min} - {zone.box.max}, flow {zone.flow}, {zone.density} density"
         if zone.type == "inlet":
             columns = layered_points(zone, case.dp).shape[1]
-            line += f", {columns} columns x {zone.layers} layers, speed {zone.velocity}"
+            line += f", {columns} columns x {zone.layers} layers, water up to {zone.elevation:g} m, "
+            if zone.speed[0] == "waves":
+                _, times, eta, speeds, levels = zone.speed
+                line += (f"waves: eta {min(eta):.4g} to {max(eta):.4g} m, u {min(map(min, speeds)):.4g} to "
+                         f"{max(map(max, speeds)):.4g} m/s at {len(levels)} levels, t = 0 - {times[-1]:.4g} s")
+            else:
+                line += f"speed {zone.velocity}"
         print(line)
     source = ("solver.max_particles" if case.solver.max_particles
               else "the inlets' inflow to time.end x 1.25, or what the domain holds")

@@ -24,6 +24,22 @@ def channel(quiet, **overrides):
     return ts.Simulation(ts.load_case(CHANNEL, {**quiet, **NO_FILES, **overrides}), outputs=False)
 
 
+def on_two_ranks(case_file, end, out, name, *settings):
+    """The particles by id of `case_file` run to `end` on two ranks (no rebalancing, a thread each),
+    from its HDF5 output's last frame."""
+    extra = [arg for setting in settings for arg in ("--set", setting)]
+    run = taichisph_cli("run", str(case_file), "--end", str(end), "--ranks", "2", "--set", f"output.dir={out}",
+                        "--set", "output.vtk=false", "--set", "output.frames=false", "--set", "output.hdf5=true",
+                        "--set", f"time.output_every={end}", "--set", "parallel.balance=none",
+                        "--set", "solver.threads=1", *extra, timeout=400)
+    assert run.returncode == 0, run.stderr
+    with h5py.File(out / f"{name}.h5") as f:
+        last = f["frames"][sorted(f["frames"])[-1]]
+        two = {k: last[k][()] for k in ("pos", "vel", "rho", "id", "zone")}
+    order = np.argsort(two["id"])
+    return {k: v[order] for k, v in two.items()}
+
+
 @pytest.fixture(scope="module")
 def at_one_tenth(tmp_path_factory):
     """The channel's particles at the start and at t = 0.1 s, and the water excluded by then."""
@@ -195,18 +211,8 @@ def test_poiseuille_flow_through_an_inlet_and_an_outlet(quiet):
 def test_two_ranks_give_the_bits_of_one(tmp_path):
     """The channel to 0.1 s on two ranks, cut across the flow halfway: water made at the inlet on
     rank 0, freed at the outlet on rank 1, migrating between them; the particles bit for bit those
-    of one process. (No slab face crosses a zone here: the level's maximum over ranks and the
-    buffers' ghost refresh are exercised, not tested.)"""
-    out = tmp_path / "two"
-    run = taichisph_cli("run", CHANNEL, "--end", "0.1", "--ranks", "2", "--set", f"output.dir={out}",
-                        "--set", "output.vtk=false", "--set", "output.frames=false", "--set", "time.output_every=0.1",
-                        "--set", "parallel.balance=none", "--set", "solver.threads=1", timeout=300)
-    assert run.returncode == 0, run.stderr
-    with h5py.File(out / "open_channel2d.h5") as f:
-        last = f["frames"][sorted(f["frames"])[-1]]
-        two = {k: last[k][()] for k in ("pos", "vel", "rho", "id", "zone")}
-    order = np.argsort(two["id"])
-    two = {k: v[order] for k, v in two.items()}
+    of one process. (No slab face crosses a zone here: the wave inlet's test below cuts one.)"""
+    two = on_two_ranks(CHANNEL, 0.1, tmp_path / "two", "open_channel2d")
     sim = channel({"solver.arch": "cpu", "solver.threads": 1, "output.progress_every": 0,
                    "output.dir": str(tmp_path / "one")})
     sim.run(until=0.1)
@@ -225,3 +231,167 @@ def test_the_slots_planned_cover_the_inflow_up_to_what_the_domain_holds():
     assert planned_capacity(ts.load_case(CHANNEL), 1300, 1000) == 1300 + 1000 + 40
     assert planned_capacity(ts.load_case(CHANNEL, {"time.end": 100.0}), 1300, 1000) == 300 + 3300 + 40
     assert planned_capacity(ts.load_case(CHANNEL, {"solver.max_particles": 5000}), 1300, 1000) == 5000
+
+
+SMALL_WAVES = {"height": 0.06, "period": 1.0, "ramp": 1}  # in 0.2 m of water: kd = 1.0, L = 1.26 m, H/dp = 3
+WAVE_DEPTH = 0.2
+
+
+def small_wave_flume(tmp_path, waves=None, overrides=None):
+    """A 2.2 m flume 0.2 m deep at dp 0.02 whose waves come from an inlet at x = 0 - 0.1 m (5
+    layers, the kernel support at coefh 1.5), a damping zone over its last 1.2 m, a gauge 0.4 m
+    from the inlet's face: some 1,500 particles."""
+    raw = {
+        "name": "small_wave_inlet", "dim": 2, "dp": 0.02,
+        "domain": {"min": [0, 0], "max": [2.2, 0.5]},
+        "physics": {"gravity": [0, -9.81], "coefsound": 10, "hswl": WAVE_DEPTH, "coefh": 1.5, "boundary": "mdbc",
+                    "viscosity": {"type": "laminar", "nu": 1.0e-6}, "density_diffusion": {"type": "fourtakas"}},
+        "solver": {"cfl": 0.2, "arch": "cpu", "threads": 2},
+        "time": {"end": 4.0, "output_every": 1.0, "gauge_every": 0.01},
+        "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2.2, WAVE_DEPTH]}}, "name": "water"},
+                     {"boundary": {"tank": {"min": [0, 0], "max": [2.2, 0.5]}, "open": ["xmin", "top"]}, "name": "flume"}],
+        "open_boundaries": [{"name": "waves", "type": "inlet", "box": {"min": [0, 0], "max": [0.1, 0.3]},
+                             "flow": "+x", "elevation": WAVE_DEPTH, "velocity": {"waves": waves or SMALL_WAVES}}],
+        "damping": [{"from": [1.0, 0], "to": [2.2, 0], "strength": 10}],
+        "gauges": [{"type": "height", "name": "near", "at": [0.5]}],
+        "output": {"dir": str(tmp_path / "out"), "progress_every": 0, "vtk": False, "hdf5": False, "frames": False},
+    }
+    case = tmp_path / "case.yaml"
+    case.write_text(yaml.safe_dump(raw))
+    return ts.load_case(str(case), overrides)
+
+
+def wave_table(tmp_path):
+    """The small flume's theory as the inlet tables it: (times, eta, speeds, levels)."""
+    from taichisph.config.open_boundaries import WAVE_LEVELS
+    from taichisph.theory.waves import inlet_waves
+
+    levels = np.linspace(0.0, 1.0, WAVE_LEVELS)
+    return (*inlet_waves(0.06, 1.0, WAVE_DEPTH, 1, 1, 4.0, levels), levels)
+
+
+@pytest.fixture(scope="module")
+def small_waves(tmp_path_factory):
+    """The small flume to 4 s: its particles at 0.1 s (for the file's run to match), at a crest
+    (3.25 s) with the time, at 1.5 s (for two ranks to match), the water's mass every half period,
+    and the gauge."""
+    tmp = tmp_path_factory.mktemp("waves")
+    sim = ts.Simulation(small_wave_flume(tmp))
+    sim.run(until=0.1)
+    early = sim.particles()
+    counts, states, crest = {}, {}, None
+    for t in (1.0, 1.5, 2.0, 2.5, 3.0, 3.25, 3.5, 4.0):
+        sim.run(until=t)
+        crest = (sim.particles(), sim.time) if t == 3.25 else crest
+        states[round(t, 2)] = p = sim.particles()
+        counts[round(t, 2)] = p["mass"][(p["kind"] == 0) & (p["zone"] == 0)].sum() / (1000 * 0.02 ** 2)
+    gauges = np.genfromtxt(tmp / "out" / "gauges.csv", delimiter=",", names=True)
+    return early, crest, counts, gauges, states[1.5]
+
+
+@pytest.mark.slow
+def test_a_wave_inlets_buffer_rises_and_falls_with_its_surface(small_waves, tmp_path):
+    """Each column of the buffer stretches with the surface: a particle keeps its fraction sigma
+    of the water column, so under a crest (3.25 s) its height is (j + 1/2) dp (d + eta) / d for its row j,
+    to 1 % of dp; it moves at the table's speed at its sigma; the buffer holds its 5 x 10
+    particles (a crossing particle replaced behind, one carried back past the box moved to its
+    front), and the ids stay unique."""
+    p, t = small_waves[1]
+    times, eta, speeds, levels = wave_table(tmp_path)
+    now = np.interp(t, times, eta)
+    buffer = p["zone"] == 1
+    assert buffer.sum() == 5 * 10 and len(np.unique(p["id"])) == len(p["id"])
+    sigma = p["pos"][buffer, 1] / (WAVE_DEPTH + now)
+    rows = sigma * WAVE_DEPTH / 0.02 - 0.5
+    np.testing.assert_allclose(rows, np.round(rows), atol=0.01)
+    assert np.ptp(np.round(rows)) == 9  # every row is there
+    u = [np.interp(s, levels, [np.interp(t, times, speeds[:, k]) for k in range(len(levels))]) for s in sigma]
+    np.testing.assert_allclose(p["vel"][buffer, 0], u, atol=0.01 * np.abs(speeds).max())
+
+
+@pytest.mark.slow
+def test_a_wave_inlet_keeps_the_flumes_water(small_waves):
+    """The water in the flume (its mass, in particles of rho0 dp^2), a whole period apart after
+    the ramp, changes by under half of what the drift the inlet's return current balances
+    would bring in a period, g H^2 / (8 c) T / dp^2 = 8.8 particles (c = L / T = 1.26 m/s); the
+    waves carry some 30 particles to and fro in each half period. Measured: 2.3 particles lost
+    over the two periods; 17 without the buffer's mass following its stretch (a particle that
+    crosses under a crest carries (d + eta) / d of rho0 dp^2)."""
+    counts = small_waves[2]
+    whole = [counts[t] for t in (2.0, 3.0, 4.0)]
+    drift = 9.81 * 0.06 ** 2 / (8 * 1.26) * 1.0 / 0.02 ** 2
+    assert max(whole) - min(whole) <= drift / 2, counts
+    assert max(counts.values()) - min(counts.values()) >= 20  # the waves do move water in and out
+
+
+@pytest.mark.slow
+def test_a_wave_inlet_makes_its_wave(small_waves):
+    """The first harmonic at the gauge 0.4 m from the inlet's face over t = 2-4 s (two periods
+    after the ramp and the waves' arrival) within 10 % of H/2 (measured 6.6 % short; 16 % short
+    with the buffer's mass kept at rho0 dp^2 as its column stretches): the inlet's wave is the
+    theory's, at H/dp = 3, with what SPH takes from it over 0.3 L. At H/dp 5 in the 0.4 m flume,
+    1.2 % short at 0.5 m (docs/open_boundaries.md)."""
+    from taichisph.theory.waves import harmonic_amplitudes
+
+    gauges = small_waves[3]
+    t, eta = gauges["time"], gauges["near"]
+    window = (t >= 2.0) & (t < 4.0)
+    amplitude = harmonic_amplitudes(t[window], eta[window], 2 * np.pi / 1.0, 2)[0]
+    assert abs(amplitude / 0.03 - 1) <= 0.10, amplitude
+
+
+@pytest.mark.slow
+def test_a_wave_inlet_runs_from_a_file_as_from_its_theory(small_waves, tmp_path):
+    """tools/inlet_waves.py writes the table the theory makes, in the layout a wave model's output
+    takes: the flume driven by that file is bit for bit the one driven by its theory (0.1 s)."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    table = tmp_path / "waves.csv"
+    run = subprocess.run([sys.executable, f"{ROOT}/tools/inlet_waves.py", "--height", "0.06", "--period", "1.0",
+                          "--depth", str(WAVE_DEPTH), "--ramp", "1", "--end", "4.0", "-o", str(table)],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    sim = ts.Simulation(small_wave_flume(tmp_path, {"file": "waves.csv"}))
+    sim.run(until=0.1)
+    one, two = small_waves[0], sim.particles()
+    for key in ("pos", "vel", "rho", "id", "zone"):
+        np.testing.assert_array_equal(one[key], two[key], err_msg=key)
+
+
+@pytest.mark.parametrize("waves, key, expected", [
+    ({"height": 0.06}, "open_boundaries[0].velocity.waves.period", "a value"),
+    ({"height": 0.3, "period": 1.0}, "open_boundaries[0].box", "highest crest"),
+    ({"file": "waves.csv", "height": 0.06, "period": 1.0}, "open_boundaries[0].velocity.waves", "not both"),
+    ({"file": "missing.csv"}, "open_boundaries[0].velocity.waves.file", "an existing CSV file"),
+    ({"file": "bad_header.csv"}, "open_boundaries[0].velocity.waves.file", "a header line"),
+])
+def test_wave_inlets_are_checked_before_any_work(tmp_path, waves, key, expected):
+    (tmp_path / "bad_header.csv").write_text("time, eta, u\n0, 0, 0\n1, 0, 0\n")
+    (tmp_path / "waves.csv").write_text("time,elevation,u@0,u@1\n0,0,0,0\n1,0,0,0\n")
+    with pytest.raises(CaseError) as error:
+        small_wave_flume(tmp_path, waves)
+    assert error.value.path == key and expected in error.value.expected
+
+
+def test_a_wave_inlet_needs_modified_dynamic_walls(tmp_path):
+    with pytest.raises(CaseError) as error:
+        small_wave_flume(tmp_path, overrides={"physics.boundary": "dbc"})
+    assert error.value.path == "physics.boundary" and "mdbc with a wave inlet" in error.value.expected
+
+
+@pytest.mark.slow
+def test_two_ranks_cut_through_a_wave_inlet_give_the_bits_of_one(small_waves, tmp_path):
+    """The small flume to 1.5 s on two ranks cut across the depth (parallel.axis y: the face lies
+    at y = 0.21 m, a dp above the still water, so the buffer's top rows cross it under each crest,
+    and every buffer particle is a ghost of the upper rank): water made, drawn back and freed, the
+    surface level in front of the inlet the maximum over both ranks, the buffer's ghosts refreshed
+    after the zone sets them (their mass too); the particles bit for bit those of one process."""
+    small_wave_flume(tmp_path)  # the case file
+    two = on_two_ranks(tmp_path / "case.yaml", 1.5, tmp_path / "two", "small_wave_inlet", "parallel.axis=y")
+    one = small_waves[4]
+    assert (one["id"] > small_waves[0]["id"].max()).sum() >= 10  # water made by 1.5 s
+    for key in two:
+        np.testing.assert_array_equal(two[key], one[key], err_msg=key)

@@ -12,11 +12,13 @@ tells users how).
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 
 from ..geometry.buffers import flow_axis
 from ..geometry.shapes import lattice
+from ..theory.waves import inlet_waves
 from .schema import Box, CaseError, Choice, ListOf, Number, Raw, Section, Text, _join
 from .series import read_series
 
@@ -30,11 +32,13 @@ OPEN_BOUNDARY = Section({
                    "thickness along the flow a whole number of dp and at least the kernel support 2h"),
     "flow": Choice(FLOWS, doc="the direction the water flows through the zone: into the domain at an "
                               "inlet, out of it at an outlet"),
-    "velocity": Raw(None, values="a number, `{profile: [[height, speed], ...]}` or `{series: file.csv}`",
+    "velocity": Raw(None, values="a number, `{profile: [[height, speed], ...]}`, `{series: file.csv}` or "
+                                 "`{waves: {...}}`",
                     doc="inlet: the speed along `flow` [m/s], one number, a profile over the vertical "
                         "coordinate (linear between the points, constant beyond them), or a series in time "
                         "(a CSV file of time, speed after a header line; linear between rows, held beyond "
-                        "them); outlet: none, a "
+                        "them), or waves (`{waves: {height, period, order, ramp}}` from theory, "
+                        "`{waves: {file: waves.csv}}` from a wave model; docs/open_boundaries.md); outlet: none, a "
                         "buffer particle takes the water's velocity at its mirror image across the inner face"),
     "density": Choice(DENSITIES, "hydrostatic",
                       doc="the buffer particles' density: hydrostatic holds the surface at `elevation` (the "
@@ -43,8 +47,19 @@ OPEN_BOUNDARY = Section({
                           "takes the water's in front of the zone (at the mirror image across the inner "
                           "face; Tafuni et al. 2018: for flows driven by pressure, with no free surface), "
                           "constant is rho0 (zero pressure)"),
-    "elevation": Number(None, doc="hydrostatic: the water surface at the zone [m]; default the box's top"),
+    "elevation": Number(None, doc="the still water surface at the zone [m], default the box's top: an inlet's "
+                                  "buffer is water up to it, and `hydrostatic` holds it (with a wave's elevation "
+                                  "on top at a wave inlet)"),
 }, doc="an inlet or an outlet zone (docs/open_boundaries.md)")
+WAVES = Section({
+    "height": Number(None, low=0, low_open=True, doc="the wave height H [m]"),
+    "period": Number(None, low=0, low_open=True, doc="the wave period T [s]"),
+    "order": Number(1, low=1, high=2, integer=True, doc="1: linear (Airy) theory; 2: Stokes' second order"),
+    "ramp": Number(2.0, low=0, doc="periods over which the wave grows from still water, as a wavemaker's"),
+    "file": Text(None, doc="instead of a theory: a CSV of time, elevation and the speed at fractions of the "
+                           "water column (docs/open_boundaries.md), relative to the case file"),
+}, doc="an inlet's waves: a regular wave from theory, or the surface and velocities from a file")
+WAVE_LEVELS = 21  # the fractions of the water column a theory's velocity is tabled at
 OPEN_BOUNDARY_LIST = ListOf(OPEN_BOUNDARY, default=[], doc="zones where water enters or leaves the domain")
 
 
@@ -66,12 +81,19 @@ def check_open_boundaries(case, support, case_dir):
                                                             f"(domain.periodic: {case.domain.periodic})")
         thickness = zone.box.max[axis] - zone.box.min[axis]
         zone.layers = int(round(thickness / dp))
+        if zone.elevation is None:
+            zone.elevation = zone.box.max[dim - 1]
         if zone.type == "inlet":
             if abs(thickness - zone.layers * dp) > 1e-6 * dp:
                 raise CaseError(_join(path, "box"), vars(zone.box),
                                 f"a thickness along {zone.flow} that is a whole number of dp ({thickness:g} m "
                                 f"is {thickness / dp:.4f} dp)")
-            zone.speed = _speed(zone.velocity, _join(path, "velocity"), case_dir)
+            bed = zone.box.min[dim - 1]
+            if not bed + dp <= zone.elevation <= zone.box.max[dim - 1] + 1e-9:
+                raise CaseError(_join(path, "elevation"), zone.elevation,
+                                f"a still water surface in the inlet's box, from {bed + dp:g} (a dp above its "
+                                f"bottom) to {zone.box.max[dim - 1]:g} (its top)")
+            zone.speed = _speed(zone, _join(path, "velocity"), case, case_dir)
         elif zone.velocity is not None:
             raise CaseError(_join(path, "velocity"), zone.velocity,
                             "no velocity at an outlet (it comes from the water in front of it)")
@@ -79,8 +101,6 @@ def check_open_boundaries(case, support, case_dir):
             raise CaseError(_join(path, "box"), vars(zone.box),
                             f"a thickness along {zone.flow} of at least the kernel support 2h = {support:.4g} m "
                             f"({math.ceil(support / dp - 1e-9)} dp), so the water near the face sees a full kernel")
-        if zone.elevation is None:
-            zone.elevation = zone.box.max[dim - 1]
     for k, zone in enumerate(zones):
         for other in zones[:k]:
             if all(zone.box.min[a] < other.box.max[a] and other.box.min[a] < zone.box.max[a] for a in range(dim)):
@@ -101,9 +121,10 @@ def check_open_boundaries(case, support, case_dir):
                         "cells with open_boundaries (the particles change every step)")
 
 
-def _speed(value, path, case_dir):
-    """An inlet's `velocity` as ('uniform', speed), ('profile', heights, speeds) or ('series',
-    times, speeds)."""
+def _speed(zone, path, case, case_dir):
+    """An inlet's `velocity` as ('uniform', speed), ('profile', heights, speeds), ('series',
+    times, speeds) or ('waves', times, elevations, speeds (rows, levels), levels)."""
+    value = zone.velocity
     if isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value):
         if value <= 0:
             raise CaseError(path, value, "a speed > 0 along the zone's flow (into the domain)")
@@ -128,5 +149,66 @@ def _speed(value, path, case_dir):
         if speeds.min() < 0:
             raise CaseError(_join(path, "series"), value["series"], "speeds >= 0 along the zone's flow")
         return ("series", times.tolist(), speeds[:, 0].tolist())
-    raise CaseError(path, value, "a speed [m/s], {profile: [[height, speed], ...]} or {series: file.csv} "
-                                 "(an inlet needs one)")
+    if isinstance(value, dict) and list(value) == ["waves"]:
+        return _waves(zone, WAVES.check(value["waves"], _join(path, "waves"), None), _join(path, "waves"),
+                      case, case_dir)
+    raise CaseError(path, value, "a speed [m/s], {profile: [[height, speed], ...]}, {series: file.csv} or "
+                                 "{waves: {...}} (an inlet needs one)")
+
+
+def _waves(zone, spec, path, case, case_dir):
+    """A wave inlet's ('waves', times, elevations, speeds, levels): from the theory of
+    theory/waves.py, or from `file` (wave_table's layout). The flow is horizontal, and the box
+    holds the crests."""
+    dim = case.dim
+    axis, _ = flow_axis(zone)
+    if axis == dim - 1:
+        raise CaseError(_join(zone.path, "flow"), zone.flow, "a horizontal flow at a wave inlet")
+    depth = zone.elevation - zone.box.min[dim - 1]
+    if case.physics.boundary != "mdbc":
+        raise CaseError("physics.boundary", case.physics.boundary,
+                        f"mdbc with a wave inlet ({zone.path}): a dynamic wall's density follows continuity "
+                        "and is kept >= rho0, so the floor under a buffer that moves back and forth only gains "
+                        "density, and the run fails within a few waves")
+    if spec.file is not None:
+        if spec.height is not None or spec.period is not None:
+            raise CaseError(path, {"file": spec.file, "height": spec.height, "period": spec.period},
+                            "a file or a theory's height and period, not both")
+        times, eta, speeds, levels = wave_table(spec.file, _join(path, "file"), case_dir)
+    else:
+        for key in ("height", "period"):
+            if getattr(spec, key) is None:
+                raise CaseError(_join(path, key), None, "a value (or `file`: a wave model's table)")
+        levels = np.linspace(0.0, 1.0, WAVE_LEVELS)
+        times, eta, speeds = inlet_waves(spec.height, spec.period, depth, spec.order, spec.ramp, case.time.end, levels)
+    crest = zone.elevation + float(np.max(eta))
+    if crest > zone.box.max[dim - 1] + 1e-9:
+        raise CaseError(_join(zone.path, "box"), vars(zone.box),
+                        f"a top at or above the highest crest, {crest:.4g} m (elevation + the largest eta)")
+    if zone.elevation + float(np.min(eta)) <= zone.box.min[dim - 1] + case.dp:
+        raise CaseError(path, spec.file or vars(spec), f"troughs above the bed (the water at the inlet is {depth:g} m deep)")
+    return ("waves", times.tolist(), eta.tolist(), speeds.tolist(), [float(v) for v in levels])
+
+
+def wave_table(file, path, case_dir):
+    """(times, elevations, speeds (rows, levels), levels) of a wave inlet's CSV: a header line
+    `time, elevation, u@s1, u@s2, ...`, s the fractions of the water column (0 the bed, 1 the
+    surface, increasing) the speeds along the flow are given at, then one row per time."""
+    full = file if os.path.isabs(file) else os.path.join(case_dir, file)
+    header = None
+    if os.path.isfile(full):
+        with open(full) as f:
+            header = next((line for line in f if line.strip() and not line.lstrip().startswith("#")), None)
+    names = [c.strip() for c in header.split(",")] if header else []
+    try:
+        levels = [float(n[2:]) for n in names[2:] if n.startswith("u@")]
+    except ValueError:
+        levels = []
+    if (names[:2] != ["time", "elevation"] or len(levels) < 2 or len(levels) != len(names) - 2
+            or any(b <= a for a, b in zip(levels, levels[1:])) or levels[0] < 0 or levels[-1] > 1):
+        if header is None and not os.path.isfile(full):
+            raise CaseError(path, file, "an existing CSV file (relative to the case file)")
+        raise CaseError(path, file, "a header line `time, elevation, u@s, ...` with at least two fractions s of "
+                                    f"the water column, increasing from 0 (the bed) to 1 (the surface); read {header!r}")
+    times, values = read_series(file, path, case_dir, 1 + len(levels), "the elevation and the speeds")
+    return times, values[:, 0], values[:, 1:], np.asarray(levels)

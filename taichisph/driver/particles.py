@@ -2,7 +2,7 @@
 rank's slab of them, built without holding the others (parallel/build.py, parallel/slabs.py)."""
 import numpy as np
 
-from ..geometry.buffers import zone_body, zone_thickness
+from ..geometry.buffers import flow_axis, zone_body, zone_thickness
 from ..geometry.particles import build_particles
 from ..geometry.roles import moves
 from ..parallel.build import BuildSummary, Census
@@ -33,7 +33,8 @@ def partition(comm, case, params, real):
     summary, walls = census.summary, census.wall_offsets
     grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
     mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
-    mirrors = max([mirrors] + [2 * zone_thickness(z) for z in case.open_boundaries])  # a buffer's mirror images
+    mirrors = max([mirrors] + [2 * zone_thickness(z) for z in case.open_boundaries  # a buffer's mirror images,
+                               if flow_axis(z)[0] == census.axis])                  # along its flow
     plan = plan_slabs(case, params.h, comm.Get_size(), census.axis, census.coords, census.fluid, *grid,
                       mirror_reach=mirrors)
     particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))

@@ -1,6 +1,7 @@
 """The initial particles of the inlet zones (config/open_boundaries.py), as numpy arrays.
 
-An inlet's buffer holds the lattice points min + (i + 1/2) dp of its box, as a fluid box does. Its
+An inlet's buffer holds the lattice points min + (i + 1/2) dp of its box up to its still water
+surface, as a fluid box does. Its
 particles are made layer by layer along the flow, the layer at the inner face first, every inlet's
 layer l before any layer l + 1, and the lateral points (the columns) in lattice order within a layer.
 So the i-th buffer particle of the case, counting all inlets' columns C, sits in layer i // C and
@@ -51,8 +52,11 @@ def inner_face(zone):
 
 
 def layered_points(zone, dp):
-    """The zone's lattice as (layers, columns, dim): layer 0 at the inner face."""
-    points = lattice(zone.box.min, zone.box.max, dp)
+    """The inlet's lattice as (layers, columns, dim), layer 0 at the inner face: its box's points
+    up to its still water surface, `elevation`."""
+    top = list(zone.box.max)
+    top[-1] = min(top[-1], zone.elevation)
+    points = lattice(zone.box.min, top, dp)
     normal = inward_normal(zone, points.shape[1])
     depth = -points @ normal  # larger behind the inner face
     order = np.lexsort((np.arange(len(points)), depth))

@@ -88,8 +88,10 @@ class SlabDomain:
         self.neighbours = {LOWER: self.rank - 1 if self.rank > 0 else None,
                            UPPER: self.rank + 1 if self.rank < self.size - 1 else None}
         self.real_columns, self.int_columns = self._columns(state)
-        # pos, vel, rho, then each model field a ghost needs (a sub-particle stress PI reads), at its offset
-        offsets = np.cumsum([2 * self.dim + 1] + [f.n for f in state.halo_fields])
+        # pos, vel, rho, the mass where open boundaries set it (a wave inlet's buffer), then each model
+        # field a ghost needs (a sub-particle stress PI reads), at its offset
+        self.sends_mass = state.has_zones
+        offsets = np.cumsum([2 * self.dim + 1 + int(self.sends_mass)] + [f.n for f in state.halo_fields])
         self.halo_layout = tuple(zip(state.halo_fields, offsets[:-1].tolist(), [f.n for f in state.halo_fields]))
         self.motion_columns = int(offsets[-1])
         self.send_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
@@ -220,6 +222,8 @@ class SlabDomain:
                 buf[k, c] = s.pos[i][c]
                 buf[k, self.dim + c] = s.vel[i][c]
             buf[k, 2 * self.dim] = s.rho[i]
+            if ti.static(self.sends_mass):
+                buf[k, 2 * self.dim + 1] = s.mass[i]
             for field, first, n in ti.static(self.halo_layout):
                 for c in ti.static(range(n)):
                     buf[k, first + c] = field[i][c]
@@ -233,6 +237,8 @@ class SlabDomain:
                 s.pos[i][c] = buf[k, c]
                 s.vel[i][c] = buf[k, self.dim + c]
             s.rho[i] = buf[k, 2 * self.dim]
+            if ti.static(self.sends_mass):
+                s.mass[i] = buf[k, 2 * self.dim + 1]
             for field, first, n in ti.static(self.halo_layout):
                 for c in ti.static(range(n)):
                     field[i][c] = buf[k, first + c]

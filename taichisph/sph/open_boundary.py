@@ -10,11 +10,15 @@ keeps their density (sph/integrate.py). Two passes a step:
   buffer particle takes its place `layers` dp behind it (its id `layers` C larger,
   geometry/buffers.py), in the first free slot; a fluid particle behind an outlet's inner face
   becomes that outlet's buffer particle, and one past the outlet's outer face is freed (the sort
-  drops it, its slot is free again). The sort that follows puts every particle in its place by
+  drops it, its slot is free again). Water back behind an inlet's inner face is freed too, and an
+  inlet particle carried back past its box's outer face moves `layers` dp forward, to the front of
+  its column (a wave inlet's buffer moves to and fro). The sort that follows puts every particle in its place by
   (cell, x, id), so which thread took which slot leaves no trace. Each zone's surface just in front
   of it (the highest water particle within 2h of its face) is measured on the way.
 - `impose`, after NL and before the first PI: an inlet particle takes the zone's velocity along
-  the flow (uniform, a profile over the vertical, or a series in time read at the step's start),
+  the flow (uniform, a profile over the vertical, or a series in time read at the step's start; a
+  wave inlet's from its table of the surface eta and the speeds at fractions sigma of the water
+  column, with sigma d eta/dt upwards, so that the column stretches with the surface),
   an outlet particle the water's velocity at its mirror image across the inner face (its part
   along the flow); every buffer particle takes the zone's density: `hydrostatic` (`held`), the
   water's density at the mirror image with its pressure shifted by rho0 g (elevation - eta), eta
@@ -59,11 +63,22 @@ class Zone:
     speed: tuple          # an inlet's (heights, speeds): one pair for a uniform speed
     density: str
     elevation: float
-    series: object = None  # an inlet's speed in time (sph/series.py), or None
+    series: object = None  # an inlet's speed in time, or its waves' (elevation, speeds) (sph/series.py)
+    levels: tuple = ()     # a wave inlet's fractions of the water column its speeds are given at
+    bed: float = 0.0       # a wave inlet's bed (its box's bottom) and still water depth
+    depth: float = 0.0
 
     @property
     def timed(self):
-        return self.series is not None
+        return self.series is not None and not self.levels
+
+    @property
+    def waves(self):
+        return bool(self.levels)
+
+    @property
+    def n_levels(self):
+        return len(self.levels)
 
 
 def zones_of(case):
@@ -74,7 +89,10 @@ def zones_of(case):
         axis, _ = flow_axis(z)
         normal = inward_normal(z, case.dim)
         inlet = z.type == "inlet"
-        series = None
+        series, levels, bed = None, (), z.box.min[case.dim - 1]
+        if inlet and z.speed[0] == "waves":
+            _, times, eta, speeds, levels = z.speed
+            series = Series(times, np.column_stack([eta, speeds]))
         if inlet and z.speed[0] == "profile":
             speed = (tuple(z.speed[1]), tuple(z.speed[2]))
         else:
@@ -83,7 +101,8 @@ def zones_of(case):
             series = Series(z.speed[1], np.asarray(z.speed[2])[:, None])
         zones.append(Zone(k + 1, INLET if inlet else OUTLET, axis, float(normal[axis]), float(inner_face(z)),
                           float(zone_thickness(z)), tuple(z.box.min), tuple(z.box.max),
-                          z.layers * case.dp, z.layers * columns, speed, z.density, float(z.elevation), series))
+                          z.layers * case.dp, z.layers * columns, speed, z.density, float(z.elevation), series,
+                          tuple(levels), float(bed), float(z.elevation - bed)))
     return zones
 
 
@@ -98,7 +117,8 @@ def planned_capacity(case, n, n_fluid):
     for z in case.open_boundaries:
         if z.type == "inlet":
             count = layered_points(z, case.dp).shape[1]
-            fastest = z.speed[1] if z.speed[0] == "uniform" else max(z.speed[2])
+            fastest = {"uniform": lambda: z.speed[1], "waves": lambda: float(np.max(z.speed[3]))}.get(
+                z.speed[0], lambda: max(z.speed[2]))()
             inflow += count * fastest / case.dp
             buffers += count * z.layers
     plan = n + int(math.ceil(1.25 * inflow * case.time.end)) + buffers
@@ -122,6 +142,7 @@ class OpenBoundaries:
         self.level = ti.field(state.real, max(1, len(self.zones)))  # each zone's surface in front of it, -1e30 if dry
         self.reach = 2.0 * params.h
         self.half_dp = 0.5 * params.dp
+        self.fluid_mass = params.rho0 * params.dp ** case.dim
         if any(z.kind == OUTLET or z.density != "constant" for z in self.zones):
             self.fit = FirstOrderFit(state, forces.kernel, forces.neighbours, True, True)
 
@@ -150,6 +171,13 @@ class OpenBoundaries:
                     if zone == z.value and depth >= 0:
                         s.zone[i] = 0
                         self.spawn(i, z, carried)
+                    elif zone == z.value and depth < -z.thickness:  # back past the outer face
+                        s.pos[i][z.axis] += z.shift * z.sign  # to the front of its column
+                    elif ti.static(z.waves):
+                        if zone == 0 and -z.thickness < depth < 0 and self.laterally_inside(p, z):
+                            speed, _, _ = self.wave(p[self.dim - 1], z)
+                            if speed <= 0:  # water drawn back into the inlet leaves the domain
+                                s.excluded[i] = 1
                 else:
                     if zone == 0 and depth < 0 and self.laterally_inside(p, z):
                         s.zone[i] = z.value
@@ -198,22 +226,30 @@ class OpenBoundaries:
                     if ti.static(z.kind == OUTLET or z.density != "constant"):
                         rho, vel = self.extrapolated(p, z, rho, vel)
                     speed = vel[z.axis]  # an outlet's: the water's, along the flow only
-                    if ti.static(z.kind == INLET and z.timed):
+                    surface = z.elevation
+                    rise = ti.cast(0.0, s.real)
+                    if ti.static(z.kind == INLET and z.waves):
+                        speed, rise, surface = self.wave(p[self.dim - 1], z)
+                        speed *= z.sign
+                        s.mass[i] = self.fluid_mass * (surface - z.bed) / z.depth  # its stretched volume
+                    elif ti.static(z.kind == INLET and z.timed):
                         value, _ = z.series.at(self.clock[None])
                         speed = ti.cast(value[0], s.real) * z.sign
                     elif ti.static(z.kind == INLET):
                         speed = self.speed(p[self.dim - 1], z) * z.sign
-                    s.vel[i] = ti.Vector.unit(self.dim, z.axis, s.real) * speed
+                    s.vel[i] = ti.Vector.unit(self.dim, z.axis, s.real) * speed \
+                        + ti.Vector.unit(self.dim, self.dim - 1, s.real) * rise
                     if ti.static(z.density == "hydrostatic"):
-                        rho = self.held(rho, z)
+                        rho = self.held(rho, z, surface)
                     elif ti.static(z.density == "constant"):
                         rho = self.rho0
                     s.rho[i] = rho
 
     @ti.func
-    def held(self, rho, z: ti.template()):
+    def held(self, rho, z: ti.template(), surface):
         """A zone's hydrostatic density: the water's own `rho` at the mirror image, its pressure
-        raised by rho0 g (elevation - eta), eta the surface just in front of the zone (the highest
+        raised by rho0 g (surface - eta), `surface` its elevation (with a wave inlet's wave on top),
+        eta the surface just in front of the zone (the highest
         water particle within 2h of its face, plus dp/2), so that a surface above the elevation
         drains and one below it fills: SPH's own pressure near a free surface and a wall is not
         rho0 g depth (at 10 particles deep, +20 Pa in the top row, -50 Pa at the floor), and
@@ -221,7 +257,7 @@ class OpenBoundaries:
         level = self.level[z.value - 1]
         if level > -1e29:  # water in front of the zone
             pressure = self.eos_b * (ti.pow(rho / self.rho0, self.gamma) - 1.0) \
-                + self.rho0 * self.g * (z.elevation - level - self.half_dp)
+                + self.rho0 * self.g * (surface - level - self.half_dp)
             rho = self.rho0 * ti.pow(ti.max(1.0 + pressure / self.eos_b, 0.5), 1.0 / self.gamma)
         return rho
 
@@ -236,6 +272,26 @@ class OpenBoundaries:
             if heights[k] <= height < heights[k + 1]:
                 value = speeds[k] + (height - heights[k]) / (heights[k + 1] - heights[k]) * (speeds[k + 1] - speeds[k])
         return value
+
+    @ti.func
+    def wave(self, height, z: ti.template()):
+        """A wave inlet's (speed along the flow, vertical speed, surface) at `height` now: the
+        table's surface eta and speeds at the fractions of the water column, linear in time and
+        between the fractions (held beyond them); the column stretches with the surface, so a
+        particle a fraction sigma up it rises at sigma d eta / dt."""
+        s = self.state
+        value, slope = z.series.at(self.clock[None])
+        column = z.depth + value[0]
+        sigma = ti.min(ti.max((height - z.bed) / column, 0.0), 1.0)
+        levels = ti.static(z.levels)
+        speed = value[z.n_levels]
+        for k in ti.static(range(z.n_levels - 1)):
+            if levels[k] <= sigma < levels[k + 1]:
+                w = (sigma - levels[k]) / (levels[k + 1] - levels[k])
+                speed = value[1 + k] * (1.0 - w) + value[2 + k] * w
+        if sigma < levels[0]:
+            speed = value[1]
+        return ti.cast(speed, s.real), ti.cast(sigma * slope[0], s.real), ti.cast(z.elevation + value[0], s.real)
 
     @ti.func
     def extrapolated(self, p, z: ti.template(), rho, vel):

@@ -38,6 +38,16 @@ seas from a spectrum.
   (the stroke, sqrt(16 H d / 3)), solved for u by Newton's method; t_c, when the crest would
   pass the paddle's mid-stroke, puts kappa u = -3.8 at t = 0 (eta there 0.2 % of H), and the
   paddle's displacement is counted from where it is then.
+- Waves through an inlet (sph/open_boundary.py): the surface and the horizontal velocity over the
+  water column at one place, eta = r a sin(omega t) and u = r a omega cosh(k (z + d)) / sinh(kd)
+  sin(omega t) (first order), z + d = sigma (d + eta) the height above the bed of the point a
+  fraction sigma up the column, plus for `order` 2 Stokes' second-order terms (Dean & Dalrymple
+  1991, section 11.3), -r^2 k a^2 / 4 cosh(kd) (2 + cosh 2kd) / sinh^3(kd) cos(2 omega t) in eta and
+  -r^2 3/4 omega k a^2 cosh(2k (z + d)) / sinh^4(kd) cos(2 omega t) in u; r is the wavemakers'
+  ramp. A progressive wave carries water forward, on average Q = mean over a period of the
+  integral of u over the column (E / (rho c) to second order); a wave made by a paddle in a
+  closed flume carries none, its drift balanced by a current back along the flume, so the
+  inlet's u carries a uniform -r^2 Q / d as well.
 """
 import math
 
@@ -253,3 +263,34 @@ def solitary_surface(t, x, height, depth, g=G):
     """eta(x, t) of the solitary wave that piston makes, x from the paddle's mid-stroke."""
     kappa, celerity, _, t_crest = solitary_piston(height, depth, g)
     return height / np.cosh(kappa * (np.asarray(x, dtype=float) - celerity * (np.asarray(t, dtype=float) - t_crest))) ** 2
+
+
+def inlet_waves(height, period, depth, order, ramp, t_end, levels, rows_per_period=100, g=G):
+    """(times, eta, u) of a regular wave at an inlet (the module's docstring): rows every
+    period / rows_per_period from 0 to past `t_end`, the surface eta [m] above still water, and u
+    (rows, len(levels)) [m/s] at the fractions `levels` of the water column (0 the bed, 1 the
+    surface); `ramp` in periods."""
+    k, omega, a = wavenumber(period, depth, g), 2 * math.pi / period, height / 2
+    kd = k * depth
+    levels = np.asarray(levels, dtype=float)
+
+    def state(t, r):
+        eta = r * a * np.sin(omega * t)
+        above_bed = levels[None, :] * (depth + eta[:, None])
+        u = r[:, None] * a * omega * np.cosh(k * above_bed) / math.sinh(kd) * np.sin(omega * t)[:, None]
+        if order == 2:
+            twice = np.cos(2 * omega * t)
+            eta = eta - r * r * k * a * a / 4 * math.cosh(kd) * (2 + math.cosh(2 * kd)) / math.sinh(kd) ** 3 * twice
+            above_bed = levels[None, :] * (depth + eta[:, None])
+            u = u - (r * r * 0.75 * omega * k * a * a * twice)[:, None] * np.cosh(2 * k * above_bed) / math.sinh(kd) ** 4
+        return eta, u
+
+    one = np.linspace(0.0, period, 4 * rows_per_period, endpoint=False)  # the drift at full height
+    eta, u = state(one, np.ones_like(one))
+    column = 0.5 * ((u[:, 1:] + u[:, :-1]) * np.diff(levels)).sum(axis=1)  # the integral over sigma
+    drift = np.mean(column * (depth + eta)) / depth
+    times = np.arange(int(math.ceil(t_end / period * rows_per_period)) + 2) * (period / rows_per_period)
+    tau = np.minimum(times / (ramp * period), 1.0) if ramp > 0 else np.ones_like(times)
+    r = 0.5 * (1.0 - np.cos(math.pi * tau))
+    eta, u = state(times, r)
+    return times, eta, u - (r * r * drift)[:, None]
