@@ -2,15 +2,23 @@
 
     python tools/open_flow.py channel [--end 10] [--set dp=0.005 ...]
     python tools/open_flow.py poiseuille [--end 1.5]
+    python tools/open_flow.py waves [--end 10] [--paddle]
 
 channel (cases/open_channel2d.yaml): every second, the particles that came in since t = 1 s (from
 the inlet's ids) and those that went out (the same less the growth of the count), the largest error of the depth halfway along (sampled every 0.1 s), and each
 particle row's mean speed there averaged over the second, against the inflow's 0.1 m and 0.2 m/s. poiseuille (cases/validation/poiseuille_open.yaml): the profile halfway along,
-averaged from t = 1 s to the end, against 6 U (y/H)(1 - y/H), and the flux against U H.
+averaged from t = 1 s to the end, against 6 U (y/H)(1 - y/H), and the flux against U H. waves
+(cases/wave_inlet2d.yaml; with --paddle its twin cases/wave_flume2d.yaml, under the same mDBC
+walls): at each height gauge, from when the ramp's end reaches it (at the group velocity) to the
+end, the waves' mean height (zero up-crossings) and the first harmonic's 2 a against the target
+H, the second harmonic's amplitude and the mean level; and the reflection from the gauge pair
+(Goda & Suzuki 1976).
 """
 import argparse
+import math
 import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -19,6 +27,7 @@ sys.path.insert(0, ROOT)
 
 import taichisph as ts  # noqa: E402
 from taichisph.config.case import parse_override  # noqa: E402
+from taichisph.theory import waves  # noqa: E402
 
 
 def row_means(p, water, dp, vertical):
@@ -84,15 +93,59 @@ def poiseuille(args, overrides):
           f"flux / (U H) - 1: {u.mean() / speed - 1:+.2%}")
 
 
+def wave_gauges(args, overrides):
+    name = "wave_flume2d" if args.paddle else "wave_inlet2d"
+    out = tempfile.mkdtemp(prefix=name)
+    settings = {"output.dir": out, "output.vtk": False, "output.hdf5": False, "output.frames": False,
+                **({"physics.boundary": "mdbc"} if args.paddle else {}), **overrides}
+    case = ts.load_case(os.path.join(ROOT, "cases", f"{name}.yaml"), settings)
+    ts.Simulation(case).run(until=args.end)
+    report_waves(case, os.path.join(out, "gauges.csv"), args.end)
+
+
+def report_waves(case, gauges_csv, end):
+    """The table `waves` prints, from a run's gauges.csv."""
+    height, period, depth, ramp = 0.1, 1.4, 0.4, 2.0
+    start = case.open_boundaries[0].box.max[0] if case.open_boundaries else 0.0  # the generator's face
+    name = case.name
+    g = np.genfromtxt(gauges_csv, delimiter=",", names=True)
+    t, omega, k = g["time"], 2 * math.pi / period, waves.wavenumber(period, depth)
+    speed = waves.group_velocity(period, depth)
+    print(f"{name}: gauge  distance [m]  from [s]  mean height / H - 1  2 a1 / H - 1  a2 [mm]  mean level [mm]")
+    for gauge in case.gauges:
+        if gauge.type != "height":
+            continue
+        distance = gauge.at[0] - start
+        since = ramp * period + distance / speed
+        whole = int((end - since) / period)
+        if whole < 1:
+            continue
+        window = (t >= since) & (t < since + whole * period)
+        eta = g[gauge.name][window] - depth
+        heights = waves.wave_heights(t[window], eta)
+        a1, a2 = waves.harmonic_amplitudes(t[window], eta, omega, 2)
+        mean_height = f"{heights.mean() / height - 1:+.1%}" if len(heights) else "-"
+        print(f"  {gauge.name:8s} {distance:6.2f}  {since:6.2f}  {mean_height:>10s}  {2 * a1 / height - 1:+.1%}"
+              f"  {1000 * a2:6.2f}  {1000 * eta.mean():+6.2f}")
+    pair = [gg for gg in case.gauges if gg.name in ("H_a", "H_b")]
+    if len(pair) == 2:
+        since = ramp * period + (pair[1].at[0] - start) / speed
+        window = (t >= since) & (t < end)
+        incident, reflected = waves.incident_and_reflected(t[window], g["H_a"][window], g["H_b"][window],
+                                                           pair[0].at[0], pair[1].at[0], period, k)
+        print(f"  incident height {2 * incident:.4f} m, reflection {reflected / incident:.1%}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("case", choices=["channel", "poiseuille"])
+    parser.add_argument("case", choices=["channel", "poiseuille", "waves"])
+    parser.add_argument("--paddle", action="store_true", help="waves: the paddle's flume instead of the inlet's")
     parser.add_argument("--end", type=float, default=None, help="simulated time to run to [s]")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a case override")
     args = parser.parse_args()
-    args.end = args.end or (10.0 if args.case == "channel" else 1.5)
+    args.end = args.end or {"channel": 10.0, "poiseuille": 1.5, "waves": 10.0}[args.case]
     overrides = {"output.progress_every": 0, **dict(parse_override(o) for o in args.set)}
-    (channel if args.case == "channel" else poiseuille)(args, overrides)
+    {"channel": channel, "poiseuille": poiseuille, "waves": wave_gauges}[args.case](args, overrides)
 
 
 if __name__ == "__main__":
