@@ -29,9 +29,8 @@ def pytest_runtest_logreport(report):
 # so that under pytest-xdist's --dist loadfile (one file to one worker) the workers end together.
 # A schedule only; a file missing here runs after them in the collection's order.
 LONGEST_FILES = ["test_waves.py", "test_mpi.py", "test_second_order_waves.py", "test_static_loads.py",
-                 "test_hydrostatic.py", "test_floating.py", "test_regression.py", "test_absorption.py",
-                 "test_open_boundaries.py",
-                 "test_mdbc.py", "test_mesh.py", "test_dambreak.py"]
+                 "test_open_boundaries.py", "test_hydrostatic.py", "test_floating.py", "test_regression.py",
+                 "test_absorption.py", "test_mdbc.py", "test_mesh.py", "test_dambreak.py"]
 
 
 def pytest_configure(config):

@@ -329,8 +329,9 @@ def test_a_wave_inlet_makes_its_wave(small_waves):
     """The first harmonic at the gauge 0.4 m from the inlet's face over t = 2-4 s (two periods
     after the ramp and the waves' arrival) within 10 % of H/2 (measured 6.6 % short; 16 % short
     with the buffer's mass kept at rho0 dp^2 as its column stretches): the inlet's wave is the
-    theory's, at H/dp = 3, with what SPH takes from it over 0.3 L. At H/dp 5 in the 0.4 m flume,
-    1.2 % short at 0.5 m (docs/open_boundaries.md)."""
+    theory's, at H/dp = 3, with what SPH takes from it over 0.3 L. At H/dp 5, in the 0.4 m flume
+    of cases/wave_inlet2d.yaml, the heights are within 2.2 % of H to two wavelengths
+    (docs/open_boundaries.md)."""
     from taichisph.theory.waves import harmonic_amplitudes
 
     gauges = small_waves[3]

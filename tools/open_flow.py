@@ -1,12 +1,13 @@
 """Measure the flows of the open-boundary cases (docs/open_boundaries.md's accuracy table).
 
     python tools/open_flow.py channel [--end 10] [--set dp=0.005 ...]
+    python tools/open_flow.py channel3d [--end 10]
     python tools/open_flow.py poiseuille [--end 1.5]
     python tools/open_flow.py waves [--end 10] [--paddle]
 
-channel (cases/open_channel2d.yaml): every second, the particles that came in since t = 1 s (from
+channel (cases/open_channel2d.yaml; channel3d: cases/open_channel3d.yaml): every second, the particles that came in since t = 1 s (from
 the inlet's ids) and those that went out (the same less the growth of the count), the largest error of the depth halfway along (sampled every 0.1 s), and each
-particle row's mean speed there averaged over the second, against the inflow's 0.1 m and 0.2 m/s. poiseuille (cases/validation/poiseuille_open.yaml): the profile halfway along,
+particle row's mean speed there averaged over the second, against the outlet's elevation and the inflow's speed. poiseuille (cases/validation/poiseuille_open.yaml): the profile halfway along,
 averaged from t = 1 s to the end, against 6 U (y/H)(1 - y/H), and the flux against U H. waves
 (cases/wave_inlet2d.yaml; with --paddle its twin cases/wave_flume2d.yaml, under the same mDBC
 walls): at each height gauge, from when the ramp's end reaches it (at the group velocity) to the
@@ -47,9 +48,12 @@ def made_so_far(p, base, columns):
 
 
 def channel(args, overrides):
-    case = ts.load_case(os.path.join(ROOT, "cases", "open_channel2d.yaml"), overrides)
+    name = "open_channel3d" if args.case == "channel3d" else "open_channel2d"
+    case = ts.load_case(os.path.join(ROOT, "cases", f"{name}.yaml"), overrides)
     sim = ts.Simulation(case, outputs=False)
-    dp, depth, speed = case.dp, 0.1, 0.2
+    inlet, outlet = case.open_boundaries
+    dp, depth, speed, up = case.dp, outlet.elevation, inlet.velocity, case.dim - 1
+    middle = 0.5 * (case.domain.min[0] + case.domain.max[0])
     first = sim.particles()
     base, layers = int(first["id"][first["zone"] == 1].min()), case.open_boundaries[0].layers
     columns = int((first["zone"] == 1).sum()) // layers
@@ -57,22 +61,23 @@ def channel(args, overrides):
     p = sim.particles()
     made0, n0 = made_so_far(p, base, columns), len(p["id"])
     print("t [s]   in    out   depth error   worst row speed error (rows averaged over the second before; "
-          "the row, 0 at the bed)   below the top row")
+          "the row, 0 at the bed)   below the top row   largest vertical speed / inflow")
     for t in np.arange(2.0, args.end + 1e-9, 1.0):
-        rows, levels = [], []
+        rows, levels, vertical = [], [], 0.0
         for sample in np.arange(t - 0.9, t + 1e-9, 0.1):
             sim.run(until=sample)
             p = sim.particles()
-            water = (p["zone"] == 0) & (p["kind"] == 0) & (np.abs(p["pos"][:, 0] - 0.5) < 0.05)
-            levels.append(p["pos"][water, 1].max() + dp / 2)
-            rows.append(row_means(p, water, dp, 1))
+            water = (p["zone"] == 0) & (p["kind"] == 0) & (np.abs(p["pos"][:, 0] - middle) < 0.05)
+            levels.append(p["pos"][water, up].max() + dp / 2)
+            rows.append(row_means(p, water, dp, up))
+            vertical = max(vertical, np.abs(p["vel"][water, up]).max())
         came = made_so_far(p, base, columns) - made0
         left = came - (len(p["id"]) - n0)  # what came in and is not here any more
         worst_level = max(abs(level - depth) for level in levels) / depth
         profile = np.mean([r[:min(map(len, rows))] for r in rows], axis=0)
         error = np.abs(profile / speed - 1)
         print(f"{sim.time:5.2f} {came:5d} {left:5d}   {worst_level:8.2%}     {error.max():8.2%} (row {error.argmax()})"
-              f"     {error[:-1].max():8.2%}")
+              f"     {error[:-1].max():8.2%}     {vertical / speed:6.1%}")
     print(f"excluded: {sim.excluded}")
 
 
@@ -138,14 +143,14 @@ def report_waves(case, gauges_csv, end):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("case", choices=["channel", "poiseuille", "waves"])
+    parser.add_argument("case", choices=["channel", "channel3d", "poiseuille", "waves"])
     parser.add_argument("--paddle", action="store_true", help="waves: the paddle's flume instead of the inlet's")
     parser.add_argument("--end", type=float, default=None, help="simulated time to run to [s]")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a case override")
     args = parser.parse_args()
-    args.end = args.end or {"channel": 10.0, "poiseuille": 1.5, "waves": 10.0}[args.case]
+    args.end = args.end or {"channel": 10.0, "channel3d": 10.0, "poiseuille": 1.5, "waves": 10.0}[args.case]
     overrides = {"output.progress_every": 0, **dict(parse_override(o) for o in args.set)}
-    {"channel": channel, "poiseuille": poiseuille, "waves": wave_gauges}[args.case](args, overrides)
+    {"channel": channel, "channel3d": channel, "poiseuille": poiseuille, "waves": wave_gauges}[args.case](args, overrides)
 
 
 if __name__ == "__main__":
