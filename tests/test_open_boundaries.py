@@ -240,7 +240,7 @@ WAVE_DEPTH = 0.2
 def small_wave_flume(tmp_path, waves=None, overrides=None):
     """A 2.2 m flume 0.2 m deep at dp 0.02 whose waves come from an inlet at x = 0 - 0.1 m (5
     layers, the kernel support at coefh 1.5), a damping zone over its last 1.2 m, a gauge 0.4 m
-    from the inlet's face: some 1,500 particles."""
+    from the inlet's face: 1,800 particles (1,100 of them water)."""
     raw = {
         "name": "small_wave_inlet", "dim": 2, "dp": 0.02,
         "domain": {"min": [0, 0], "max": [2.2, 0.5]},
