@@ -109,9 +109,16 @@ def wave_gauges(args, overrides):
 
 
 def report_waves(case, gauges_csv, end):
-    """The table `waves` prints, from a run's gauges.csv."""
-    height, period, depth, ramp = 0.1, 1.4, 0.4, 2.0
-    start = case.open_boundaries[0].box.max[0] if case.open_boundaries else 0.0  # the generator's face
+    """The table `waves` prints, from a run's gauges.csv; the wave is the inlet's theory or the
+    paddle's motion."""
+    if case.open_boundaries:
+        inlet = case.open_boundaries[0]
+        wave = inlet.velocity["waves"]
+        height, period, ramp = wave["height"], wave["period"], wave.get("ramp", 2.0)
+        depth, start = inlet.elevation - inlet.box.min[-1], inlet.box.max[0]  # start: the generator's face
+    else:
+        paddle = next(m for body in case.geometry for m in (body.motion or []) if m.type == "piston")
+        height, period, depth, ramp, start = paddle.wave_height, paddle.period, paddle.depth, paddle.ramp, 0.0
     name = case.name
     g = np.genfromtxt(gauges_csv, delimiter=",", names=True)
     t, omega, k = g["time"], 2 * math.pi / period, waves.wavenumber(period, depth)

@@ -12,7 +12,6 @@ tells users how).
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 
@@ -20,7 +19,7 @@ from ..geometry.buffers import flow_axis
 from ..geometry.shapes import lattice
 from ..theory.waves import inlet_waves
 from .schema import Box, CaseError, Choice, ListOf, Number, Raw, Section, Text, _join
-from .series import read_series
+from .series import existing_file, read_series
 
 FLOWS = ("+x", "-x", "+y", "-y", "+z", "-z")
 DENSITIES = ("hydrostatic", "extrapolated", "constant")
@@ -194,11 +193,8 @@ def wave_table(file, path, case_dir):
     """(times, elevations, speeds (rows, levels), levels) of a wave inlet's CSV: a header line
     `time, elevation, u@s1, u@s2, ...`, s the fractions of the water column (0 the bed, 1 the
     surface, increasing) the speeds along the flow are given at, then one row per time."""
-    full = file if os.path.isabs(file) else os.path.join(case_dir, file)
-    header = None
-    if os.path.isfile(full):
-        with open(full) as f:
-            header = next((line for line in f if line.strip() and not line.lstrip().startswith("#")), None)
+    with open(existing_file(file, path, case_dir)) as f:
+        header = next((line for line in f if line.strip() and not line.lstrip().startswith("#")), None)
     names = [c.strip() for c in header.split(",")] if header else []
     try:
         levels = [float(n[2:]) for n in names[2:] if n.startswith("u@")]
@@ -206,8 +202,6 @@ def wave_table(file, path, case_dir):
         levels = []
     if (names[:2] != ["time", "elevation"] or len(levels) < 2 or len(levels) != len(names) - 2
             or any(b <= a for a, b in zip(levels, levels[1:])) or levels[0] < 0 or levels[-1] > 1):
-        if header is None and not os.path.isfile(full):
-            raise CaseError(path, file, "an existing CSV file (relative to the case file)")
         raise CaseError(path, file, "a header line `time, elevation, u@s, ...` with at least two fractions s of "
                                     f"the water column, increasing from 0 (the bed) to 1 (the surface); read {header!r}")
     times, values = read_series(file, path, case_dir, 1 + len(levels), "the elevation and the speeds")

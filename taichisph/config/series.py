@@ -8,13 +8,19 @@ import numpy as np
 from .schema import CaseError
 
 
-def read_series(file, path, case_dir, columns, what):
-    """(times, values (n, columns)) of the CSV `file` (relative to `case_dir`), at key `path`;
-    `what` names the value columns in the error ('the angle')."""
+def existing_file(file, path, case_dir):
+    """The full path of the CSV `file` named at key `path` (relative to `case_dir`), which must exist."""
     name = file if isinstance(file, str) else None
     full = os.path.join(case_dir, name) if name and not os.path.isabs(name) else name
     if full is None or not os.path.isfile(full):
         raise CaseError(path, file, "an existing CSV file (relative to the case file)")
+    return full
+
+
+def read_series(file, path, case_dir, columns, what):
+    """(times, values (n, columns)) of the CSV `file` (relative to `case_dir`), at key `path`;
+    `what` names the value columns in the error ('the angle')."""
+    full = existing_file(file, path, case_dir)
     rows = []
     with open(full) as f:
         for line in f:

@@ -117,14 +117,21 @@ def planned_capacity(case, n, n_fluid):
     for z in case.open_boundaries:
         if z.type == "inlet":
             count = layered_points(z, case.dp).shape[1]
-            fastest = {"uniform": lambda: z.speed[1], "waves": lambda: float(np.max(z.speed[3]))}.get(
-                z.speed[0], lambda: max(z.speed[2]))()
-            inflow += count * fastest / case.dp
+            inflow += count * _fastest(z.speed) / case.dp
             buffers += count * z.layers
     plan = n + int(math.ceil(1.25 * inflow * case.time.end)) + buffers
     volume = math.prod(round((hi - lo) / case.dp, 6) for lo, hi in zip(case.domain.min, case.domain.max))
     full = n - n_fluid + int(math.ceil(round(1.1 * volume, 6))) + buffers
     return max(n, min(plan, full))
+
+
+def _fastest(speed):
+    """An inlet's largest speed along its flow, from config/open_boundaries.py's `speed`."""
+    if speed[0] == "uniform":
+        return speed[1]
+    if speed[0] == "waves":
+        return float(np.max(speed[3]))
+    return max(speed[2])  # a profile's or a series' speeds
 
 
 @ti.data_oriented
