@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import os
 import shutil
 import subprocess
@@ -90,6 +91,18 @@ def cmd_check(args):
               f"the boundary particles' outward normal and density")
 
 
+def _theory_wavelength(zone):
+    """`check`'s words for a wave inlet's wavelength from theory, on its current (none for a file)."""
+    from .theory.waves import wavenumber
+
+    spec = zone.velocity["waves"]
+    if spec.get("file") is not None:
+        return ""
+    current = spec.get("current", 0.0)
+    k = wavenumber(spec["period"], zone.elevation - zone.box.min[-1], current=current)
+    return f", L = {2 * math.pi / k:.4g} m" + (f" on a current of {current:g} m/s" if current else "")
+
+
 def _print_zones(case, n, n_fluid):
     """`check`'s lines for the open boundaries: each zone, and the particle slots planned."""
     from .geometry.buffers import layered_points
@@ -105,6 +118,7 @@ def _print_zones(case, n, n_fluid):
                 _, times, eta, speeds, levels = zone.speed
                 line += (f"waves: eta {min(eta):.4g} to {max(eta):.4g} m, u {min(map(min, speeds)):.4g} to "
                          f"{max(map(max, speeds)):.4g} m/s at {len(levels)} levels, t = 0 - {times[-1]:.4g} s")
+                line += _theory_wavelength(zone)
             else:
                 line += f"speed {zone.velocity}"
         print(line)

@@ -226,16 +226,18 @@ def test_the_weight_of_still_water_rests_on_its_tank(quiet):
     assert tank["rotation"] == 0.0 and np.all(tank["velocity"] == 0)
 
 
-def test_a_damping_zone_slows_the_fluid_as_prescribed(quiet):
+@pytest.mark.parametrize("target", [None, [0.4, 0.1]])
+def test_a_damping_zone_slows_the_fluid_as_prescribed(quiet, target):
     """A block of water gliding at 1 m/s with no gravity, in a domain wider than its run; with a
-    fixed dt, particles past the zone's end (f = 1) keep v0 (1 - dt s)^n, those before its start
-    keep v0 (a uniform flow feels no pressure or viscous force), as long as the pressure waves
-    from the zone and the block's ends have not reached them."""
+    fixed dt, particles past the zone's end (f = 1) keep v0 (1 - dt s)^n, or V + (v0 - V)
+    (1 - dt s)^n for a zone that relaxes towards a `velocity` V (a current's), those before its
+    start keep v0 (a uniform flow feels no pressure or viscous force), as long as the pressure
+    waves from the zone and the block's ends have not reached them."""
     raw = {"dim": 2, "dp": 0.02, "domain": {"min": [0, 0], "max": [4, 1]}, "time": {"end": 1.0},
            "physics": {"gravity": [0, 0], "speed_of_sound": 20.0},
            "solver": {"precision": "f64", "dt": 1e-4}, "output": {"frames": False, "vtk": False, "hdf5": False},
            "geometry": [{"fluid": {"box": {"min": [0.5, 0.3], "max": [2.5, 0.7]}, "velocity": [1.0, 0.0]}}],
-           "damping": [{"from": [1.2, 0], "to": [1.8, 0], "strength": 5.0}]}
+           "damping": [{"from": [1.2, 0], "to": [1.8, 0], "strength": 5.0, "velocity": target}]}
     sim = ts.Simulation(case_from_dict(raw, quiet), outputs=False)
     start = sim.particles()
     sim.advance(100)
@@ -246,7 +248,9 @@ def test_a_damping_zone_slows_the_fluid_as_prescribed(quiet):
     inner = (start["pos"][:, 1] > 0.42) & (start["pos"][:, 1] < 0.58) & (x0 < 2.3)
     assert (past & inner).sum() > 20 and (before & inner).sum() > 20
     # the residual forces of a lattice in uniform motion are below 1e-5 of v0; damping is 5 %
-    np.testing.assert_allclose(p["vel"][past & inner, 0], (1 - 1e-4 * 5.0) ** 100, rtol=1e-5)
+    kept, towards = (1 - 1e-4 * 5.0) ** 100, np.asarray(target or [0.0, 0.0])
+    expected = towards + (np.array([1.0, 0.0]) - towards) * kept
+    np.testing.assert_allclose(p["vel"][past & inner], np.broadcast_to(expected, (int((past & inner).sum()), 2)), atol=1e-5)
     np.testing.assert_allclose(p["vel"][before & inner, 0], 1.0, rtol=1e-5)
 
 

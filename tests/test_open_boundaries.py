@@ -237,10 +237,13 @@ SMALL_WAVES = {"height": 0.06, "period": 1.0, "ramp": 1}  # in 0.2 m of water: k
 WAVE_DEPTH = 0.2
 
 
-def small_wave_flume(tmp_path, waves=None, overrides=None):
+def small_wave_flume(tmp_path, waves=None, overrides=None, current=0.0):
     """A 2.2 m flume 0.2 m deep at dp 0.02 whose waves come from an inlet at x = 0 - 0.1 m (5
     layers, the kernel support at coefh 1.5), a damping zone over its last 1.2 m, a gauge 0.4 m
-    from the inlet's face: 1,800 particles (1,100 of them water)."""
+    from the inlet's face: 1,800 particles (1,100 of them water). With a `current` the water
+    starts at its speed, the inlet's waves ride on it, the damping zone (1.0 - 2.0 m) relaxes the
+    water towards it, and an outlet over the last 0.1 m holds the surface and frees the water (a
+    file's speeds hold the current: `waves` with a `file` is left as it is)."""
     raw = {
         "name": "small_wave_inlet", "dim": 2, "dp": 0.02,
         "domain": {"min": [0, 0], "max": [2.2, 0.5]},
@@ -251,11 +254,20 @@ def small_wave_flume(tmp_path, waves=None, overrides=None):
         "geometry": [{"fluid": {"box": {"min": [0, 0], "max": [2.2, WAVE_DEPTH]}}, "name": "water"},
                      {"boundary": {"tank": {"min": [0, 0], "max": [2.2, 0.5]}, "open": ["xmin", "top"]}, "name": "flume"}],
         "open_boundaries": [{"name": "waves", "type": "inlet", "box": {"min": [0, 0], "max": [0.1, 0.3]},
-                             "flow": "+x", "elevation": WAVE_DEPTH, "velocity": {"waves": waves or SMALL_WAVES}}],
+                             "flow": "+x", "elevation": WAVE_DEPTH, "velocity": {"waves": dict(waves or SMALL_WAVES)}}],
         "damping": [{"from": [1.0, 0], "to": [2.2, 0], "strength": 10}],
         "gauges": [{"type": "height", "name": "near", "at": [0.5]}],
         "output": {"dir": str(tmp_path / "out"), "progress_every": 0, "vtk": False, "hdf5": False, "frames": False},
     }
+    if current:
+        raw["geometry"][0]["fluid"]["velocity"] = [current, 0]
+        raw["geometry"][1]["boundary"]["open"].append("xmax")
+        waves = raw["open_boundaries"][0]["velocity"]["waves"]
+        if "file" not in waves:  # a file's speeds hold their current
+            waves["current"] = current
+        raw["open_boundaries"].append({"name": "out", "type": "outlet", "box": {"min": [2.1, 0], "max": [2.2, 0.5]},
+                                       "flow": "+x", "elevation": WAVE_DEPTH})
+        raw["damping"] = [{"from": [1.0, 0], "to": [2.0, 0], "strength": 10, "velocity": [current, 0]}]
     case = tmp_path / "case.yaml"
     case.write_text(yaml.safe_dump(raw))
     return ts.load_case(str(case), overrides)
@@ -272,21 +284,39 @@ def wave_table(tmp_path):
 
 @pytest.fixture(scope="module")
 def small_waves(tmp_path_factory):
-    """The small flume to 4 s: its particles at 0.1 s (for the file's run to match), at a crest
-    (3.25 s) with the time, at 1.5 s (for two ranks to match), the water's mass every half period,
-    and the gauge."""
+    """The small flume to 4 s: its particles at a crest (3.25 s) with the time, the water's mass
+    every half period, and the gauge."""
     tmp = tmp_path_factory.mktemp("waves")
     sim = ts.Simulation(small_wave_flume(tmp))
-    sim.run(until=0.1)
-    early = sim.particles()
-    counts, states, crest = {}, {}, None
+    counts, crest = {}, None
     for t in (1.0, 1.5, 2.0, 2.5, 3.0, 3.25, 3.5, 4.0):
         sim.run(until=t)
-        crest = (sim.particles(), sim.time) if t == 3.25 else crest
-        states[round(t, 2)] = p = sim.particles()
+        p = sim.particles()
+        crest = (p, sim.time) if t == 3.25 else crest
         counts[round(t, 2)] = p["mass"][(p["kind"] == 0) & (p["zone"] == 0)].sum() / (1000 * 0.02 ** 2)
     gauges = np.genfromtxt(tmp / "out" / "gauges.csv", delimiter=",", names=True)
-    return early, crest, counts, gauges, states[1.5]
+    return crest, counts, gauges
+
+
+@pytest.fixture(scope="module")
+def waves_on_current(tmp_path_factory):
+    """The small flume on a current of 0.1 m/s to 3.5 s: its particles at 0.1 s (for the file's run
+    to match) and at 1.5 s (for two ranks to match), the volume flux through a slab 0.2 m wide
+    just in front of the inlet's face 50 times a period over 1.5 - 3.5 s, and the gauge."""
+    tmp = tmp_path_factory.mktemp("current")
+    sim = ts.Simulation(small_wave_flume(tmp, current=0.1))
+    sim.run(until=0.1)
+    early = sim.particles()
+    sim.run(until=1.5)
+    middle = sim.particles()
+    fluxes = []
+    for t in 1.5 + np.arange(1, 101) * 0.02:
+        sim.run(until=t)
+        p = sim.particles()
+        slab = (p["kind"] == 0) & (p["zone"] == 0) & (np.abs(p["pos"][:, 0] - 0.3) < 0.1)
+        fluxes.append(np.sum(p["mass"][slab] / p["rho"][slab] * p["vel"][slab, 0]) / 0.2)
+    gauges = np.genfromtxt(tmp / "out" / "gauges.csv", delimiter=",", names=True)
+    return early, middle, np.array(fluxes), gauges
 
 
 @pytest.mark.slow
@@ -296,7 +326,7 @@ def test_a_wave_inlets_buffer_rises_and_falls_with_its_surface(small_waves, tmp_
     to 1 % of dp; it moves at the table's speed at its sigma; the buffer holds its 5 x 10
     particles (a crossing particle replaced behind, one carried back past the box moved to its
     front), and the ids stay unique."""
-    p, t = small_waves[1]
+    p, t = small_waves[0]
     times, eta, speeds, levels = wave_table(tmp_path)
     now = np.interp(t, times, eta)
     buffer = p["zone"] == 1
@@ -317,7 +347,7 @@ def test_a_wave_inlet_keeps_the_flumes_water(small_waves):
     waves carry some 30 particles to and fro in each half period. Measured: 2.3 particles lost
     over the two periods; 17 without the buffer's mass following its stretch (a particle that
     crosses under a crest carries (d + eta) / d of rho0 dp^2)."""
-    counts = small_waves[2]
+    counts = small_waves[1]
     whole = [counts[t] for t in (2.0, 3.0, 4.0)]
     drift = 9.81 * 0.06 ** 2 / (8 * 1.26) * 1.0 / 0.02 ** 2
     assert max(whole) - min(whole) <= drift / 2, counts
@@ -334,7 +364,7 @@ def test_a_wave_inlet_makes_its_wave(small_waves):
     (docs/open_boundaries.md)."""
     from taichisph.theory.waves import harmonic_amplitudes
 
-    gauges = small_waves[3]
+    gauges = small_waves[2]
     t, eta = gauges["time"], gauges["near"]
     window = (t >= 2.0) & (t < 4.0)
     amplitude = harmonic_amplitudes(t[window], eta[window], 2 * np.pi / 1.0, 2)[0]
@@ -342,9 +372,10 @@ def test_a_wave_inlet_makes_its_wave(small_waves):
 
 
 @pytest.mark.slow
-def test_a_wave_inlet_runs_from_a_file_as_from_its_theory(small_waves, tmp_path):
+def test_a_wave_inlet_runs_from_a_file_as_from_its_theory(waves_on_current, tmp_path):
     """tools/inlet_waves.py writes the table the theory makes, in the layout a wave model's output
-    takes: the flume driven by that file is bit for bit the one driven by its theory (0.1 s)."""
+    takes (its speeds with the current): the flume on its current driven by that file is bit for
+    bit the one driven by its theory (0.1 s)."""
     import subprocess
     import sys
 
@@ -352,12 +383,12 @@ def test_a_wave_inlet_runs_from_a_file_as_from_its_theory(small_waves, tmp_path)
 
     table = tmp_path / "waves.csv"
     run = subprocess.run([sys.executable, f"{ROOT}/tools/inlet_waves.py", "--height", "0.06", "--period", "1.0",
-                          "--depth", str(WAVE_DEPTH), "--ramp", "1", "--end", "4.0", "-o", str(table)],
-                         capture_output=True, text=True, timeout=120)
+                          "--depth", str(WAVE_DEPTH), "--ramp", "1", "--current", "0.1", "--end", "4.0",
+                          "-o", str(table)], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
-    sim = ts.Simulation(small_wave_flume(tmp_path, {"file": "waves.csv"}))
+    sim = ts.Simulation(small_wave_flume(tmp_path, {"file": "waves.csv"}, current=0.1))
     sim.run(until=0.1)
-    one, two = small_waves[0], sim.particles()
+    one, two = waves_on_current[0], sim.particles()
     for key in ("pos", "vel", "rho", "id", "zone"):
         np.testing.assert_array_equal(one[key], two[key], err_msg=key)
 
@@ -366,6 +397,8 @@ def test_a_wave_inlet_runs_from_a_file_as_from_its_theory(small_waves, tmp_path)
     ({"height": 0.06}, "open_boundaries[0].velocity.waves.period", "a value"),
     ({"height": 0.3, "period": 1.0}, "open_boundaries[0].box", "highest crest"),
     ({"file": "waves.csv", "height": 0.06, "period": 1.0}, "open_boundaries[0].velocity.waves", "not both"),
+    ({"file": "waves.csv", "current": 0.1}, "open_boundaries[0].velocity.waves", "a file's speeds hold its current"),
+    ({"height": 0.06, "period": 1.0, "current": -0.1}, "open_boundaries[0].velocity.waves.current", ">= 0"),
     ({"file": "missing.csv"}, "open_boundaries[0].velocity.waves.file", "an existing CSV file"),
     ({"file": "bad_header.csv"}, "open_boundaries[0].velocity.waves.file", "a header line"),
 ])
@@ -384,15 +417,75 @@ def test_a_wave_inlet_needs_modified_dynamic_walls(tmp_path):
 
 
 @pytest.mark.slow
-def test_two_ranks_cut_through_a_wave_inlet_give_the_bits_of_one(small_waves, tmp_path):
-    """The small flume to 1.5 s on two ranks cut across the depth (parallel.axis y: the face lies
-    at y = 0.21 m, a dp above the still water, so the buffer's top rows cross it under each crest,
-    and every buffer particle is a ghost of the upper rank): water made, drawn back and freed, the
-    surface level in front of the inlet the maximum over both ranks, the buffer's ghosts refreshed
-    after the zone sets them (their mass too); the particles bit for bit those of one process."""
-    small_wave_flume(tmp_path)  # the case file
+def test_two_ranks_cut_through_a_wave_inlet_give_the_bits_of_one(waves_on_current, tmp_path):
+    """The small flume on its current to 1.5 s on two ranks cut across the depth (parallel.axis y:
+    the face lies at y = 0.21 m, a dp above the still water, so the buffer's top rows cross it
+    under each crest, and every buffer particle is a ghost of the upper rank): water made, drawn
+    back and freed at the inlet, taken and freed at the outlet, relaxed towards the current in
+    the damping zone, the surface level in front of each zone the maximum over both ranks, the
+    buffers' ghosts refreshed after the zones set them (their mass too); the particles bit for
+    bit those of one process."""
+    small_wave_flume(tmp_path, current=0.1)  # the case file
     two = on_two_ranks(tmp_path / "case.yaml", 1.5, tmp_path / "two", "small_wave_inlet", "parallel.axis=y")
-    one = small_waves[4]
-    assert (one["id"] > small_waves[0]["id"].max()).sum() >= 10  # water made by 1.5 s
+    one = waves_on_current[1]
+    assert (one["id"] > waves_on_current[0]["id"].max()).sum() >= 10  # water made by 1.5 s
     for key in two:
         np.testing.assert_array_equal(two[key], one[key], err_msg=key)
+
+
+@pytest.mark.slow
+def test_waves_on_a_current_carry_its_mean_flow(waves_on_current):
+    """The small flume's waves on a current of 0.1 m/s, out through an outlet at its far end: over
+    the two periods from 1.5 s (the ramp's end has passed), the volume flux through a slab 0.2 m
+    wide just in front of the inlet's face (sampled 50 times a period), over the still depth, is
+    the current within 3 % (measured 1.6 % short; 12 % over if the inlet did not take the wave's
+    own drift out of its table). Further along, the start's long wave between the inlet (which
+    holds the flux) and the outlet (which holds the level) moves the flux of a period by up to
+    6 %; over 7 periods it is 1.4 % short halfway to the damping zone. The gauge's first harmonic
+    is H/2 within 10 % (measured 3.7 % short) at the absolute period: the table's velocities are
+    the wave's seen from the moving water, its wavenumber the Doppler-shifted one (theory/waves.py)."""
+    from taichisph.theory.waves import harmonic_amplitudes
+
+    _, _, fluxes, gauges = waves_on_current
+    assert abs(fluxes.mean() / WAVE_DEPTH / 0.1 - 1) <= 0.03, fluxes.mean() / WAVE_DEPTH
+    window = gauges["time"] >= 1.5
+    amplitude = harmonic_amplitudes(gauges["time"][window], gauges["near"][window], 2 * np.pi / 1.0, 2)[0]
+    assert abs(amplitude / 0.03 - 1) <= 0.10, amplitude
+
+
+@pytest.mark.parametrize("current", [0.0, 0.1, 0.3])
+def test_an_inlets_waves_on_a_current_are_dopplers(current):
+    """The theory a wave inlet tables on a current U (theory/waves.py): k solves (omega - k U)^2 =
+    g k tanh(kd) to round-off; the surface's velocity under the crest less that under the trough
+    is a sigma (cosh k (d + a) + cosh k (d - a)) / sinh kd (sigma = omega - k U: the wave seen from
+    the moving water) to round-off; over a period the flux over the column, the integral of
+    u (d + eta) over sigma, is U d to 1e-6 of it: the mean flow is the current, the wave's drift
+    taken out."""
+    import math
+
+    from taichisph.theory.waves import inlet_waves, wavenumber
+
+    period, depth, a = 1.0, WAVE_DEPTH, 0.03
+    k, omega = wavenumber(period, depth, current=current), 2 * math.pi / period
+    sigma = omega - k * current
+    assert abs(sigma ** 2 - 9.81 * k * math.tanh(k * depth)) <= 1e-12 * sigma ** 2
+    levels = np.linspace(0.0, 1.0, 21)
+    times, eta, u = inlet_waves(2 * a, period, depth, 1, 0, 1.0, levels, rows_per_period=400, current=current)
+    crest, trough = 100, 300  # t = T/4 and 3T/4
+    swing = a * sigma * (math.cosh(k * (depth + a)) + math.cosh(k * (depth - a))) / math.sinh(k * depth)
+    assert abs(u[crest, -1] - u[trough, -1] - swing) <= 1e-9 * swing
+    one = slice(0, 400)
+    column = 0.5 * ((u[one, 1:] + u[one, :-1]) * np.diff(levels)).sum(axis=1) * (depth + eta[one])
+    assert abs(column.mean() - current * depth) <= 1e-6 * max(current, 0.1) * depth
+
+
+def test_check_reports_the_zones_and_the_slots(capsys):
+    """`taichisph check` on cases/wave_current2d.yaml: each zone, the wave inlet's table and its
+    wavelength on the current (Doppler-shifted: 2.746 m, 2.393 m in still water), the slots."""
+    from taichisph.cli import main
+
+    assert main(["check", case_path("wave_current2d.yaml")]) in (0, None)
+    out = capsys.readouterr().out
+    assert "open_boundaries[0]: inlet waves" in out and "20 columns x 5 layers, water up to 0.4 m" in out
+    assert "L = 2.746 m on a current of 0.2 m/s" in out
+    assert "open_boundaries[1]: outlet outflow" in out and "particle slots: 18640" in out

@@ -90,6 +90,9 @@ DAMPING = Section({
     "to": Vector(doc="a point on the plane where it is full; the zone's normal is to - from"),
     "strength": Number(10.0, low=0, doc="v <- v (1 - dt strength f^2), f the fraction of the way from "
                                         "`from` to `to`"),
+    "velocity": Vector(None, doc="the velocity the zone relaxes the water towards [m/s], v <- V + (v - V) "
+                                 "(1 - dt strength f^2): a current's, so that the zone absorbs the waves on it "
+                                 "and lets the current through; default at rest"),
 }, doc="zones where the fluid's velocity is damped, to absorb waves (DualSPHysics' damping zone)")
 DAMPING_LIST = ListOf(DAMPING, default=[], doc="wave absorption zones")
 

@@ -36,7 +36,7 @@ OPEN_BOUNDARY = Section({
                     doc="inlet: the speed along `flow` [m/s], one number, a profile over the vertical "
                         "coordinate (linear between the points, constant beyond them), or a series in time "
                         "(a CSV file of time, speed after a header line; linear between rows, held beyond "
-                        "them), or waves (`{waves: {height, period, order, ramp}}` from theory, "
+                        "them), or waves (`{waves: {height, period, order, ramp, current}}` from theory, "
                         "`{waves: {file: waves.csv}}` from a wave model; docs/open_boundaries.md); outlet: none, a "
                         "buffer particle takes the water's velocity at its mirror image across the inner face"),
     "density": Choice(DENSITIES, "hydrostatic",
@@ -55,6 +55,9 @@ WAVES = Section({
     "period": Number(None, low=0, low_open=True, doc="the wave period T [s]"),
     "order": Number(1, low=1, high=2, integer=True, doc="1: linear (Airy) theory; 2: Stokes' second order"),
     "ramp": Number(2.0, low=0, doc="periods over which the wave grows from still water, as a wavemaker's"),
+    "current": Number(0.0, low=0, doc="a current along `flow` under the wave [m/s]: the mean flow, the volume "
+                                      "flux over the still water depth (not ramped; give the water this "
+                                      "velocity at the start, and the far end an outlet)"),
     "file": Text(None, doc="instead of a theory: a CSV of time, elevation and the speed at fractions of the "
                            "water column (docs/open_boundaries.md), relative to the case file"),
 }, doc="an inlet's waves: a regular wave from theory, or the surface and velocities from a file")
@@ -170,16 +173,19 @@ def _waves(zone, spec, path, case, case_dir):
                         "and is kept >= rho0, so the floor under a buffer that moves back and forth only gains "
                         "density, and the run fails within a few waves")
     if spec.file is not None:
-        if spec.height is not None or spec.period is not None:
-            raise CaseError(path, {"file": spec.file, "height": spec.height, "period": spec.period},
-                            "a file or a theory's height and period, not both")
+        if spec.height is not None or spec.period is not None or spec.current:
+            raise CaseError(path, {"file": spec.file, "height": spec.height, "period": spec.period,
+                                   "current": spec.current},
+                            "a file or a theory's height, period and current, not both (a file's speeds hold "
+                            "its current)")
         times, eta, speeds, levels = wave_table(spec.file, _join(path, "file"), case_dir)
     else:
         for key in ("height", "period"):
             if getattr(spec, key) is None:
                 raise CaseError(_join(path, key), None, "a value (or `file`: a wave model's table)")
         levels = np.linspace(0.0, 1.0, WAVE_LEVELS)
-        times, eta, speeds = inlet_waves(spec.height, spec.period, depth, spec.order, spec.ramp, case.time.end, levels)
+        times, eta, speeds = inlet_waves(spec.height, spec.period, depth, spec.order, spec.ramp, case.time.end, levels,
+                                         current=spec.current)
     crest = zone.elevation + float(np.max(eta))
     if crest > zone.box.max[dim - 1] + 1e-9:
         raise CaseError(_join(zone.path, "box"), vars(zone.box),

@@ -56,7 +56,8 @@ class Integrator:
         `damping`: the case's damping zones."""
         self.state, self.p = state, params
         self.motions, self.floating = motions, floating
-        self.zones = [_zone(z) for z in damping]
+        self.zones = [_zone(z) for z in damping if z.velocity is None]  # (from, normal, length, strength)
+        self.currents = [(*_zone(z), tuple(z.velocity)) for z in damping if z.velocity is not None]
         self.dim = params.dim
         self.gravity = list(params.gravity)
         self.lo, self.hi = [float(v) for v in domain_lo], [float(v) for v in domain_hi]
@@ -185,13 +186,24 @@ class Integrator:
     @ti.func
     def damp(self, pos, vel, dt):
         """The velocity after the damping zones (DualSPHysics' damping): v (1 - dt strength f^2),
-        f the fraction of the way from a zone's `from` plane to its `to` plane (0 before, 1 past)."""
+        f the fraction of the way from a zone's `from` plane to its `to` plane (0 before, 1 past);
+        a zone with a `velocity` V relaxes v towards it, V + (v - V) (1 - dt strength f^2), after
+        the zones at rest."""
         factor = 1.0
         for start, normal, length, strength in ti.static(self.zones):
-            depth = (pos - ti.Vector(start, dt=self.state.real)).dot(ti.Vector(normal, dt=self.state.real))
-            f = ti.min(ti.max(depth / length, 0.0), 1.0)
-            factor *= ti.max(1.0 - dt * strength * f * f, 0.0)
-        return vel * factor
+            factor *= self.damping_factor(pos, dt, start, normal, length, strength)
+        vel = vel * factor
+        for start, normal, length, strength, target in ti.static(self.currents):
+            towards = ti.Vector(target, dt=self.state.real)
+            vel = towards + (vel - towards) * self.damping_factor(pos, dt, start, normal, length, strength)
+        return vel
+
+    @ti.func
+    def damping_factor(self, pos, dt, start: ti.template(), normal: ti.template(), length: ti.template(),
+                       strength: ti.template()):
+        depth = (pos - ti.Vector(start, dt=self.state.real)).dot(ti.Vector(normal, dt=self.state.real))
+        f = ti.min(ti.max(depth / length, 0.0), 1.0)
+        return ti.max(1.0 - dt * strength * f * f, 0.0)
 
     @ti.func
     def boundary_density(self, i, rho):

@@ -47,7 +47,11 @@ seas from a spectrum.
   ramp. A progressive wave carries water forward, on average Q = mean over a period of the
   integral of u over the column (E / (rho c) to second order); a wave made by a paddle in a
   closed flume carries none, its drift balanced by a current back along the flume, so the
-  inlet's u carries a uniform -r^2 Q / d as well.
+  inlet's u carries a uniform -r^2 Q / d as well. On a uniform current U (the mean flow, the
+  volume flux over the depth, not ramped) u carries U besides, k follows the Doppler-shifted
+  dispersion relation (omega - k U)^2 = g k tanh(k d), and the wave's velocities take the
+  intrinsic frequency omega - k U in place of omega (Jonsson 1990, "Wave-current interactions",
+  The Sea 9A, to first order in the wave's steepness).
 """
 import math
 
@@ -56,14 +60,16 @@ import numpy as np
 G = 9.81
 
 
-def wavenumber(period, depth, g=G):
-    """k from omega^2 = g k tanh(k d), omega = 2 pi / period."""
+def wavenumber(period, depth, g=G, current=0.0):
+    """k from (omega - k U)^2 = g k tanh(k d), omega = 2 pi / period: Airy's dispersion relation,
+    Doppler-shifted by a uniform `current` U along the wave (U = 0: omega^2 = g k tanh(k d))."""
     omega = 2 * math.pi / period
     k = omega * omega / g / math.sqrt(math.tanh(omega * omega * depth / g))  # Eckart's estimate
     for _ in range(50):
-        f = g * k * math.tanh(k * depth) - omega * omega
+        intrinsic = omega - k * current
+        f = g * k * math.tanh(k * depth) - intrinsic * intrinsic
         th = math.tanh(k * depth)
-        df = g * th + g * k * depth * (1.0 - th * th)  # d/dk of g k tanh(kd), with no cosh to overflow
+        df = g * th + g * k * depth * (1.0 - th * th) + 2 * current * intrinsic  # with no cosh to overflow
         step = f / df
         k -= step
         if abs(step) < 1e-15 * k:
@@ -75,12 +81,14 @@ def wavelength(period, depth, g=G):
     return 2 * math.pi / wavenumber(period, depth, g)
 
 
-def group_velocity(period, depth, g=G):
-    """c_g = (1 + 2kd / sinh 2kd) / 2 x omega / k, the speed of a wave's energy (2kd / sinh 2kd as
-    4kd e^{-2kd} / (1 - e^{-4kd}), which does not overflow in deep water)."""
-    k, omega = wavenumber(period, depth, g), 2 * math.pi / period
+def group_velocity(period, depth, g=G, current=0.0):
+    """c_g = (1 + 2kd / sinh 2kd) / 2 x sigma / k + U, the speed of a wave's energy (2kd / sinh 2kd
+    as 4kd e^{-2kd} / (1 - e^{-4kd}), which does not overflow in deep water), on a `current` U
+    (sigma = omega - k U, wavenumber's Doppler-shifted k; U = 0: sigma = omega)."""
+    k = wavenumber(period, depth, g, current)
+    intrinsic = 2 * math.pi / period - k * current
     kd = k * depth
-    return 0.5 * (1 + 4 * kd * math.exp(-2 * kd) / -math.expm1(-4 * kd)) * omega / k
+    return 0.5 * (1 + 4 * kd * math.exp(-2 * kd) / -math.expm1(-4 * kd)) * intrinsic / k + current
 
 
 def height_over_stroke(k, depth, hinge_depth=None):
@@ -265,24 +273,25 @@ def solitary_surface(t, x, height, depth, g=G):
     return height / np.cosh(kappa * (np.asarray(x, dtype=float) - celerity * (np.asarray(t, dtype=float) - t_crest))) ** 2
 
 
-def inlet_waves(height, period, depth, order, ramp, t_end, levels, rows_per_period=100, g=G):
+def inlet_waves(height, period, depth, order, ramp, t_end, levels, rows_per_period=100, g=G, current=0.0):
     """(times, eta, u) of a regular wave at an inlet (the module's docstring): rows every
     period / rows_per_period from 0 to past `t_end`, the surface eta [m] above still water, and u
     (rows, len(levels)) [m/s] at the fractions `levels` of the water column (0 the bed, 1 the
-    surface); `ramp` in periods."""
-    k, omega, a = wavenumber(period, depth, g), 2 * math.pi / period, height / 2
+    surface); `ramp` in periods; `current` the mean flow [m/s] (not ramped)."""
+    k, omega, a = wavenumber(period, depth, g, current), 2 * math.pi / period, height / 2
+    intrinsic = omega - k * current  # the wave's frequency seen from the current
     kd = k * depth
     levels = np.asarray(levels, dtype=float)
 
     def state(t, r):
         eta = r * a * np.sin(omega * t)
         above_bed = levels[None, :] * (depth + eta[:, None])
-        u = r[:, None] * a * omega * np.cosh(k * above_bed) / math.sinh(kd) * np.sin(omega * t)[:, None]
+        u = r[:, None] * a * intrinsic * np.cosh(k * above_bed) / math.sinh(kd) * np.sin(omega * t)[:, None]
         if order == 2:
             twice = np.cos(2 * omega * t)
             eta = eta - r * r * k * a * a / 4 * math.cosh(kd) * (2 + math.cosh(2 * kd)) / math.sinh(kd) ** 3 * twice
             above_bed = levels[None, :] * (depth + eta[:, None])
-            u = u - (r * r * 0.75 * omega * k * a * a * twice)[:, None] * np.cosh(2 * k * above_bed) / math.sinh(kd) ** 4
+            u = u - (r * r * 0.75 * intrinsic * k * a * a * twice)[:, None] * np.cosh(2 * k * above_bed) / math.sinh(kd) ** 4
         return eta, u
 
     one = np.linspace(0.0, period, 4 * rows_per_period, endpoint=False)  # the drift at full height
@@ -293,4 +302,4 @@ def inlet_waves(height, period, depth, order, ramp, t_end, levels, rows_per_peri
     tau = np.minimum(times / (ramp * period), 1.0) if ramp > 0 else np.ones_like(times)
     r = 0.5 * (1.0 - np.cos(math.pi * tau))
     eta, u = state(times, r)
-    return times, eta, u - (r * r * drift)[:, None]
+    return times, eta, u - (r * r * drift)[:, None] + current
