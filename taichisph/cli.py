@@ -150,8 +150,10 @@ def cmd_import(args):
 
     importer = Importer(args.xml, os.path.dirname(os.path.abspath(args.output)) if args.output else None)
     out = args.output or os.path.join(os.path.dirname(args.xml), f"{importer.case['name']}.yaml")  # beside the XML
-    if os.path.exists(out) and not args.overwrite:
-        raise FileExistsError(f"{out} exists; choose another -o, or replace it with --overwrite")
+    for path in [out] + [w[0] for w in importer.written]:
+        if os.path.exists(path) and not args.overwrite:
+            raise FileExistsError(f"{path} exists; choose another -o, or replace it with --overwrite")
+    importer.write_surfaces()
     with atomic_path(out) as tmp:
         with open(tmp, "w") as f:
             f.write(importer.yaml())

@@ -466,3 +466,56 @@ def test_an_stl_structure_imports_as_a_mesh_entry_with_the_particles_of_the_same
     again = Importer(str(path), str(out))
     assert any(line.startswith("mainlist/drawfilestl[5]: placed by drawscale, drawmove") for line in again.dropped)
     assert not any("mesh" in e["boundary"] for e in again.case["geometry"] if "boundary" in e)
+
+
+def test_a_cylinder_and_a_sphere_import_as_closed_surfaces_filled_on_the_lattice(tmp_path):
+    """A 3D tank with a vertical cylinder (a pier) and a sphere drawn by GenCase's drawcylinder and
+    drawsphere: each a solid mesh entry whose closed surface `taichisph import` writes beside the
+    case (an STL; facets within dp/20 of the shape), so its particles are the lattice points
+    inside the true shape: every point deeper than dp/20 inside it, none farther than dp/20
+    outside. The cylinder's mask is named, not read."""
+    from taichisph.cli import main
+
+    header, rest = DAMBREAK_XML.split("<mainlist>")
+    xml = (header.replace('<pointmin x="-0.13" y="1" z="-0.11" />', '<pointmin x="-0.13" y="-0.13" z="-0.11" />')
+                 .replace('dp="0.05"', 'dp="0.02"')
+           + """<mainlist>
+          <setmkfluid mk="0" />
+          <drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0" /><size x="0.42" y="0.5" z="0.3" /></drawbox>
+          <setmkbound mk="0" />
+          <drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0" /><size x="1.2" y="0.5" z="0.5" /></drawbox>
+          <setmkbound mk="2" />
+          <drawcylinder radius="0.08" mask="1"><point x="0.8" y="0.25" z="0" /><point x="0.8" y="0.25" z="0.4" /></drawcylinder>
+          <setmkbound mk="3" />
+          <drawsphere radius="0.07"><point x="1.05" y="0.25" z="0.2" /></drawsphere>
+        </mainlist>""" + rest.split("</mainlist>", 1)[1])
+    path = tmp_path / "Pier_Def.xml"
+    path.write_text(xml.replace('<target mkbound="1" />', '<target mkbound="2" />'))
+    out = tmp_path / "cases" / "pier.yaml"
+    out.parent.mkdir()
+    assert main(["import", str(path), "-o", str(out)]) in (0, None)
+    imported = Importer(str(path), str(out.parent))
+    assert imported.case["geometry"][-2:] == [
+        {"boundary": {"mesh": {"file": "Pier_mkbound2_0.stl"}, "solid": True}, "name": "mkbound2"},
+        {"boundary": {"mesh": {"file": "Pier_mkbound3_1.stl"}, "solid": True}, "name": "mkbound3"}]
+    assert sum(line.startswith("mainlist/drawcylinder[5].mask: mask 1") for line in imported.dropped) == 1
+    assert (out.parent / "Pier_mkbound2_0.stl").exists() and (out.parent / "Pier_mkbound3_1.stl").exists()
+    case = ts.load_case(str(out))
+    particles = build_particles(case)
+    pos = particles.pos
+    lattice = np.stack(np.meshgrid(*[case.domain.min[a] + (np.arange(round((case.domain.max[a] - case.domain.min[a])
+                                                                            / 0.02)) + 0.5) * 0.02
+                                     for a in range(3)], indexing="ij"), -1).reshape(-1, 3)
+    tolerance = 0.02 / 20
+
+    def cylinder(p, grow):
+        return (np.hypot(p[:, 0] - 0.8, p[:, 1] - 0.25) <= 0.08 + grow) & (p[:, 2] >= -grow) & (p[:, 2] <= 0.4 + grow)
+
+    def sphere(p, grow):
+        return np.linalg.norm(p - [1.05, 0.25, 0.2], axis=1) <= 0.07 + grow
+
+    for body, inside in ((2, cylinder), (3, sphere)):
+        mine = pos[particles.body == body]
+        assert np.all(inside(mine, tolerance)), body
+        deep = lattice[inside(lattice, -tolerance)]
+        assert len(deep) > 0.9 * len(mine) and {tuple(p) for p in np.round(deep, 9)} <= {tuple(p) for p in np.round(mine, 9)}, body

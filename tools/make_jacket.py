@@ -18,6 +18,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
+from taichisph.geometry.mesh import write_stl  # noqa: E402
 from taichisph.geometry.primitives import cylinder_surface, merge  # noqa: E402
 
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cases", "structures", "jacket.stl")
@@ -45,29 +46,13 @@ def jacket(segments=32):
     return merge(*members)
 
 
-def write_binary_stl(path, vertices, triangles, header):
-    """A binary STL (80-byte header, then per triangle its normal, three vertices and a spare
-    16-bit word), written whole or not at all."""
-    facets = vertices[triangles]
-    normals = np.cross(facets[:, 1] - facets[:, 0], facets[:, 2] - facets[:, 0])
-    normals /= np.linalg.norm(normals, axis=1)[:, None]
-    record = np.zeros(len(triangles), dtype=[("normal", "<f4", (3,)), ("facet", "<f4", (3, 3)), ("attr", "<u2")])
-    record["normal"], record["facet"] = normals, facets
-    tmp = path + ".partial"
-    with open(tmp, "wb") as f:
-        f.write(header.encode("ascii")[:80].ljust(80, b" "))
-        f.write(np.uint32(len(triangles)).tobytes())
-        f.write(record.tobytes())
-    os.replace(tmp, path)
-
-
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default=OUT)
     parser.add_argument("--segments", type=int, default=32, help="faces around each cylinder")
     args = parser.parse_args(argv)
     vertices, triangles = jacket(args.segments)
-    write_binary_stl(args.out, vertices, triangles,
+    write_stl(args.out, vertices, triangles,
                      "taichisph model jacket: made by tools/make_jacket.py; metres, z up")
     print(f"wrote {args.out}: {len(triangles)} triangles")
 

@@ -76,6 +76,22 @@ def read_triangles(path):
     return vertices, triangles[~degenerate]
 
 
+def write_stl(path, vertices, triangles, header):
+    """A binary STL (80-byte header, then per triangle its normal, three vertices and a spare
+    16-bit word), written whole or not at all."""
+    facets = vertices[triangles]
+    normals = np.cross(facets[:, 1] - facets[:, 0], facets[:, 2] - facets[:, 0])
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    record = np.zeros(len(triangles), dtype=[("normal", "<f4", (3,)), ("facet", "<f4", (3, 3)), ("attr", "<u2")])
+    record["normal"], record["facet"] = normals, facets
+    tmp = os.fspath(path) + ".partial"
+    with open(tmp, "wb") as f:
+        f.write(header.encode("ascii")[:80].ljust(80, b" "))
+        f.write(np.uint32(len(triangles)).tobytes())
+        f.write(record.tobytes())
+    os.replace(tmp, path)
+
+
 def rotation_matrix(degrees):
     """Rotations about x, then y, then z by the given angles in degrees: R = Rz Ry Rx."""
     ax, ay, az = (math.radians(a) for a in degrees)

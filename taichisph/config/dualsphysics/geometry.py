@@ -1,8 +1,11 @@
 """The geometry from GenCase's mainlist (see the package's docstring): drawbox on GenCase's lattice
-as taichisph boxes and tanks, drawfilestl / drawfileply as meshes, and the domain."""
+as taichisph boxes and tanks, drawfilestl / drawfileply as meshes, drawcylinder / drawsphere as
+closed surfaces written beside the case, and the domain."""
+import math
 import os
 
 from ...geometry.mesh import MeshFileError, read_triangles, transform
+from ...geometry.primitives import cylinder_surface, icosphere
 from .fill import fill_box
 from .lattice import LatticeBox
 from .values import ImportError_, domain_value, number
@@ -44,8 +47,11 @@ def read_geometry(imp):
                 shapes.append(water)
         elif tag in ("drawfilestl", "drawfileply"):
             _mesh(imp, command, mk, where)
+        elif tag in ("drawcylinder", "drawsphere"):
+            _round_solid(imp, command, mk, where)
         else:
-            imp.drop(where, "not read yet (taichisph import reads drawbox, fillbox, drawfilestl and drawfileply)")
+            imp.drop(where, "not read yet (taichisph import reads drawbox, fillbox, drawcylinder, drawsphere, "
+                            "drawfilestl and drawfileply)")
     voids = [s for s in shapes if s.kind == "void"]
     for s in voids:
         imp.drop(s.where, "a void box (it takes out what was drawn inside it): left out; taichisph takes the "
@@ -118,6 +124,46 @@ def _mesh(imp, command, mk, where):
     name = f"mkbound{mk[1]}"
     imp.meshes.append((where, {"boundary": {"mesh": mesh, **shell}, "name": name},
                         "GenCase's particles on a mesh are its own; taichisph samples the surface on its lattice"))
+
+
+def _round_solid(imp, command, mk, where):
+    """A drawcylinder (radius, its axis from one <point> to the next) or a drawsphere (radius, its
+    centre a <point>) of a boundary mk in 3D, as a closed surface written beside the case
+    (`imp.written`) and a solid mesh entry: GenCase's full draw fills it with particles, and
+    taichisph fills the surface on its own lattice. Its facets lie within dp/20 of the true
+    surface (a cylinder's side a prism of at least 32 faces, a sphere's an icosphere)."""
+    if mk[0] != "bound" or imp.dim != 3:
+        imp.drop(where, "a cylinder or sphere as fluid or in 2D: taichisph import reads 3D boundary ones")
+        return
+    radius = number(command.get("radius"), f"{where}.radius")
+    points = [imp.vector(p) for p in command.findall("point")]
+    for sub in command:
+        if sub.tag not in ("point", "layers") and not sub.tag.startswith("_"):
+            imp.drop(f"{where}/{sub.tag}", f"not read (a {command.tag}'s radius and points are)")
+    if command.find("layers") is not None:
+        imp.drop(f"{where}/layers", "the shape is filled: its layers are all of it")
+    if command.get("mask") is not None:
+        imp.drop(f"{where}.mask", f"mask {command.get('mask')}: not read, the cylinder is closed at both ends")
+    tolerance = imp.dp / 20
+    if command.tag == "drawcylinder":
+        if len(points) != 2 or radius <= 0:
+            raise ImportError_(f"{where}: a cylinder needs radius > 0 and two points (its axis's ends)")
+        segments = max(32, math.ceil(math.pi / math.acos(max(1 - tolerance / radius, -1.0))))
+        vertices, triangles = cylinder_surface(points[0], points[1], radius, segments)
+    else:
+        if len(points) != 1 or radius <= 0:
+            raise ImportError_(f"{where}: a sphere needs radius > 0 and one point (its centre)")
+        level = 1
+        while radius * (1 - math.cos(1.11 / 2 ** level)) > tolerance:  # the icosahedron's edge, 1.05 radii
+            level += 1
+        vertices, triangles = icosphere(level, radius, points[0])
+    name = f"mkbound{mk[1]}"
+    file = f"{imp.case['name']}_{name}_{len(imp.written)}.stl"
+    imp.written.append((os.path.join(imp.out_dir, file), vertices, triangles,
+                        f"taichisph import: {where} of {os.path.basename(imp.path)}"))
+    imp.mesh_extent.append((vertices.min(axis=0), vertices.max(axis=0)))
+    imp.meshes.append((where, {"boundary": {"mesh": {"file": file}, "solid": True}, "name": name},
+                       f"GenCase's {command.tag[4:]}, as a closed surface of {len(triangles)} triangles in {file}"))
 
 
 def _box(imp, command, mk, where):

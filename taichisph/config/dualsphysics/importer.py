@@ -21,6 +21,7 @@ class Importer:
         self.out_dir = os.path.abspath(out_dir or os.path.dirname(os.path.abspath(path)))
         self.meshes = []  # (element path, geometry entry, note) of the meshes, after the boxes
         self.mesh_extent = []  # (lo, hi) of each mesh's vertices, for the domain
+        self.written = []  # (path, vertices, triangles, header) of the surfaces to write beside the case
         try:
             self.root = ET.parse(path).getroot()
         except ET.ParseError as err:
@@ -39,6 +40,14 @@ class Importer:
         special.read_gauges(self)
         special.unread_sections(self)
         self.case["output"] = {"dir": f"out/{self.case['name']}"}
+
+    def write_surfaces(self):
+        """The closed surfaces the case's mesh entries name (drawcylinder, drawsphere), as STL files
+        in `out_dir`, each whole or not at all."""
+        from ...geometry.mesh import write_stl
+
+        for path, vertices, triangles, header in self.written:
+            write_stl(path, vertices, triangles, header)
 
     def drop(self, element_path, why):
         self.dropped.append(f"{element_path}: {why}")
