@@ -414,12 +414,10 @@ def cube_stl(path, lo, hi):
     path.write_text("\n".join(lines + ["endsolid cube"]) + "\n")
 
 
-def test_an_stl_structure_imports_as_a_mesh_entry_with_the_particles_of_the_same_case_by_hand(tmp_path):
-    """A 3D tank with a block of water and a pier from an STL file (autofill: a solid), moved into
-    place: a boundary mesh entry (its file relative to the case written) with the particles of the
-    same pier written by hand; a mesh placed by two transforms is named, not guessed."""
-    stl = tmp_path / "pier.stl"
-    cube_stl(stl, [0, 0, 0], [0.1, 0.1, 0.4])
+def tank_xml(structures):
+    """The dam break's XML made 3D at dp 0.02 (pointmin y -0.13): a block of water in a 1.2 m x
+    0.5 m x 0.5 m tank drawn by its faces, then `structures` (mainlist commands) drawn as mkbound
+    2 and on, the force gauge on mkbound 2."""
     header, rest = DAMBREAK_XML.split("<mainlist>")
     xml = (header.replace('<pointmin x="-0.13" y="1" z="-0.11" />', '<pointmin x="-0.13" y="-0.13" z="-0.11" />')
                  .replace('dp="0.05"', 'dp="0.02"')
@@ -428,10 +426,19 @@ def test_an_stl_structure_imports_as_a_mesh_entry_with_the_particles_of_the_same
           <drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0" /><size x="0.42" y="0.5" z="0.3" /></drawbox>
           <setmkbound mk="0" />
           <drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0" /><size x="1.2" y="0.5" z="0.5" /></drawbox>
-          <setmkbound mk="2" />
-          <drawfilestl file="pier.stl" autofill="true"><drawmove x="0.8" y="0.2" z="0" /></drawfilestl>
+          """ + structures + """
         </mainlist>""" + rest.split("</mainlist>", 1)[1])
-    xml = xml.replace('<target mkbound="1" />', '<target mkbound="2" />')
+    return xml.replace('<target mkbound="1" />', '<target mkbound="2" />')
+
+
+def test_an_stl_structure_imports_as_a_mesh_entry_with_the_particles_of_the_same_case_by_hand(tmp_path):
+    """A 3D tank with a block of water and a pier from an STL file (autofill: a solid), moved into
+    place: a boundary mesh entry (its file relative to the case written) with the particles of the
+    same pier written by hand; a mesh placed by two transforms is named, not guessed."""
+    stl = tmp_path / "pier.stl"
+    cube_stl(stl, [0, 0, 0], [0.1, 0.1, 0.4])
+    xml = tank_xml("""<setmkbound mk="2" />
+          <drawfilestl file="pier.stl" autofill="true"><drawmove x="0.8" y="0.2" z="0" /></drawfilestl>""")
     path = tmp_path / "case" / "Pier_Def.xml"
     path.parent.mkdir()
     path.write_text(xml)
@@ -476,21 +483,12 @@ def test_a_cylinder_and_a_sphere_import_as_closed_surfaces_filled_on_the_lattice
     outside. The cylinder's mask is named, not read."""
     from taichisph.cli import main
 
-    header, rest = DAMBREAK_XML.split("<mainlist>")
-    xml = (header.replace('<pointmin x="-0.13" y="1" z="-0.11" />', '<pointmin x="-0.13" y="-0.13" z="-0.11" />')
-                 .replace('dp="0.05"', 'dp="0.02"')
-           + """<mainlist>
-          <setmkfluid mk="0" />
-          <drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0" /><size x="0.42" y="0.5" z="0.3" /></drawbox>
-          <setmkbound mk="0" />
-          <drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0" /><size x="1.2" y="0.5" z="0.5" /></drawbox>
-          <setmkbound mk="2" />
+    xml = tank_xml("""<setmkbound mk="2" />
           <drawcylinder radius="0.08" mask="1"><point x="0.8" y="0.25" z="0" /><point x="0.8" y="0.25" z="0.4" /></drawcylinder>
           <setmkbound mk="3" />
-          <drawsphere radius="0.07"><point x="1.05" y="0.25" z="0.2" /></drawsphere>
-        </mainlist>""" + rest.split("</mainlist>", 1)[1])
+          <drawsphere radius="0.07"><point x="1.05" y="0.25" z="0.2" /></drawsphere>""")
     path = tmp_path / "Pier_Def.xml"
-    path.write_text(xml.replace('<target mkbound="1" />', '<target mkbound="2" />'))
+    path.write_text(xml)
     out = tmp_path / "cases" / "pier.yaml"
     out.parent.mkdir()
     assert main(["import", str(path), "-o", str(out)]) in (0, None)
