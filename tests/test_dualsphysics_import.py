@@ -332,15 +332,18 @@ def flume_paddle(tmp_path, paddle, name):
     return imported, next(e for e in imported.case["geometry"] if e["name"] == "mkbound10")
 
 
+# a JONSWAP sea from a piston (its mkbound the side-by-side flume's paddle)
+SEA_XML = ('<piston_spectrum><mkbound value="10" /><depth value="0.4" /><pistondir x="1" y="0" z="0" />'
+           '<spectrum value="jonswap" /><discretization value="stretched" /><waveheight value="0.08" />'
+           '<waveperiod value="1.4" /><peakcoef value="3.3" /><waves value="64" /><randomseed value="7" />'
+           '<serieini value="0" /><ramptime value="2.8" /><duration value="0" /></piston_spectrum>')
+
+
 def test_an_irregular_piston_makes_the_same_spectrum(tmp_path):
     """tools/dualsphysics/WaveFlume2D_Def.xml with its regular piston swapped for a JONSWAP sea:
     a piston_spectrum of the same Hs, Tp, gamma, components and seed, its ramp time in peak
     periods, noted (the same spectrum, not DualSPHysics' record); it loads as a case."""
-    sea = ('<piston_spectrum><mkbound value="10" /><depth value="0.4" /><pistondir x="1" y="0" z="0" />'
-           '<spectrum value="jonswap" /><discretization value="stretched" /><waveheight value="0.08" />'
-           '<waveperiod value="1.4" /><peakcoef value="3.3" /><waves value="64" /><randomseed value="7" />'
-           '<serieini value="0" /><ramptime value="2.8" /><duration value="0" /></piston_spectrum>')
-    imported, paddle = flume_paddle(tmp_path, sea, "Sea")
+    imported, paddle = flume_paddle(tmp_path, SEA_XML, "Sea")
     assert paddle["motion"] == {"type": "piston_spectrum", "significant_height": 0.08, "peak_period": 1.4, "depth": 0.4,
                                 "gamma": 3.3, "components": 64, "seed": 7, "ramp": 2.0}
     assert "the same spectrum, not DualSPHysics' record" in imported.yaml()
@@ -365,6 +368,53 @@ def test_a_flap_hinges_where_gencase_puts_it_and_a_pistons_phase_is_in_units_of_
     piston = xml[xml.index("<piston>"):xml.index("</piston>") + len("</piston>")]
     _, paddle = flume_paddle(tmp_path, piston.replace('<phase value="0" />', '<phase value="0.5" />'), "Phase")
     assert paddle["motion"]["phase"] == pytest.approx(math.pi / 2)
+
+
+def test_an_irregular_flap_and_a_solitary_piston_import_as_their_paddles(tmp_path):
+    """WaveFlume2D_Def.xml's paddle as a flap_spectrum (the flap's hinge 0.1 m above the floor, the
+    piston_spectrum's sea) and as a piston_solitary of H = 0.08 m (Goring's first-order wave,
+    noted); two solitary waves are named, not read. Each loads as a case."""
+    hinge = '<variabledraft value="-0.1" /><flapaxis0 x="0" y="-1" z="0" /><flapaxis1 x="0" y="1" z="0" />'
+    sea = SEA_XML.replace("piston_spectrum", "flap_spectrum").replace('<pistondir x="1" y="0" z="0" />', hinge)
+    imported, paddle = flume_paddle(tmp_path, sea, "FlapSea")
+    assert paddle["motion"] == {"type": "flap_spectrum", "significant_height": 0.08, "peak_period": 1.4, "depth": 0.4,
+                                "gamma": 3.3, "components": 64, "seed": 7, "ramp": 2.0, "centre": [0.0, 0.1],
+                                "hinge_depth": pytest.approx(0.3)}
+    (tmp_path / "flapsea.yaml").write_text(imported.yaml())
+    assert ts.load_case(str(tmp_path / "flapsea.yaml")).geometry[4].motion[0].type == "flap_spectrum"
+    solitary = ('<piston_solitary><mkbound value="10" /><start value="0.5" /><depth value="0.4" />'
+                '<pistondir x="1" y="0" z="0" /><theory value="2" /><waveheight value="0.08" /></piston_solitary>')
+    imported, paddle = flume_paddle(tmp_path, solitary, "Solitary")
+    assert paddle["motion"] == {"type": "solitary", "wave_height": 0.08, "depth": 0.4, "start": 0.5}
+    assert "Goring's piston" in imported.yaml()
+    (tmp_path / "solitary.yaml").write_text(imported.yaml())
+    assert ts.load_case(str(tmp_path / "solitary.yaml")).geometry[4].motion[0].type == "solitary"
+    two = solitary.replace('<waveheight value="0.08" />', '<wave waveheight="0.08" /><wave waveheight="0.05" />')
+    imported, paddle = flume_paddle(tmp_path, two, "Two")
+    assert "motion" not in paddle or paddle["motion"]["type"] != "solitary"
+    assert any("2 solitary waves" in line for line in imported.dropped)
+
+
+def test_an_accelerated_rotation_goes_on_from_the_speed_before(dambreak):
+    """mvrot at 90 degrees/s for 0.5 s, then mvrotace at 20 degrees/s^2 with no velini for 0.5 s
+    (it starts at the mvrot's speed), then another from where that one ends; about +y in 2D,
+    so clockwise in taichisph's x-y plane, in rad/s and rad/s^2."""
+    xml = dambreak.read_text()
+    start, end = xml.index("<objreal"), xml.index("</objreal>") + len("</objreal>")
+    axis = '<axisp1 x="1" y="0" z="0.1" /><axisp2 x="1" y="1" z="0.1" />'
+    chain = ('<objreal ref="1"><begin mov="1" start="0" />'
+             f'<mvrot id="1" duration="0.5" next="2"><vel ang="90" />{axis}</mvrot>'
+             f'<mvrotace id="2" duration="0.5" next="3"><ace ang="20" />{axis}</mvrotace>'
+             f'<mvrotace id="3" duration="0.5"><ace ang="-40" />{axis}</mvrotace></objreal>')
+    dambreak.write_text(xml[:start] + chain + xml[end:])
+    motion = Importer(str(dambreak)).case["geometry"][2]["motion"]
+    degree = math.pi / 180
+    assert motion == [
+        {"type": "rotation", "omega": -90 * degree, "centre": [1.0, 0.1], "stop": 0.5},
+        {"type": "rotation", "omega": -90 * degree, "acceleration": -20 * degree, "centre": [1.0, 0.1],
+         "start": 0.5, "stop": 1.0},
+        {"type": "rotation", "omega": pytest.approx(-100 * degree), "acceleration": 40 * degree, "centre": [1.0, 0.1],
+         "start": 1.0, "stop": 1.5}]
 
 
 def test_bad_xml_is_refused_naming_the_element(tmp_path):

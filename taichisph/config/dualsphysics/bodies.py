@@ -73,30 +73,60 @@ def _regular_piston(imp, value, where, paddle=None):
 
 
 def _regular_flap(imp, value, where, paddle):
-    """A regular flap hinged on the axis flapaxis0 -> flapaxis1, `variabledraft` below the floor
-    (negative: above it; GenCase's sign), the floor taken at flapaxis0's height: its motion, the
-    keys it read and a note."""
+    """A regular flap (_hinged): its motion, the keys it read and a note."""
     motion, read, _ = _regular_piston(imp, value, where)
     if "order" in motion:
         imp.drop(f"{where}/waveorder", "a second-order flap: taichisph's flap is first order (read as first)")
         del motion["order"]
+    return _hinged(imp, motion, "flap", value, where, paddle), read | {"variabledraft"}, \
+        "the floor taken at flapaxis0's height"
+
+
+def _irregular_flap(imp, value, where, paddle):
+    """A flap (_hinged) making a sea from a spectrum (_irregular_piston's): its motion, the keys it
+    read and a note."""
+    motion, read, note = _irregular_piston(imp, value, where)
+    return _hinged(imp, motion, "flap_spectrum", value, where, paddle), read | {"variabledraft"}, \
+        f"{note}; the floor taken at flapaxis0's height"
+
+
+def _hinged(imp, motion, kind, value, where, paddle):
+    """`motion` made a flap's of type `kind`, hinged on the axis flapaxis0 -> flapaxis1,
+    `variabledraft` below the floor (negative: above it; GenCase's sign), the floor taken at
+    flapaxis0's height; None (with a line) for a hinge taichisph's flap cannot have."""
     p0, p1 = (number_vector(_child(paddle, k, where), f"{where}/{k}") for k in ("flapaxis0", "flapaxis1"))
     draft = number(value.get("variabledraft", "0"), f"{where}/variabledraft")
     if draft > 0:
         imp.drop(f"{where}/variabledraft", f"{draft}: a hinge below the floor (taichisph's flap hinges at or above it)")
-        return None, read, None
+        return None
     axis = [b - a for a, b in zip(p0, p1)]
     if imp.dim == 2 and (axis[0] or axis[2]):
         imp.drop(where, "a 2D flap whose hinge is not along y")
-        return None, read, None
+        return None
     hinge = [p0[0], p0[2] - draft] if imp.dim == 2 else [p0[0], p0[1], p0[2] - draft]
-    motion.update(type="flap", centre=hinge)
+    motion.update(type=kind, centre=hinge)
     if draft:
         motion["hinge_depth"] = motion["depth"] + draft
     if imp.dim == 3:
         length = math.sqrt(sum(v * v for v in axis))
         motion["axis"] = [v / length for v in axis]
-    return motion, read | {"variabledraft"}, "the floor taken at flapaxis0's height"
+    return motion
+
+
+def _solitary_piston(imp, value, where, paddle):
+    """A piston making one solitary wave: taichisph's is Goring's (1978) first-order wave, whatever
+    DualSPHysics' `theory`; its motion, the keys it read and a note. Several waves (<wave>
+    elements) are not read."""
+    waves = paddle.findall("wave")
+    if len(waves) > 1:
+        imp.drop(where, f"{len(waves)} solitary waves: taichisph's solitary paddle makes one")
+        return None, set(), None
+    height = value.get("waveheight") if not waves else waves[0].get("waveheight", waves[0].findtext("waveheight"))
+    motion = {"type": "solitary", "wave_height": number(height, f"{where}/waveheight"),
+              "depth": number(value.get("depth"), f"{where}/depth")}
+    theory = value.get("theory", "1")
+    return motion, {"waveheight", "depth", "theory", "durationcoef"}, \
+        f"a solitary wave (theory {theory}) made by Goring's piston (first order); durationcoef not needed"
 
 
 def _irregular_piston(imp, value, where, paddle=None):
@@ -121,12 +151,13 @@ def _irregular_piston(imp, value, where, paddle=None):
                     "ramptime", "discretization", "serieini"}, note
 
 
-PADDLES = {"piston": _regular_piston, "piston_spectrum": _irregular_piston, "flap": _regular_flap}
+PADDLES = {"piston": _regular_piston, "piston_spectrum": _irregular_piston, "flap": _regular_flap,
+           "flap_spectrum": _irregular_flap, "piston_solitary": _solitary_piston}
 
 
 def read_paddles(imp):
-    """Wave paddles (regular pistons and flaps, a piston's sea from a spectrum) as their bodies'
-    motions; then every other objreal's motion chain."""
+    """Wave paddles (regular pistons and flaps, a piston's or a flap's sea from a spectrum, a
+    piston's solitary wave) as their bodies' motions; then every other objreal's motion chain."""
     moving = {}  # mkbound -> the objreal element: a body with a prescribed motion
     for k, obj in enumerate(imp.root.iterfind("casedef/motion/objreal")):
         moving[obj.get("ref")] = (obj, f"motion/objreal[{k}]")
@@ -138,7 +169,8 @@ def read_paddles(imp):
             continue
         reader = PADDLES.get(paddle.tag)
         if reader is None:
-            imp.drop(where, "not read yet (taichisph import reads piston, piston_spectrum and flap)")
+            imp.drop(where, "not read yet (taichisph import reads piston, piston_spectrum, piston_solitary, flap "
+                            "and flap_spectrum)")
             continue
         mkbound = paddle.find("mkbound").get("value") if paddle.find("mkbound") is not None else None
         entry = imp.body(mkbound, where)
@@ -256,7 +288,8 @@ def _segment(imp, seg, where, carried, duration):
     if seg.tag in ("wait", "mvnull"):
         return None
     if seg.tag == "mvrect":
-        return {"type": "linear", "velocity": imp.vector(_child(seg, "vel", where))}
+        carried["velocity"] = imp.vector(_child(seg, "vel", where))
+        return {"type": "linear", "velocity": carried["velocity"]}
     if seg.tag == "mvrectace":
         velocity = imp.vector(seg.find("velini")) if seg.find("velini") is not None else \
             follows.get("velocity", [0.0] * imp.dim)
@@ -268,12 +301,22 @@ def _segment(imp, seg, where, carried, duration):
         pivot, sign = _axis(imp, seg, where)
         if pivot is False:
             return False
-        return {"type": "rotation", "omega": sign * number(_child(seg, "vel", where).get("ang"), f"{where}/vel.ang") * radians,
-                **pivot}
+        carried["omega"] = sign * number(_child(seg, "vel", where).get("ang"), f"{where}/vel.ang") * radians
+        return {"type": "rotation", "omega": carried["omega"], **pivot}
+    if seg.tag == "mvrotace":
+        pivot, sign = _axis(imp, seg, where)
+        if pivot is False:
+            return False
+        omega = sign * number(seg.find("velini").get("ang"), f"{where}/velini.ang") * radians \
+            if seg.find("velini") is not None else follows.get("omega", 0.0)
+        alpha = sign * number(_child(seg, "ace", where).get("ang"), f"{where}/ace.ang") * radians
+        if duration is not None:
+            carried["omega"] = omega + alpha * duration
+        return {"type": "rotation", "omega": omega, "acceleration": alpha, **pivot}
     if seg.tag in ("mvrectsinu", "mvrotsinu"):
         return _sinusoid(imp, seg, where, radians, follows, carried, duration)
-    imp.drop(where, "not read yet (taichisph import reads mvrect, mvrectace, mvrot, mvrectsinu, mvrotsinu, "
-                    "wait and mvnull)")
+    imp.drop(where, "not read yet (taichisph import reads mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, "
+                    "mvrotsinu, wait and mvnull)")
     return False
 
 
