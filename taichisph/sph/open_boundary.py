@@ -10,9 +10,10 @@ keeps their density (sph/integrate.py). Two passes a step:
   buffer particle takes its place `layers` dp behind it (its id `layers` C larger,
   geometry/buffers.py), in the first free slot; a fluid particle behind an outlet's inner face
   becomes that outlet's buffer particle, and one past the outlet's outer face is freed (the sort
-  drops it, its slot is free again). Water back behind an inlet's inner face is freed too, and an
-  inlet particle carried back past its box's outer face moves `layers` dp forward, to the front of
-  its column (a wave inlet's buffer moves to and fro). The sort that follows puts every particle in its place by
+  drops it, its slot is free again). Water back behind a wave inlet's inner face, at a height
+  where the inlet's own speed points out of the domain, is freed too (a steady inlet's water
+  pushed back stays water), and an inlet particle carried back past its box's outer face moves
+  `layers` dp forward, to the front of its column (a wave inlet's buffer moves to and fro). The sort that follows puts every particle in its place by
   (cell, x, id), so which thread took which slot leaves no trace. Each zone's surface just in front
   of it (the highest water particle within 2h of its face) is measured on the way.
 - `impose`, after NL and before the first PI: an inlet particle takes the zone's velocity along
