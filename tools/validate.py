@@ -116,7 +116,10 @@ the model's own figures. `--quick` (the quick tier) runs coarse resolutions (som
 most of them the wave flumes); without it the resolutions are those of the published comparisons
 (hours; SPHERIC test 2 about half a day); `--tier test` the tests' runs, for the cases that have
 them. `python tools/validate.py --quick --docs` rewrites this page and its figures in
-`docs/validation/`. `--resume` continues runs that were stopped, from their checkpoints.
+`docs/validation/`. `--resume` continues runs that were stopped, from their checkpoints. The
+open boundaries' flows (open channels in 2D and 3D, Poiseuille flow through an inlet and an
+outlet, waves through an inlet and on a current) are measured by `tools/open_flow.py`, in
+[open_boundaries.md](open_boundaries.md)'s accuracy section.
 """
 
 
