@@ -153,7 +153,7 @@ def cmd_import(args):
     for path in [out] + [w[0] for w in importer.written]:
         if os.path.exists(path) and not args.overwrite:
             raise FileExistsError(f"{path} exists; choose another -o, or replace it with --overwrite")
-    importer.write_surfaces()
+    importer.write_files()
     with atomic_path(out) as tmp:
         with open(tmp, "w") as f:
             f.write(importer.yaml())

@@ -417,6 +417,42 @@ def test_an_accelerated_rotation_goes_on_from_the_speed_before(dambreak):
          "start": 1.0, "stop": 1.5}]
 
 
+def test_motions_from_files_become_tables_beside_the_case(dambreak, tmp_path):
+    """mvfile from t = 0.2 s (a DualSPHysics data file: `#` lines, `;` between cells, its time and
+    x, z in columns 0, 1 and 3 of 4) and then mvrotfile (time and angle in degrees about +y): two
+    table motions whose files, written beside the case, hold each row's difference from the
+    first, times on the run's clock, angles in radians in taichisph's sense (clockwise in x-y);
+    the case loads with them."""
+    folder = dambreak.parent
+    (folder / "path.csv").write_text("# time;x;y;z\n0.0;1.0;0;2.0\n0.5;1.1;0;2.05\n1.0;1.3;0;2.0\n")
+    (folder / "turn.csv").write_text("#time;angle\n0;10\n0.3;40\n")
+    axis = '<axisp1 x="1" y="0" z="0.1" /><axisp2 x="1" y="1" z="0.1" />'
+    chain = ('<objreal ref="1"><begin mov="1" start="0.2" />'
+             '<mvfile id="1" duration="1" next="2"><file name="path.csv" fields="4" fieldtime="0" fieldx="1" fieldz="3" />'
+             f'</mvfile><mvrotfile id="2" duration="0.3" anglesunits="degrees"><file name="turn.csv" />{axis}</mvrotfile>'
+             '</objreal>')
+    xml = dambreak.read_text()
+    start, end = xml.index("<objreal"), xml.index("</objreal>") + len("</objreal>")
+    dambreak.write_text(xml[:start] + chain + xml[end:])
+    out = tmp_path / "imported"
+    out.mkdir()
+    imported = Importer(str(dambreak), str(out))
+    assert imported.case["geometry"][2]["motion"] == [
+        {"type": "table", "file": "Dambreak2D_motion_0.csv", "start": 0.2, "stop": 1.2},
+        {"type": "table", "of": "angle", "centre": [1.0, 0.1], "file": "Dambreak2D_motion_1.csv", "start": 1.2, "stop": 1.5}]
+    imported.write_files()
+    path = np.genfromtxt(out / "Dambreak2D_motion_0.csv", delimiter=",", names=True)
+    np.testing.assert_allclose(path["time"], [0.2, 0.7, 1.2], atol=1e-12)
+    np.testing.assert_allclose(path["dx"], [0, 0.1, 0.3], atol=1e-12)
+    np.testing.assert_allclose(path["dz"], [0, 0.05, 0], atol=1e-12)
+    turn = np.genfromtxt(out / "Dambreak2D_motion_1.csv", delimiter=",", names=True)
+    np.testing.assert_allclose(turn["time"], [1.2, 1.5], atol=1e-12)
+    np.testing.assert_allclose(turn["angle"], [0, -math.radians(30)], atol=1e-12)
+    (out / "dambreak.yaml").write_text(imported.yaml())
+    motions = ts.load_case(str(out / "dambreak.yaml")).geometry[2].motion
+    assert [m.type for m in motions] == ["table", "table"]
+
+
 def test_bad_xml_is_refused_naming_the_element(tmp_path):
     bad = tmp_path / "Bad_Def.xml"
     bad.write_text(DAMBREAK_XML.replace('<rhop0 value="1000" />', '<rhop0 value="heavy" />'))

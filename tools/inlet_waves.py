@@ -17,20 +17,15 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
+from taichisph.config import series  # noqa: E402
 from taichisph.config.open_boundaries import WAVE_LEVELS  # noqa: E402
 from taichisph.theory.waves import inlet_waves  # noqa: E402
 
 
 def write_table(path, times, eta, speeds, levels):
     """The CSV: a header `time,elevation,u@s,...`, then a row per time, every number as repr writes it."""
-    header = ",".join(["time", "elevation"] + [f"u@{repr(float(s))}" for s in levels])
-    rows = np.column_stack([times, eta, speeds])
-    tmp = path + ".part"
-    with open(tmp, "w") as f:
-        f.write(header + "\n")
-        for row in rows:
-            f.write(",".join(repr(float(v)) for v in row) + "\n")
-    os.replace(tmp, path)
+    series.write_table(path, ["time", "elevation"] + [f"u@{repr(float(s))}" for s in levels],
+                       np.column_stack([times, eta, speeds]))
 
 
 def main(argv=None):

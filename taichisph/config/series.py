@@ -1,6 +1,6 @@
 """Time series read from CSV files at check time (a motion's table, an inlet's speed): a header
 line, then rows of numbers, time first; a missing or malformed file stops the run before any work,
-naming the key."""
+naming the key. `write_table` writes one in that layout."""
 import os
 
 import numpy as np
@@ -38,3 +38,14 @@ def read_series(file, path, case_dir, columns, what):
     if np.any(np.diff(data[:, 0]) <= 0):
         raise CaseError(path, file, "times that increase from row to row")
     return data[:, 0], data[:, 1:]
+
+
+def write_table(path, names, rows):
+    """The CSV `read_series` reads: a header of `names`, then a row per line of `rows`, every
+    number as repr writes it (read back to the last digit), written whole or not at all."""
+    tmp = os.fspath(path) + ".partial"
+    with open(tmp, "w") as f:
+        f.write(",".join(names) + "\n")
+        for row in np.asarray(rows, dtype=np.float64):
+            f.write(",".join(repr(float(v)) for v in row) + "\n")
+    os.replace(tmp, path)

@@ -1,7 +1,11 @@
 """Bodies that move, from GenCase's XML: floating bodies (floatings), wave paddles (wavepaddles) and
 prescribed motions (motion/objreal chains) as taichisph's floating entries and motions."""
 import math
+import os
 
+import numpy as np
+
+from ..series import write_table
 from .values import ImportError_, inertia, number, number_vector
 
 
@@ -235,12 +239,12 @@ def _motion_chain(imp, obj, where):
         duration = seg.get("duration")
         length = number(duration, f"{where}/{seg.tag}.duration") if duration is not None else None
         stop = min(t + length, end) if length is not None else None
-        motion = _segment(imp, seg, f"{where}/{seg.tag}[id {current}]", carried, length)
+        motion = _segment(imp, seg, f"{where}/{seg.tag}[id {current}]", carried, length, t)
         if motion is False:
             return None
         if motion:
             turn = (motion.get("centre"), motion.get("axis"))
-            rotates = motion["type"] == "rotation" or "angle" in motion
+            rotates = motion["type"] == "rotation" or "angle" in motion or motion.get("of") == "angle"
             if rotates and pivot not in (None, turn):
                 imp.drop(where, "rotations about different axes: taichisph turns a body about one axis")
                 return None
@@ -278,10 +282,10 @@ def _axis(imp, seg, where):
     return {"centre": [p1[0], p1[2]]}, (-1.0 if axis[1] > 0 else 1.0)
 
 
-def _segment(imp, seg, where, carried, duration):
-    """One motion segment: a taichisph motion (without start and stop), None for a pause, False
-    (with a line) for one taichisph import does not read. `carried` holds what the next segment
-    may go on from: the velocity an accelerated one ends at, a sinusoid's phase."""
+def _segment(imp, seg, where, carried, duration, start):
+    """One motion segment from time `start`: a taichisph motion (without start and stop), None for
+    a pause, False (with a line) for one taichisph import does not read. `carried` holds what the
+    next segment may go on from: the velocity an accelerated one ends at, a sinusoid's phase."""
     radians = math.pi / 180 if seg.get("anglesunits", "degrees") == "degrees" else 1.0
     follows = carried.copy()
     carried.clear()
@@ -315,9 +319,57 @@ def _segment(imp, seg, where, carried, duration):
         return {"type": "rotation", "omega": omega, "acceleration": alpha, **pivot}
     if seg.tag in ("mvrectsinu", "mvrotsinu"):
         return _sinusoid(imp, seg, where, radians, follows, carried, duration)
+    if seg.tag in ("mvfile", "mvrectfile", "mvrotfile"):
+        return _motion_file(imp, seg, where, radians, start)
     imp.drop(where, "not read yet (taichisph import reads mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, "
-                    "mvrotsinu, wait and mvnull)")
+                    "mvrotsinu, mvfile, mvrectfile, mvrotfile, wait and mvnull)")
     return False
+
+
+def _motion_file(imp, seg, where, radians, start):
+    """mvfile / mvrectfile (positions in the columns `fieldx`, `fieldy`, `fieldz` of `fields`,
+    time in `fieldtime`) or mvrotfile (time and angle, about axisp1 -> axisp2) as a taichisph
+    table motion: DualSPHysics moves the body by each row's difference from the first, its first
+    time at the segment's `start`; the table written beside the case holds that, times shifted
+    to the run's clock, angles in radians (taichisph's sense in 2D). The file is read as
+    DualSPHysics reads it: `#` lines skipped, cells split at tabs, `;` or `,`."""
+    element = _child(seg, "file", where)
+    rows = _data_rows(imp, element.get("name"), f"{where}/file")
+    if seg.tag == "mvrotfile":
+        pivot, sign = _axis(imp, seg, where)
+        if pivot is False:
+            return False
+        times, values = rows[:, 0], sign * rows[:, 1:2] * radians
+        motion, names = {"type": "table", "of": "angle", **pivot}, ["time", "angle"]
+    else:
+        fields = {k: int(number(element.get(k, "-1"), f"{where}/file.{k}")) for k in ("fieldtime", "fieldx", "fieldy", "fieldz")}
+        if not 0 <= fields["fieldtime"] < rows.shape[1] or max(fields.values()) >= rows.shape[1]:
+            raise ImportError_(f"{where}/file: fields {fields} beyond the {rows.shape[1]} columns of {element.get('name')}")
+        axes = ("fieldx", "fieldz") if imp.dim == 2 else ("fieldx", "fieldy", "fieldz")
+        times = rows[:, fields["fieldtime"]]
+        values = np.column_stack([rows[:, fields[a]] if fields[a] >= 0 else np.zeros(len(rows)) for a in axes])
+        motion, names = {"type": "table"}, ["time"] + [f"d{a[-1]}" for a in axes]
+    table = np.column_stack([times - times[0] + start, values - values[0]])
+    motion["file"] = imp.beside(f"{imp.case['name']}_motion_{len(imp.written)}.csv",
+                                lambda path: write_table(path, names, table))
+    return motion
+
+
+def _data_rows(imp, file, where):
+    """The numbers of a DualSPHysics data file (relative to the XML's folder), a row per line."""
+    path = os.path.join(os.path.dirname(os.path.abspath(imp.path)), file or "")
+    try:
+        lines = [line for line in open(path) if line.strip() and not line.lstrip().startswith("#")]
+    except OSError as err:
+        raise ImportError_(f"{where}: cannot read {path} ({err})") from None
+    separator = max(("\t", ";", ","), key=lambda sep: sum(line.count(sep) for line in lines))
+    try:
+        rows = np.array([[float(c) for c in line.strip().split(separator)] for line in lines], dtype=np.float64)
+    except ValueError:
+        raise ImportError_(f"{where}: {path} holds a line that is not numbers split by {separator!r}") from None
+    if rows.ndim != 2 or len(rows) < 2:
+        raise ImportError_(f"{where}: {path} needs at least two rows of the same number of columns")
+    return rows
 
 
 def _sinusoid(imp, seg, where, radians, follows, carried, duration):

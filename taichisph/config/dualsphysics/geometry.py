@@ -4,7 +4,7 @@ closed surfaces written beside the case, and the domain."""
 import math
 import os
 
-from ...geometry.mesh import MeshFileError, read_triangles, transform
+from ...geometry.mesh import MeshFileError, read_triangles, transform, write_stl
 from ...geometry.primitives import cylinder_surface, icosphere
 from .fill import fill_box
 from .lattice import LatticeBox
@@ -129,7 +129,7 @@ def _mesh(imp, command, mk, where):
 def _round_solid(imp, command, mk, where):
     """A drawcylinder (radius, its axis from one <point> to the next) or a drawsphere (radius, its
     centre a <point>) of a boundary mk in 3D, as a closed surface written beside the case
-    (`imp.written`) and a solid mesh entry: GenCase's full draw fills it with particles, and
+    (`imp.beside`) and a solid mesh entry: GenCase's full draw fills it with particles, and
     taichisph fills the surface on its own lattice. Its facets lie within dp/20 of the true
     surface (a cylinder's side a prism of at least 32 faces, a sphere's an icosphere)."""
     if mk[0] != "bound" or imp.dim != 3:
@@ -158,9 +158,9 @@ def _round_solid(imp, command, mk, where):
             level += 1
         vertices, triangles = icosphere(level, radius, points[0])
     name = f"mkbound{mk[1]}"
-    file = f"{imp.case['name']}_{name}_{len(imp.written)}.stl"
-    imp.written.append((os.path.join(imp.out_dir, file), vertices, triangles,
-                        f"taichisph import: {where} of {os.path.basename(imp.path)}"))
+    header = f"taichisph import: {where} of {os.path.basename(imp.path)}"
+    file = imp.beside(f"{imp.case['name']}_{name}_{len(imp.written)}.stl",
+                      lambda path: write_stl(path, vertices, triangles, header))
     imp.mesh_extent.append((vertices.min(axis=0), vertices.max(axis=0)))
     imp.meshes.append((where, {"boundary": {"mesh": {"file": file}, "solid": True}, "name": name},
                        f"GenCase's {command.tag[4:]}, as a closed surface of {len(triangles)} triangles in {file}"))

@@ -21,7 +21,7 @@ class Importer:
         self.out_dir = os.path.abspath(out_dir or os.path.dirname(os.path.abspath(path)))
         self.meshes = []  # (element path, geometry entry, note) of the meshes, after the boxes
         self.mesh_extent = []  # (lo, hi) of each mesh's vertices, for the domain
-        self.written = []  # (path, vertices, triangles, header) of the surfaces to write beside the case
+        self.written = []  # (path, write(path)) of the files the case names, to write beside it
         try:
             self.root = ET.parse(path).getroot()
         except ET.ParseError as err:
@@ -41,13 +41,16 @@ class Importer:
         special.unread_sections(self)
         self.case["output"] = {"dir": f"out/{self.case['name']}"}
 
-    def write_surfaces(self):
-        """The closed surfaces the case's mesh entries name (drawcylinder, drawsphere), as STL files
-        in `out_dir`, each whole or not at all."""
-        from ...geometry.mesh import write_stl
+    def write_files(self):
+        """The files the case names beside it (a drawcylinder's or drawsphere's surface, a motion's
+        table), in `out_dir`, each whole or not at all."""
+        for path, write in self.written:
+            write(path)
 
-        for path, vertices, triangles, header in self.written:
-            write_stl(path, vertices, triangles, header)
+    def beside(self, name, write):
+        """`name` in `out_dir` (the case's own folder), to be written by write(path) (write_files)."""
+        self.written.append((os.path.join(self.out_dir, name), write))
+        return name
 
     def drop(self, element_path, why):
         self.dropped.append(f"{element_path}: {why}")
