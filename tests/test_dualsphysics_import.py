@@ -561,12 +561,13 @@ def test_an_stl_structure_imports_as_a_mesh_entry_with_the_particles_of_the_same
     assert not any("mesh" in e["boundary"] for e in again.case["geometry"] if "boundary" in e)
 
 
-def test_a_cylinder_and_a_sphere_import_as_closed_surfaces_filled_on_the_lattice(tmp_path):
+def test_a_cylinder_and_a_sphere_import_as_closed_surfaces_filled_on_the_lattice(tmp_path, capsys):
     """A 3D tank with a vertical cylinder (a pier) and a sphere drawn by GenCase's drawcylinder and
     drawsphere: each a solid mesh entry whose closed surface `taichisph import` writes beside the
     case (an STL; facets within dp/20 of the shape), so its particles are the lattice points
     inside the true shape: every point deeper than dp/20 inside it, none farther than dp/20
-    outside. The cylinder's mask is named, not read."""
+    outside. The cylinder's mask is named, not read; a surface already there is not replaced
+    unasked."""
     from taichisph.cli import main
 
     xml = tank_xml("""<setmkbound mk="2" />
@@ -584,6 +585,11 @@ def test_a_cylinder_and_a_sphere_import_as_closed_surfaces_filled_on_the_lattice
         {"boundary": {"mesh": {"file": "Pier_mkbound3_1.stl"}, "solid": True}, "name": "mkbound3"}]
     assert sum(line.startswith("mainlist/drawcylinder[5].mask: mask 1") for line in imported.dropped) == 1
     assert (out.parent / "Pier_mkbound2_0.stl").exists() and (out.parent / "Pier_mkbound3_1.stl").exists()
+    kept = out.read_text()
+    out.unlink()
+    assert main(["import", str(path), "-o", str(out)]) == 2  # a surface is not replaced unasked
+    assert "Pier_mkbound2_0.stl exists" in capsys.readouterr().err and not out.exists()
+    out.write_text(kept)
     case = ts.load_case(str(out))
     particles = build_particles(case)
     pos = particles.pos
