@@ -130,6 +130,16 @@ def dambreak(tmp_path):
     return path
 
 
+AXIS_Y = '<axisp1 x="1" y="0" z="0.1" /><axisp2 x="1" y="1" z="0.1" />'  # +y through x = 1, z = 0.1
+
+
+def with_objreal(dambreak, objreal):
+    """The dam break's XML with its moving block's objreal replaced by `objreal` ('' for none)."""
+    xml = dambreak.read_text()
+    start, end = xml.index("<objreal"), xml.index("</objreal>") + len("</objreal>")
+    dambreak.write_text(xml[:start] + objreal + xml[end:])
+
+
 def test_a_dam_break_imports_key_by_key(dambreak):
     imported = Importer(str(dambreak))
     case = imported.case
@@ -245,26 +255,22 @@ def test_the_bundled_side_by_side_flume_imports_as_the_case_it_mirrors():
 def test_a_chain_of_motions_is_unrolled_to_the_runs_end(dambreak):
     """mvrect for 0.4 s, a 0.1 s wait, back to the first (a loop) from t = 0.2 s, to TimeMax 1.5 s:
     linear segments from 0.2, 0.7 and 1.2 s; an mvrot about the y axis in 2D is a clockwise
-    rotation in taichisph's x-y plane (about +y, x turns towards -z), in rad/s; a sinusoid is named."""
+    rotation in taichisph's x-y plane (about +y, x turns towards -z), in rad/s; a path from a file
+    (mvpathfile, not read) is named."""
     chain = ('<objreal ref="1"><begin mov="1" start="0.2" /><mvrect id="1" duration="0.4" next="2"><vel x="0.1" y="0" z="0.2" />'
              '</mvrect><wait id="2" duration="0.1" next="1" /></objreal>')
-    xml = dambreak.read_text()
-    start = xml.index("<objreal")
-    end = xml.index("</objreal>") + len("</objreal>")
-    dambreak.write_text(xml[:start] + chain + xml[end:])
+    with_objreal(dambreak, chain)
     motion = Importer(str(dambreak)).case["geometry"][2]["motion"]
     assert motion == [{"type": "linear", "velocity": [0.1, 0.2], "start": t0, "stop": t1}
                       for t0, t1 in ((0.2, 0.6), (0.7, 1.1), (1.2, 1.5))]
-    rot = ('<objreal ref="1"><begin mov="1" start="0" /><mvrot id="1" duration="1"><vel ang="90" />'
-           '<axisp1 x="1" y="0" z="0.1" /><axisp2 x="1" y="1" z="0.1" /></mvrot></objreal>')
-    dambreak.write_text(xml[:start] + rot + xml[end:])
+    with_objreal(dambreak, f'<objreal ref="1"><begin mov="1" start="0" /><mvrot id="1" duration="1"><vel ang="90" />'
+                           f'{AXIS_Y}</mvrot></objreal>')
     assert Importer(str(dambreak)).case["geometry"][2]["motion"] == {"type": "rotation", "omega": -math.pi / 2,
                                                                      "centre": [1.0, 0.1], "stop": 1.0}
-    circle = '<objreal ref="1"><begin mov="1" start="0" /><mvcirsinu id="1" duration="1" /></objreal>'
-    dambreak.write_text(xml[:start] + circle + xml[end:])
+    with_objreal(dambreak, '<objreal ref="1"><begin mov="1" start="0" /><mvpathfile id="1" duration="1" /></objreal>')
     imported = Importer(str(dambreak))
     assert "motion" not in imported.case["geometry"][2]
-    assert any(line.startswith("motion/objreal[0]/mvcirsinu[id 1]: not read yet") for line in imported.dropped)
+    assert any(line.startswith("motion/objreal[0]/mvpathfile[id 1]: not read yet") for line in imported.dropped)
 
 
 def test_sinusoids_keep_their_phase_from_one_segment_to_the_next(dambreak, tmp_path):
@@ -272,13 +278,11 @@ def test_sinusoids_keep_their_phase_from_one_segment_to_the_next(dambreak, tmp_p
     which goes on from 90 + 360 x 2 x 0.3 degrees, as DualSPHysics does; mvrotsinu (0.5 Hz, 10
     degrees about +y) in taichisph's sense (clockwise in x-y), in radians; axes of different
     frequencies are named."""
-    xml = dambreak.read_text()
-    start, end = xml.index("<objreal"), xml.index("</objreal>") + len("</objreal>")
     rect = ('<objreal ref="1"><begin mov="1" start="0" />'
             '<mvrectsinu id="1" duration="0.3" next="2"><freq x="2" y="0" z="0" /><ampl x="0.05" y="0" z="0" />'
             '<phase x="90" y="0" z="0" /></mvrectsinu>'
             '<mvrectsinu id="2" duration="0.5"><freq x="2" y="0" z="0" /><ampl x="0.05" y="0" z="0" /></mvrectsinu></objreal>')
-    dambreak.write_text(xml[:start] + rect + xml[end:])
+    with_objreal(dambreak, rect)
     imported = Importer(str(dambreak))
     first, second = imported.case["geometry"][2]["motion"]
     (tmp_path / "sinus.yaml").write_text(imported.yaml())
@@ -286,14 +290,13 @@ def test_sinusoids_keep_their_phase_from_one_segment_to_the_next(dambreak, tmp_p
     assert first == {"type": "sinusoidal", "amplitude": [0.05, 0.0], "period": 0.5, "phase": round(math.pi / 2, 12), "stop": 0.3}
     assert second["start"] == 0.3 and second["stop"] == 0.8
     assert second["phase"] == pytest.approx(math.pi / 2 + 2 * math.pi * 2 * 0.3, abs=1e-12)
-    rot = ('<objreal ref="1"><begin mov="1" start="0" /><mvrotsinu id="1" duration="2"><axisp1 x="1" y="0" z="0.1" />'
-           '<axisp2 x="1" y="1" z="0.1" /><freq v="0.5" /><ampl v="10" /><phase v="0" /></mvrotsinu></objreal>')
-    dambreak.write_text(xml[:start] + rot + xml[end:])
+    with_objreal(dambreak, f'<objreal ref="1"><begin mov="1" start="0" /><mvrotsinu id="1" duration="2">{AXIS_Y}'
+                           '<freq v="0.5" /><ampl v="10" /><phase v="0" /></mvrotsinu></objreal>')
     assert Importer(str(dambreak)).case["geometry"][2]["motion"] == {
         "type": "sinusoidal", "angle": -math.radians(10), "centre": [1.0, 0.1], "period": 2.0, "phase": 0.0, "stop": 1.5}
     skew = rect.replace('<freq x="2" y="0" z="0" /><ampl x="0.05" y="0" z="0" /><phase',
                         '<freq x="2" y="0" z="1" /><ampl x="0.05" y="0" z="0.02" /><phase', 1)
-    dambreak.write_text(xml[:start] + skew + xml[end:])
+    with_objreal(dambreak, skew)
     imported = Importer(str(dambreak))
     assert "motion" not in imported.case["geometry"][2]
     assert any("do not share one frequency" in line for line in imported.dropped)
@@ -399,14 +402,10 @@ def test_an_accelerated_rotation_goes_on_from_the_speed_before(dambreak):
     """mvrot at 90 degrees/s for 0.5 s, then mvrotace at 20 degrees/s^2 with no velini for 0.5 s
     (it starts at the mvrot's speed), then another from where that one ends; about +y in 2D,
     so clockwise in taichisph's x-y plane, in rad/s and rad/s^2."""
-    xml = dambreak.read_text()
-    start, end = xml.index("<objreal"), xml.index("</objreal>") + len("</objreal>")
-    axis = '<axisp1 x="1" y="0" z="0.1" /><axisp2 x="1" y="1" z="0.1" />'
-    chain = ('<objreal ref="1"><begin mov="1" start="0" />'
-             f'<mvrot id="1" duration="0.5" next="2"><vel ang="90" />{axis}</mvrot>'
-             f'<mvrotace id="2" duration="0.5" next="3"><ace ang="20" />{axis}</mvrotace>'
-             f'<mvrotace id="3" duration="0.5"><ace ang="-40" />{axis}</mvrotace></objreal>')
-    dambreak.write_text(xml[:start] + chain + xml[end:])
+    with_objreal(dambreak, '<objreal ref="1"><begin mov="1" start="0" />'
+                           f'<mvrot id="1" duration="0.5" next="2"><vel ang="90" />{AXIS_Y}</mvrot>'
+                           f'<mvrotace id="2" duration="0.5" next="3"><ace ang="20" />{AXIS_Y}</mvrotace>'
+                           f'<mvrotace id="3" duration="0.5"><ace ang="-40" />{AXIS_Y}</mvrotace></objreal>')
     motion = Importer(str(dambreak)).case["geometry"][2]["motion"]
     degree = math.pi / 180
     assert motion == [
@@ -426,14 +425,10 @@ def test_motions_from_files_become_tables_beside_the_case(dambreak, tmp_path):
     folder = dambreak.parent
     (folder / "path.csv").write_text("# time;x;y;z\n0.0;1.0;0;2.0\n0.5;1.1;0;2.05\n1.0;1.3;0;2.0\n")
     (folder / "turn.csv").write_text("#time;angle\n0;10\n0.3;40\n")
-    axis = '<axisp1 x="1" y="0" z="0.1" /><axisp2 x="1" y="1" z="0.1" />'
-    chain = ('<objreal ref="1"><begin mov="1" start="0.2" />'
-             '<mvfile id="1" duration="1" next="2"><file name="path.csv" fields="4" fieldtime="0" fieldx="1" fieldz="3" />'
-             f'</mvfile><mvrotfile id="2" duration="0.3" anglesunits="degrees"><file name="turn.csv" />{axis}</mvrotfile>'
-             '</objreal>')
-    xml = dambreak.read_text()
-    start, end = xml.index("<objreal"), xml.index("</objreal>") + len("</objreal>")
-    dambreak.write_text(xml[:start] + chain + xml[end:])
+    with_objreal(dambreak, '<objreal ref="1"><begin mov="1" start="0.2" />'
+                           '<mvfile id="1" duration="1" next="2"><file name="path.csv" fields="4" fieldtime="0" '
+                           'fieldx="1" fieldz="3" /></mvfile><mvrotfile id="2" duration="0.3" anglesunits="degrees">'
+                           f'<file name="turn.csv" />{AXIS_Y}</mvrotfile></objreal>')
     out = tmp_path / "imported"
     out.mkdir()
     imported = Importer(str(dambreak), str(out))
@@ -451,6 +446,37 @@ def test_motions_from_files_become_tables_beside_the_case(dambreak, tmp_path):
     (out / "dambreak.yaml").write_text(imported.yaml())
     motions = ts.load_case(str(out / "dambreak.yaml")).geometry[2].motion
     assert [m.type for m in motions] == ["table", "table"]
+
+
+def test_circular_motions_become_tables_of_the_reference_points_path(dambreak, tmp_path):
+    """mvcir at 90 degrees/s about +y through (1, 0.1) for 1 s, its ref 0.2 m along x: the body
+    moves without turning as ref does, a quarter circle clockwise in x-y, to (-0.2, -0.2); then
+    mvcirace with no velini (on from 90 degrees/s) slowing by 90 degrees/s^2 for 1 s, its ref
+    where the first left it: 33.75 degrees more in 0.5 s. Each a table
+    sampled every degree; the case loads."""
+    with_objreal(dambreak, '<objreal ref="1"><begin mov="1" start="0" />'
+                           f'<mvcir id="1" duration="1" next="2"><vel ang="90" /><ref x="1.2" y="0" z="0.1" />{AXIS_Y}'
+                           f'</mvcir><mvcirace id="2" duration="0.5"><ace ang="-90" /><ref x="1" y="0" z="-0.1" />'
+                           f'{AXIS_Y}</mvcirace></objreal>')
+    out = tmp_path / "imported"
+    out.mkdir()
+    imported = Importer(str(dambreak), str(out))
+    assert imported.case["geometry"][2]["motion"] == [
+        {"type": "table", "file": "Dambreak2D_motion_0.csv", "stop": 1.0},
+        {"type": "table", "file": "Dambreak2D_motion_1.csv", "start": 1.0, "stop": 1.5}]
+    imported.write_files()
+    quarter = np.genfromtxt(out / "Dambreak2D_motion_0.csv", delimiter=",", names=True)
+    assert len(quarter) == 91 and quarter["time"][[0, -1]].tolist() == [0.0, 1.0]
+    np.testing.assert_allclose([quarter["dx"][-1], quarter["dz"][-1]], [-0.2, -0.2], atol=1e-12)
+    half = len(quarter) // 2
+    np.testing.assert_allclose([quarter["dx"][half], quarter["dz"][half]],
+                               [0.2 * math.cos(math.pi / 4) - 0.2, -0.2 * math.sin(math.pi / 4)], atol=1e-12)
+    slowing = np.genfromtxt(out / "Dambreak2D_motion_1.csv", delimiter=",", names=True)
+    turned = math.pi / 2 * 0.5 - 0.5 * math.pi / 2 * 0.5 ** 2  # omega tau - alpha tau^2 / 2
+    np.testing.assert_allclose([slowing["dx"][-1], slowing["dz"][-1]],
+                               [-0.2 * math.sin(turned), 0.2 - 0.2 * math.cos(turned)], atol=1e-12)
+    (out / "dambreak.yaml").write_text(imported.yaml())
+    assert [m.type for m in ts.load_case(str(out / "dambreak.yaml")).geometry[2].motion] == ["table", "table"]
 
 
 def test_bad_xml_is_refused_naming_the_element(tmp_path):

@@ -321,9 +321,58 @@ def _segment(imp, seg, where, carried, duration, start):
         return _sinusoid(imp, seg, where, radians, follows, carried, duration)
     if seg.tag in ("mvfile", "mvrectfile", "mvrotfile"):
         return _motion_file(imp, seg, where, radians, start)
+    if seg.tag in ("mvcir", "mvcirace", "mvcirsinu"):
+        return _circular(imp, seg, where, radians, follows, carried, duration, start)
     imp.drop(where, "not read yet (taichisph import reads mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, "
-                    "mvrotsinu, mvfile, mvrectfile, mvrotfile, wait and mvnull)")
+                    "mvrotsinu, mvcir, mvcirace, mvcirsinu, mvfile, mvrectfile, mvrotfile, wait and mvnull)")
     return False
+
+
+def _circular(imp, seg, where, radians, follows, carried, duration, start):
+    """mvcir (vel ang), mvcirace (ace ang, velini ang or the speed before) and mvcirsinu (freq v,
+    ampl v, phase v or the phase before): DualSPHysics moves the body, without turning it, by what
+    the point `ref` moves as it turns through theta(tau) about axisp1 -> axisp2 (the right-hand
+    sense; in 2D about +y x turns towards -z). taichisph has no such motion: a table of that
+    displacement, sampled at least every degree of theta, written beside the case."""
+    p1, p2, ref = (np.asarray(number_vector(_child(seg, k, where), f"{where}/{k}")) for k in ("axisp1", "axisp2", "ref"))
+    if np.allclose(p1, p2):
+        raise ImportError_(f"{where}: axisp1 and axisp2 are the same point")
+    if imp.dim == 2 and (p2 - p1)[[0, 2]].any():
+        imp.drop(where, "a 2D circular motion about an axis other than y")
+        return False
+    span = duration if duration is not None else imp.time["end"] - start
+    if seg.tag == "mvcirsinu":
+        amplitude = number(_child(seg, "ampl", where).get("v"), f"{where}/ampl.v") * radians
+        frequency = number(_child(seg, "freq", where).get("v"), f"{where}/freq.v")
+        given = seg.find("phase")
+        phase = number(given.get("v"), f"{where}/phase.v") * radians if given is not None else follows.get("phase", 0.0)
+        carried["phase"] = phase + 2 * math.pi * frequency * span
+        rate = abs(amplitude) * 2 * math.pi * frequency
+
+        def theta(tau):
+            return amplitude * (np.sin(phase + 2 * math.pi * frequency * tau) - math.sin(phase))
+    else:
+        accelerated = seg.tag == "mvcirace"
+        omega = (number(seg.find("velini").get("ang"), f"{where}/velini.ang") * radians if seg.find("velini") is not None
+                 else follows.get("omega", 0.0)) if accelerated else \
+            number(_child(seg, "vel", where).get("ang"), f"{where}/vel.ang") * radians
+        alpha = number(_child(seg, "ace", where).get("ang"), f"{where}/ace.ang") * radians if accelerated else 0.0
+        carried["omega"] = omega + alpha * span
+        rate = abs(omega) + abs(alpha) * span
+
+        def theta(tau):
+            return omega * tau + 0.5 * alpha * tau * tau
+    steps = min(100000, max(2, math.ceil(span * rate / math.radians(1.0))))
+    tau = np.linspace(0.0, span, steps + 1)
+    k = (p2 - p1) / np.linalg.norm(p2 - p1)
+    v = ref - p1
+    angle = theta(tau)[:, None]
+    moved = v * np.cos(angle) + np.cross(k, v) * np.sin(angle) + k * (k @ v) * (1 - np.cos(angle))  # Rodrigues
+    displacement = (moved - v)[:, [0, 2] if imp.dim == 2 else [0, 1, 2]]
+    names = ["time"] + [f"d{a}" for a in ("xz" if imp.dim == 2 else "xyz")]
+    table = np.column_stack([start + tau, displacement])
+    file = imp.beside(f"{imp.case['name']}_motion_{len(imp.written)}.csv", lambda path: write_table(path, names, table))
+    return {"type": "table", "file": file}
 
 
 def _motion_file(imp, seg, where, radians, start):
