@@ -24,6 +24,17 @@ from .series import existing_file, read_series
 FLOWS = ("+x", "-x", "+y", "-y", "+z", "-z")
 DENSITIES = ("hydrostatic", "extrapolated", "constant")
 
+WAVES = Section({
+    "height": Number(None, low=0, low_open=True, doc="the wave height H [m]"),
+    "period": Number(None, low=0, low_open=True, doc="the wave period T [s]"),
+    "order": Number(1, low=1, high=2, integer=True, doc="1: linear (Airy) theory; 2: Stokes' second order"),
+    "ramp": Number(2.0, low=0, doc="periods over which the wave grows from still water, as a wavemaker's"),
+    "current": Number(0.0, low=0, doc="a current along `flow` under the wave [m/s]: the mean flow, the volume "
+                                      "flux over the still water depth (not ramped; give the water this "
+                                      "velocity at the start, and the far end an outlet)"),
+    "file": Text(None, doc="instead of a theory: a CSV of time, elevation and the speed at fractions of the "
+                           "water column (docs/open_boundaries.md), relative to the case file"),
+}, default=None, doc="an inlet's waves: a regular wave from theory, or the surface and velocities from a file")
 OPEN_BOUNDARY = Section({
     "type": Choice(["inlet", "outlet"], doc="inlet: water enters through the zone; outlet: it leaves"),
     "name": Text(default=None, doc="the zone's name (in `check` and the logs)"),
@@ -33,6 +44,7 @@ OPEN_BOUNDARY = Section({
                               "inlet, out of it at an outlet"),
     "velocity": Raw(None, values="a number, `{profile: [[height, speed], ...]}`, `{series: file.csv}` or "
                                  "`{waves: {...}}`",
+                    then=Section({"waves": WAVES}, default=None),
                     doc="inlet: the speed along `flow` [m/s], one number, a profile over the vertical "
                         "coordinate (linear between the points, constant beyond them), or a series in time "
                         "(a CSV file of time, speed after a header line; linear between rows, held beyond "
@@ -50,17 +62,6 @@ OPEN_BOUNDARY = Section({
                                   "buffer is water up to it, and `hydrostatic` holds it (with a wave's elevation "
                                   "on top at a wave inlet)"),
 }, doc="an inlet or an outlet zone (docs/open_boundaries.md)")
-WAVES = Section({
-    "height": Number(None, low=0, low_open=True, doc="the wave height H [m]"),
-    "period": Number(None, low=0, low_open=True, doc="the wave period T [s]"),
-    "order": Number(1, low=1, high=2, integer=True, doc="1: linear (Airy) theory; 2: Stokes' second order"),
-    "ramp": Number(2.0, low=0, doc="periods over which the wave grows from still water, as a wavemaker's"),
-    "current": Number(0.0, low=0, doc="a current along `flow` under the wave [m/s]: the mean flow, the volume "
-                                      "flux over the still water depth (not ramped; give the water this "
-                                      "velocity at the start, and the far end an outlet)"),
-    "file": Text(None, doc="instead of a theory: a CSV of time, elevation and the speed at fractions of the "
-                           "water column (docs/open_boundaries.md), relative to the case file"),
-}, doc="an inlet's waves: a regular wave from theory, or the surface and velocities from a file")
 WAVE_LEVELS = 21  # the fractions of the water column a theory's velocity is tabled at
 OPEN_BOUNDARY_LIST = ListOf(OPEN_BOUNDARY, default=[], doc="zones where water enters or leaves the domain")
 
