@@ -305,18 +305,14 @@ def _segment(imp, seg, where, carried, duration, start):
         pivot, sign = _axis(imp, seg, where)
         if pivot is False:
             return False
-        carried["omega"] = sign * number(_child(seg, "vel", where).get("ang"), f"{where}/vel.ang") * radians
-        return {"type": "rotation", "omega": carried["omega"], **pivot}
+        omega, _ = _turning(seg, where, radians, follows, carried, duration or 0.0)
+        return {"type": "rotation", "omega": sign * omega, **pivot}
     if seg.tag == "mvrotace":
         pivot, sign = _axis(imp, seg, where)
         if pivot is False:
             return False
-        omega = sign * number(seg.find("velini").get("ang"), f"{where}/velini.ang") * radians \
-            if seg.find("velini") is not None else follows.get("omega", 0.0)
-        alpha = sign * number(_child(seg, "ace", where).get("ang"), f"{where}/ace.ang") * radians
-        if duration is not None:
-            carried["omega"] = omega + alpha * duration
-        return {"type": "rotation", "omega": omega, "acceleration": alpha, **pivot}
+        omega, alpha = _turning(seg, where, radians, follows, carried, duration or 0.0)
+        return {"type": "rotation", "omega": sign * omega, "acceleration": sign * alpha, **pivot}
     if seg.tag in ("mvrectsinu", "mvrotsinu"):
         return _sinusoid(imp, seg, where, radians, follows, carried, duration)
     if seg.tag in ("mvfile", "mvrectfile", "mvrotfile"):
@@ -328,18 +324,30 @@ def _segment(imp, seg, where, carried, duration, start):
     return False
 
 
+def _turning(seg, where, radians, follows, carried, duration):
+    """(omega, alpha) [rad/s, rad/s^2] of mvrot or mvcir (vel ang) or of mvrotace or mvcirace (ace
+    ang; velini ang, or the speed the segment before ended at), in DualSPHysics' sense about the
+    segment's axis; the speed at `duration` is handed on in `carried`."""
+    if seg.tag.endswith("ace"):
+        velini = seg.find("velini")
+        omega = number(velini.get("ang"), f"{where}/velini.ang") * radians if velini is not None \
+            else follows.get("omega", 0.0)
+        alpha = number(_child(seg, "ace", where).get("ang"), f"{where}/ace.ang") * radians
+    else:
+        omega, alpha = number(_child(seg, "vel", where).get("ang"), f"{where}/vel.ang") * radians, 0.0
+    carried["omega"] = omega + alpha * duration
+    return omega, alpha
+
+
 def _circular(imp, seg, where, radians, follows, carried, duration, start):
     """mvcir (vel ang), mvcirace (ace ang, velini ang or the speed before) and mvcirsinu (freq v,
     ampl v, phase v or the phase before): DualSPHysics moves the body, without turning it, by what
     the point `ref` moves as it turns through theta(tau) about axisp1 -> axisp2 (the right-hand
     sense; in 2D about +y x turns towards -z). taichisph has no such motion: a table of that
     displacement, sampled at least every degree of theta, written beside the case."""
-    p1, p2, ref = (np.asarray(number_vector(_child(seg, k, where), f"{where}/{k}")) for k in ("axisp1", "axisp2", "ref"))
-    if np.allclose(p1, p2):
-        raise ImportError_(f"{where}: axisp1 and axisp2 are the same point")
-    if imp.dim == 2 and (p2 - p1)[[0, 2]].any():
-        imp.drop(where, "a 2D circular motion about an axis other than y")
+    if _axis(imp, seg, where)[0] is False:  # the same checks of the axis as a rotation's
         return False
+    p1, p2, ref = (np.asarray(number_vector(_child(seg, k, where), f"{where}/{k}")) for k in ("axisp1", "axisp2", "ref"))
     span = duration if duration is not None else imp.time["end"] - start
     if seg.tag == "mvcirsinu":
         amplitude = number(_child(seg, "ampl", where).get("v"), f"{where}/ampl.v") * radians
@@ -352,12 +360,7 @@ def _circular(imp, seg, where, radians, follows, carried, duration, start):
         def theta(tau):
             return amplitude * (np.sin(phase + 2 * math.pi * frequency * tau) - math.sin(phase))
     else:
-        accelerated = seg.tag == "mvcirace"
-        omega = (number(seg.find("velini").get("ang"), f"{where}/velini.ang") * radians if seg.find("velini") is not None
-                 else follows.get("omega", 0.0)) if accelerated else \
-            number(_child(seg, "vel", where).get("ang"), f"{where}/vel.ang") * radians
-        alpha = number(_child(seg, "ace", where).get("ang"), f"{where}/ace.ang") * radians if accelerated else 0.0
-        carried["omega"] = omega + alpha * span
+        omega, alpha = _turning(seg, where, radians, follows, carried, span)
         rate = abs(omega) + abs(alpha) * span
 
         def theta(tau):
@@ -370,9 +373,7 @@ def _circular(imp, seg, where, radians, follows, carried, duration, start):
     moved = v * np.cos(angle) + np.cross(k, v) * np.sin(angle) + k * (k @ v) * (1 - np.cos(angle))  # Rodrigues
     displacement = (moved - v)[:, [0, 2] if imp.dim == 2 else [0, 1, 2]]
     names = ["time"] + [f"d{a}" for a in ("xz" if imp.dim == 2 else "xyz")]
-    table = np.column_stack([start + tau, displacement])
-    file = imp.beside(f"{imp.case['name']}_motion_{len(imp.written)}.csv", lambda path: write_table(path, names, table))
-    return {"type": "table", "file": file}
+    return _table_motion(imp, {"type": "table"}, names, np.column_stack([start + tau, displacement]))
 
 
 def _motion_file(imp, seg, where, radians, start):
@@ -398,7 +399,12 @@ def _motion_file(imp, seg, where, radians, start):
         times = rows[:, fields["fieldtime"]]
         values = np.column_stack([rows[:, fields[a]] if fields[a] >= 0 else np.zeros(len(rows)) for a in axes])
         motion, names = {"type": "table"}, ["time"] + [f"d{a[-1]}" for a in axes]
-    table = np.column_stack([times - times[0] + start, values - values[0]])
+    return _table_motion(imp, motion, names, np.column_stack([times - times[0] + start, values - values[0]]))
+
+
+def _table_motion(imp, motion, names, table):
+    """`motion` (a table's) with its `file`: the CSV of `table` under the header `names`, written
+    beside the case."""
     motion["file"] = imp.beside(f"{imp.case['name']}_motion_{len(imp.written)}.csv",
                                 lambda path: write_table(path, names, table))
     return motion
@@ -408,7 +414,8 @@ def _data_rows(imp, file, where):
     """The numbers of a DualSPHysics data file (relative to the XML's folder), a row per line."""
     path = os.path.join(os.path.dirname(os.path.abspath(imp.path)), file or "")
     try:
-        lines = [line for line in open(path) if line.strip() and not line.lstrip().startswith("#")]
+        with open(path) as f:
+            lines = [line for line in f if line.strip() and not line.lstrip().startswith("#")]
     except OSError as err:
         raise ImportError_(f"{where}: cannot read {path} ({err})") from None
     separator = max(("\t", ";", ","), key=lambda sep: sum(line.count(sep) for line in lines))
