@@ -12,6 +12,7 @@ import yaml
 import taichisph as ts
 from taichisph.config.case import case_from_dict
 from taichisph.config.schema import CaseError
+from taichisph.measure.flux import volume_flux
 from taichisph.sph.integrate import UnstableRun
 from conftest import case_path, taichisph_cli
 
@@ -312,9 +313,7 @@ def waves_on_current(tmp_path_factory):
     fluxes = []
     for t in 1.5 + np.arange(1, 101) * 0.02:
         sim.run(until=t)
-        p = sim.particles()
-        slab = (p["kind"] == 0) & (p["zone"] == 0) & (np.abs(p["pos"][:, 0] - 0.3) < 0.1)
-        fluxes.append(np.sum(p["mass"][slab] / p["rho"][slab] * p["vel"][slab, 0]) / 0.2)
+        fluxes.append(volume_flux(sim.particles(), 0.3, 0.2))
     gauges = np.genfromtxt(tmp / "out" / "gauges.csv", delimiter=",", names=True)
     return early, middle, np.array(fluxes), gauges
 

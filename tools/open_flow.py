@@ -32,6 +32,7 @@ sys.path.insert(0, ROOT)
 
 import taichisph as ts  # noqa: E402
 from taichisph.config.case import parse_override  # noqa: E402
+from taichisph.measure.flux import volume_flux  # noqa: E402
 from taichisph.theory import waves  # noqa: E402
 
 
@@ -158,10 +159,10 @@ def report_waves(case, gauges_csv, end):
 
 
 def wave_current(args, overrides):
-    """cases/wave_current2d.yaml: the mean flow halfway along (the volume flux through a slab 0.2 m
-    wide, sum of m / rho u over its water / 0.2 m, sampled every 0.02 s over whole periods from when
-    the end of the ramp reaches it) over the still water depth, against the current; then the
-    waves' table, on the current."""
+    """cases/wave_current2d.yaml: the mean flow in front of the inlet and halfway along (the volume
+    flux through a slab 0.2 m wide, measure/flux.py, sampled 50 times a period over whole periods
+    from when the end of the ramp reaches halfway) over the still water depth, against the
+    current; then the waves' table, on the current."""
     out = tempfile.mkdtemp(prefix="wave_current2d")
     settings = {"output.dir": out, "output.vtk": False, "output.hdf5": False, "output.frames": False, **overrides}
     case = ts.load_case(os.path.join(ROOT, "cases", "wave_current2d.yaml"), settings)
@@ -179,9 +180,7 @@ def wave_current(args, overrides):
     for t in since + np.arange(1, 50 * whole + 1) * (period / 50):
         sim.run(until=t)
         p = sim.particles()
-        water = (p["kind"] == 0) & (p["zone"] == 0)
-        fluxes.append([np.sum(p["mass"][slab] / p["rho"][slab] * p["vel"][slab, 0]) / 0.2
-                       for slab in (water & (np.abs(p["pos"][:, 0] - x) < 0.1) for x in places)])
+        fluxes.append([volume_flux(p, x, 0.2) for x in places])
     per_period = np.asarray(fluxes).reshape(whole, 50, len(places)).mean(axis=1) / depth / current - 1
     for x, mean_flow, spread in zip(places, np.mean(fluxes, axis=0) / depth, per_period.T):
         print(f"mean flow at x = {x:.2f} m over {whole} periods from {since:.2f} s: {mean_flow:.4f} m/s, "

@@ -1,1 +1,2 @@
-"""What a run measures: the gauges (gauges.py) and the loads on bodies (body_loads.py)."""
+"""What a run measures: the gauges (gauges.py), the loads on bodies (body_loads.py) and the water's
+volume flux through a section (flux.py)."""
