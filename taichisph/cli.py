@@ -146,7 +146,7 @@ def cmd_plot(args):
 
 def cmd_import(args):
     from .config.dualsphysics import Importer
-    from .output import atomic_path
+    from .files import atomic_path
 
     importer = Importer(args.xml, os.path.dirname(os.path.abspath(args.output)) if args.output else None)
     out = args.output or os.path.join(os.path.dirname(args.xml), f"{importer.case['name']}.yaml")  # beside the XML

@@ -5,6 +5,7 @@ import os
 
 import numpy as np
 
+from ..files import atomic_path
 from .schema import CaseError
 
 
@@ -43,9 +44,7 @@ def read_series(file, path, case_dir, columns, what):
 def write_table(path, names, rows):
     """The CSV `read_series` reads: a header of `names`, then a row per line of `rows`, every
     number as repr writes it (read back to the last digit), written whole or not at all."""
-    tmp = os.fspath(path) + ".partial"
-    with open(tmp, "w") as f:
+    with atomic_path(os.fspath(path)) as tmp, open(tmp, "w") as f:
         f.write(",".join(names) + "\n")
         for row in np.asarray(rows, dtype=np.float64):
             f.write(",".join(repr(float(v)) for v in row) + "\n")
-    os.replace(tmp, path)

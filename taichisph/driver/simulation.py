@@ -22,7 +22,8 @@ import threading
 from contextlib import contextmanager
 
 from .. import __version__
-from ..output import atomic_path, checkpoint, plots, remove_partials
+from ..files import atomic_path, remove_partials
+from ..output import checkpoint, plots
 from ..sph.integrate import UnstableRun
 from .observers import EPS, Checkpoints, GaugeLog, HealthCheck, ProgressLine, Snapshots, steps_that_fit
 from .solver import Solver

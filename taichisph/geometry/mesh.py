@@ -25,6 +25,7 @@ import warnings
 
 import numpy as np
 
+from ..files import atomic_path
 
 
 class MeshFileError(Exception):
@@ -84,12 +85,10 @@ def write_stl(path, vertices, triangles, header):
     normals /= np.linalg.norm(normals, axis=1)[:, None]
     record = np.zeros(len(triangles), dtype=[("normal", "<f4", (3,)), ("facet", "<f4", (3, 3)), ("attr", "<u2")])
     record["normal"], record["facet"] = normals, facets
-    tmp = os.fspath(path) + ".partial"
-    with open(tmp, "wb") as f:
+    with atomic_path(os.fspath(path)) as tmp, open(tmp, "wb") as f:
         f.write(header.encode("ascii")[:80].ljust(80, b" "))
         f.write(np.uint32(len(triangles)).tobytes())
         f.write(record.tobytes())
-    os.replace(tmp, path)
 
 
 def rotation_matrix(degrees):

@@ -22,7 +22,7 @@ import zipfile
 import numpy as np
 import yaml
 
-from . import atomic_path, remove_partials
+from ..files import atomic_path, remove_partials
 
 log = logging.getLogger("taichisph")
 FORMAT = 1

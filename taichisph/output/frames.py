@@ -20,7 +20,7 @@ import os
 import numpy as np
 
 from ..config.case import FRAME_FIELDS
-from . import atomic_path, remove_partials
+from ..files import atomic_path, remove_partials
 
 # Colour maps as evenly spaced anchors, interpolated linearly (sampled from the published maps).
 VIRIDIS = np.array([[68, 1, 84], [71, 45, 123], [59, 82, 139], [44, 114, 142], [33, 145, 140],

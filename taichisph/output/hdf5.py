@@ -18,7 +18,7 @@ import os
 import h5py
 import yaml
 
-from . import atomic_path, remove_partials
+from ..files import atomic_path, remove_partials
 
 FIELDS = ("pos", "vel", "rho", "press", "mass", "kind", "id", "body")
 OPTIONAL = ("zone",)  # written when the run has them: the open boundaries' zone of each particle

@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from . import atomic_path
+from ..files import atomic_path
 
 FORMATS = ("mp4", "gif")
 

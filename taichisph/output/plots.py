@@ -19,7 +19,7 @@ import os
 
 import numpy as np
 
-from . import atomic_path
+from ..files import atomic_path
 
 GAUGE_FIGURES = {  # gauge type -> (title, quantity, unit)
     "height": ("surface height", "height", "m"),

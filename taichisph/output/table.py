@@ -6,7 +6,7 @@ only; a resumed run first drops the rows after its checkpoint (rewriting the fil
 """
 import os
 
-from . import atomic_path
+from ..files import atomic_path
 
 
 class GaugeTable:

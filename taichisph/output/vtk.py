@@ -15,7 +15,7 @@ from xml.sax.saxutils import quoteattr
 import meshio
 import numpy as np
 
-from . import atomic_path, remove_partials
+from ..files import atomic_path, remove_partials
 
 VTK_TYPES = {np.dtype(np.float32): "Float32", np.dtype(np.int32): "Int32"}
 

@@ -40,7 +40,7 @@ import time as wallclock
 import numpy as np
 import taichi as ti
 
-from ..output import atomic_path
+from ..files import atomic_path
 from ..sph.forces import ALL, FACE, INTERIOR
 from ..sph.state import GHOST, GHOST_LOWER, GHOST_UPPER, ROLE_BOUNDARY, SEND, SEND_LOWER, SEND_UPPER
 from . import slabs
