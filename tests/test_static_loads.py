@@ -4,7 +4,7 @@ depth): the thrust on a tank's wall, a submerged box's buoyancy as its force gau
 floating body held in place feels it and (mDBC) as the sensors on its faces integrate to, a light
 box's Archimedes draft, each within 2 %, and no water lost (taichisph/validation/specs/loads.py).
 In 3D the test tier runs mDBC only (its 3D mirror nodes and systems are 3D's own; DBC's pair terms
-are those the 2D test judges), in the tank's first 1.2 m without the light box and to 0.8 s: at dp 0.04 its
+are those the 2D test judges), in the tank's first 1.2 m without the light box and to 0.6 s: at dp 0.04 its
 draft (3 dp) is shorter than the kernel's support (3.46 dp), and the spec's full tier judges it at
 dp 0.02."""
 import pytest

@@ -147,17 +147,18 @@ def test_a_solitary_pistons_stroke_holds_the_waves_volume():
 
 @pytest.mark.slow
 def test_a_solitary_wave_keeps_its_height_and_celerity(tmp_path):
-    """cases/validation/solitary2d.yaml's first 3 m at H/dp = 3 (tools/validate.py solitary2d runs
-    the whole flume at H/dp = 8): the crest's height at 5 and 10 depths from the paddle, and its
-    celerity between them against sqrt(g (d + H)) (taichisph/validation/specs/solitary.py)."""
+    """cases/validation/solitary2d.yaml's first 3 m at H/dp = 2 and coefsound 10 (tools/validate.py
+    solitary2d runs the whole flume at H/dp = 4 and 8): the crest's height at 5 and 10 depths from the
+    paddle, and its celerity between them against sqrt(g (d + H)) (measured 2.4 % high at 10 depths,
+    0.8 % slow; taichisph/validation/specs/solitary.py)."""
     validation("solitary2d", tmp_path)
 
 
 @pytest.mark.slow
 def test_a_focused_group_focuses_at_its_place_and_time(tmp_path):
-    """cases/validation/focused2d.yaml at dp 0.04 m: where and when its crest is highest, within 2 %
-    of 3 m and 7 s (tools/validate.py focused2d judges the crest itself, at crest/dp = 2 and 4;
-    here it is one dp)."""
+    """cases/validation/focused2d.yaml at dp 0.04 m and coefsound 10: where and when its crest is
+    highest, within 2 % of 3 m and 7 s (measured 1.6 % and 0.2 %; tools/validate.py focused2d judges
+    the crest itself, at crest/dp = 2 and 4; here it is one dp)."""
     validation("focused2d", tmp_path, unjudged={"crest"})
 
 
@@ -165,10 +166,12 @@ def test_a_focused_group_focuses_at_its_place_and_time(tmp_path):
 def flume(tmp_path_factory):
     """cases/wave_flume2d.yaml at dp = 0.04 m (H/dp = 2.5) to t = 8.6 s, in the flume's first 5.6 m
     with its damping zone in the last 2 m (the waves at one wavelength are within 0.5 % of the
-    whole flume's height and period, for 17 % less time)."""
+    whole flume's height and period, for 17 % less time), at coefsound 10 (c0 = 19.8 m/s, 10 times
+    the waves' celerity; half the steps of the case's 20: at one wavelength the height 0.0939 m
+    and the period 1.393 s there, 0.0934 m and 1.395 s at 20)."""
     out = tmp_path_factory.mktemp("flume")
     case = ts.load_case(case_path("wave_flume2d.yaml"),
-                        {"dp": 0.04, "time.end": 8.6, "solver.arch": "cpu", "solver.threads": 2,
+                        {"dp": 0.04, "time.end": 8.6, "physics.coefsound": 10, "solver.arch": "cpu", "solver.threads": 2,
                          "domain.max": [5.6, 0.8], "geometry.0.fluid.box.max": [5.6, 0.4],
                          "geometry.1.boundary.tank.max": [5.6, 0.8], "damping.0.from": [3.6, 0], "damping.0.to": [5.6, 0],
                          "output.progress_every": 0, "output.dir": str(out), "output.vtk": False,

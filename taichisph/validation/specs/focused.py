@@ -56,7 +56,10 @@ FOCUSED2D = Spec(
                "focus, and the crest against the components' linear sum and against its second-order estimate, the "
                "linear sum's crest with Stokes' second harmonic at the peak period (waves.second_order_crest)",
     case="validation/focused2d.yaml", measure=focused_measure, begin=focused_begin,
-    tiers={"test": [Run("dp0.04", {"dp": 0.04}, {"judge_crest": False})], "quick": [Run("dp0.02", {"dp": 0.02})],
+    # the test tier at coefsound 10 (c0 = 19.8 m/s, 10 times the waves' celerity): half the steps of
+    # the case's 20; its focus 1.6 % past 3 m and 0.2 % late there, 1.3 % and 0.1 % early at 20
+    tiers={"test": [Run("dp0.04", {"dp": 0.04, "physics.coefsound": 10}, {"judge_crest": False})],
+           "quick": [Run("dp0.02", {"dp": 0.02})],
            "full": [Run(f"dp{dp:g}", {"dp": dp}) for dp in (0.02, 0.01)]},
     # the test tier's crest is one dp, not judged there; the issue's bars: place and time within
     # 2 %; the crest within 10 % of second-order theory's

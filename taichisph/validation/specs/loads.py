@@ -147,9 +147,11 @@ STATIC_LOADS3D = Spec(
     # the test tier runs mDBC only, in the short tank (short_tank): its 3D mirror nodes and 4 x 4
     # systems are 3D's own, while DBC's pair terms are those static_loads2d tests in 2D (in 3D at
     # dp 0.04 they hold within 0.6 %, docs/loads.md; the quick tier judges them)
-    # and to 0.8 s, the last 0.5 s measured (over 0.3-0.8 s the thrust is 1.67 % high, over 0.5-1.0 s
-    # 1.78 %: it creeps up some 0.1 % in 0.2 s; buoyancy, held and face loads within 0.35 % over both)
-    tiers={"test": [Run("mdbc_placed_dp0.04_short", {"dp": 0.04, "physics.boundary": "mdbc", "time.end": 0.8},
+    # and to 0.6 s, the last 0.5 s measured (over 0.1-0.6 s the thrust is 1.54 % high and the face
+    # integral 1.04 %, the start's settling in the window; over 0.3-0.8 s 1.67 % and within 0.35 %,
+    # over 0.5-1.0 s the thrust 1.78 %: it creeps up some 0.1 % in 0.2 s; buoyancy and held within
+    # 0.35 % over each)
+    tiers={"test": [Run("mdbc_placed_dp0.04_short", {"dp": 0.04, "physics.boundary": "mdbc", "time.end": 0.6},
                         {"boundary": "mdbc", "start": "placed"}, edit=short_tank)],
            "quick": loads_runs((0.04,)),
            "full": loads_runs((0.04, 0.02))},

@@ -48,8 +48,10 @@ def order_runs(dp, **overrides):
             for order in (1, 2)]
 
 
-# the test tier: a ramp one period long and two periods measured (from 4.8 s to 8 s), not three
-SHORT = {"geometry.2.motion.ramp": 1, "time.end": 8.0}
+# the test tier: a ramp one period long and two periods measured (from 4.8 s to 8 s), not three,
+# at coefsound 10 (c0 = 19.8 m/s, 11 times the wave's celerity; half the steps of the case's 20:
+# the free-harmonic ratio 24 % there, 15 % at 20)
+SHORT = {"geometry.2.motion.ramp": 1, "time.end": 8.0, "physics.coefsound": 10}
 
 
 SECOND_HARMONIC2D = Spec(

@@ -56,9 +56,11 @@ def solitary_begin(report, tier):
 
 
 # the test tier: the first 3 m of the flume (the crest passes 10 depths at 2.6 s; the far wall's
-# echo of the wave's front, 1 m ahead of it, is 0.2 % of H when it comes back there)
+# echo of the wave's front, 1 m ahead of it, is 0.2 % of H when it comes back there), at coefsound
+# 10 (c0 = 14 m/s, 9 times the crest's celerity; half the steps of the case's 20, the crest at 10
+# depths 2.4 % high and its celerity 0.8 % low there, 2.5 % and 0.7 % at 20)
 SHORT = {"domain.max": [3.0, 0.4], "geometry.0.fluid.box.max": [3.0, 0.2], "geometry.1.boundary.tank.max": [3.0, 0.4],
-         "time.end": 2.8}
+         "time.end": 2.8, "physics.coefsound": 10}
 
 
 SOLITARY2D = Spec(
