@@ -302,14 +302,15 @@ def run_cli(*args):
 
 @pytest.mark.slow
 def test_a_flume_with_mdbc_resumes_to_the_same_bits(tmp_path):
-    """0 -> 0.3 s against 0 -> 0.15 s and a resume to 0.3 s, with no-slip walls: the wall densities
-    and the velocity each wall shows the fluid (part of the checkpoint: a gauge between steps
-    reads it); with laminar + SPS viscosity, whose stresses the next PI reads (sph/viscosity/laminar_sps.py), so
-    they are in the checkpoint too. C_s = 1 (not 0.12) makes the stresses move the water by more
+    """The wave flume's first 3 m, 0 -> 0.3 s against 0 -> 0.15 s and a resume to 0.3 s, with
+    no-slip walls: the wall densities and the velocity each wall shows the fluid (part of the
+    checkpoint: a gauge between steps reads it); with laminar + SPS viscosity, whose stresses the
+    next PI reads (sph/viscosity/laminar_sps.py), so they are in the checkpoint too. C_s = 1 (not 0.12) makes the stresses move the water by more
     than f32 rounding in one step, so that a resume that lost them would show."""
     sets = ["--set", "dp=0.04", "--set", "physics.boundary=mdbc", "--set", "physics.wall_velocity=no_slip",
             "--set", "physics.viscosity.type=laminar_sps", "--set", "physics.viscosity.smagorinsky=1.0",
-            "--set", "time.output_every=0.05",
+            "--set", "time.output_every=0.05", "--set", "domain.max=[3.0,0.8]", "--set", "geometry.0.fluid.box.max=[3.0,0.4]",
+            "--set", "geometry.1.boundary.tank.max=[3.0,0.8]", "--set", "damping.0.from=[2.0,0]", "--set", "damping.0.to=[3.0,0]",
             "--set", "output.frames=false", "--set", "output.vtk=false", "--set", "output.progress_every=0",
             "--arch", "cpu", "--threads", "1"]
     whole, parts = str(tmp_path / "whole"), str(tmp_path / "parts")
