@@ -7,6 +7,12 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASES = os.path.join(ROOT, "cases")
 
+# Taichi's offline cache of compiled kernels keeps 100 MB by default and, once full, drops the
+# least recently used quarter of it; the suite compiles more kernel variants than that (every
+# dimension, precision, model and body set it tests), so it would drop and recompile its own
+# kernels as it goes. The suite's processes, and the runs they start, keep up to 1 GiB.
+os.environ.setdefault("TI_OFFLINE_CACHE_MAX_SIZE_OF_FILES", str(1 << 30))
+
 
 # The fast tier (pytest -m "not slow") is every test not marked slow. A test not marked slow whose
 # setup or call (compilation included) takes longer than this is listed at the end of the run, so
