@@ -77,6 +77,8 @@ def cmd_check(args):
           f"h = {smoothing_length(case):.4g} m, c0 = {sound_speed(case):.4g} m/s")
     if case.open_boundaries:
         _print_zones(case, p.n, p.n_fluid)
+    if args.ranks:
+        _print_slabs(case, args.ranks)
     if args.preview:
         import numpy as np
 
@@ -89,6 +91,26 @@ def cmd_check(args):
         names = ", ".join(f"{i} {b.name or b.role}" for i, b in enumerate(case.geometry))
         print(f"wrote {args.preview}: the initial particles with body ({names}), kind (0 fluid, 1 boundary), "
               f"the boundary particles' outward normal and density")
+
+
+def _print_slabs(case, ranks):
+    """`check --ranks R`'s lines: the slabs a run on R ranks starts with (the axis, the faces,
+    balanced by fluid count) and each rank's share: its particles, its fluid, its ghosts."""
+    import numpy as np
+
+    from .driver.particles import slab_plan
+    from .parallel.slabs import owners, own_and_ghosts
+    from .sph.params import params_from_case
+
+    census, _, plan = slab_plan(case, params_from_case(case), ranks)
+    own, ghosts = own_and_ghosts(census.coords, plan.faces, plan.halo_width)
+    fluid = np.bincount(owners(census.coords[census.fluid], plan.faces), minlength=ranks)
+    faces = ", ".join(f"{f:.4g}" for f in plan.faces)
+    print(f"  on {ranks} ranks: slabs along {'xyz'[plan.axis]} (parallel.axis {case.parallel.axis}), "
+          f"faces at {faces or 'none'} m (by fluid count at the start; then parallel.balance "
+          f"{case.parallel.balance}), halo {plan.halo_width:.4g} m, {plan.capacity:,} slots a rank")
+    for r in range(ranks):
+        print(f"    rank {r}: {own[r]:,} particles ({fluid[r]:,} fluid), {ghosts[r]:,} ghosts")
 
 
 def _theory_wavelength(zone):
@@ -188,6 +210,8 @@ def main(argv=None):
         if name == "check":
             p.add_argument("--preview", metavar="FILE.vtu",
                            help="write the initial particles (body, kind, normal) for ParaView, without running")
+            p.add_argument("--ranks", type=int, metavar="R",
+                           help="print the slabs a run on R ranks starts with and each rank's share")
         if name == "run":
             p.add_argument("--resume", action="store_true",
                            help="continue from the newest valid checkpoint in the output folder")
@@ -225,7 +249,7 @@ def main(argv=None):
             parser.error(f"--ranks: got {args.ranks}, expected an integer >= 1")
         from .parallel.comm import launched_by_mpi
 
-        if not launched_by_mpi():
+        if args.func is cmd_run and not launched_by_mpi():
             return launch_ranks(argv, args.ranks)
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     from .output.checkpoint import CheckpointError

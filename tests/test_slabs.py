@@ -98,6 +98,40 @@ def test_too_many_ranks_for_the_domain_is_a_case_error():
     assert plan.axis == 0 and len(plan.faces) == 3 and np.all(np.diff(plan.faces) >= plan.halo_width)
 
 
+def test_own_and_ghosts_are_the_points_between_and_beyond_the_faces():
+    """Against a count point by point: a point on a face is the upper slab's, a ghost lies within
+    the halo width beyond a face."""
+    coords = np.round(np.random.default_rng(3).uniform(0, 4, 2000), 2)
+    faces, width = np.array([1.0, 2.5]), 0.3
+    own, ghosts = slabs.own_and_ghosts(coords, faces, width)
+    bounds = [-np.inf, 1.0, 2.5, np.inf]
+    for r in range(3):
+        mine = (coords >= bounds[r]) & (coords < bounds[r + 1])
+        near = ~mine & (coords >= bounds[r] - width) & (coords < bounds[r + 1] + width)
+        assert (own[r], ghosts[r]) == (mine.sum(), near.sum())
+    assert slabs.largest_share(coords, faces, width) == (own + ghosts).max()
+
+
+def test_check_prints_the_slabs_each_rank_starts_with(tmp_path):
+    """`taichisph check --ranks 3`: the faces a 3-rank run starts with (the same plan,
+    driver/particles.py slab_plan) and each rank's particles, which add up to the case's, the fluid
+    split evenly to a column of the lattice (50 particles at dp 0.04); too many ranks for the
+    domain is the run's own error, naming parallel.axis."""
+    from conftest import taichisph_cli
+
+    run = taichisph_cli("check", CASE, "--ranks", "3", "--set", "dp=0.04")
+    assert run.returncode == 0, run.stderr
+    header = next(line for line in run.stdout.splitlines() if ": valid;" in line)
+    total, fluid = (int(header.split()[2]), int(header.split("(")[1].split()[0]))
+    lines = [line for line in run.stdout.splitlines() if line.strip().startswith("rank ")]
+    assert len(lines) == 3 and "slabs along x" in run.stdout
+    counts = [(int(line.split()[2].replace(",", "")), int(line.split("(")[1].split()[0].replace(",", ""))) for line in lines]
+    assert sum(c[0] for c in counts) == total and sum(c[1] for c in counts) == fluid
+    assert max(c[1] for c in counts) - min(c[1] for c in counts) <= 50  # by fluid count, to a column of the lattice
+    crowded = taichisph_cli("check", CASE, "--ranks", "40", "--set", "dp=0.04")  # 33 slabs of the halo's width at most
+    assert crowded.returncode != 0 and "parallel.axis" in crowded.stderr + crowded.stdout
+
+
 def test_the_slab_axis_of_a_2d_case_is_checked():
     import taichisph as ts
     from taichisph.config.case import CaseError

@@ -29,14 +29,21 @@ def partition(comm, case, params, real):
         grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
         capacity = planned_capacity(case, particles.n, particles.n_fluid)
         return ParticleState(particles, real, capacity=capacity, **options), None, summary, grid
+    census, grid, plan = slab_plan(case, params, comm.Get_size())
+    particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))
+    state = ParticleState(particles, real, capacity=plan.capacity, ids=ids, roles=True, **options)
+    return state, plan, census.summary, grid
+
+
+def slab_plan(case, params, ranks):
+    """(the census of every initial particle, the cell grid, the slab plan) of `case` cut for
+    `ranks` ranks, as a run on that many ranks cuts it at its start (`taichisph check --ranks`
+    prints it); CaseError naming the key where it cannot be cut."""
     census = Census(case, slab_axis(case))
     summary, walls = census.summary, census.wall_offsets
     grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
     mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
     mirrors = max([mirrors] + [2 * zone_thickness(z) for z in case.open_boundaries  # a buffer's mirror images,
                                if flow_axis(z)[0] == census.axis])                  # along its flow
-    plan = plan_slabs(case, params.h, comm.Get_size(), census.axis, census.coords, census.fluid, *grid,
-                      mirror_reach=mirrors)
-    particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))
-    state = ParticleState(particles, real, capacity=plan.capacity, ids=ids, roles=True, **options)
-    return state, plan, summary, grid
+    plan = plan_slabs(case, params.h, ranks, census.axis, census.coords, census.fluid, *grid, mirror_reach=mirrors)
+    return census, grid, plan

@@ -86,10 +86,18 @@ def plan_slabs(case, h, n_ranks, axis, coords, fluid, grid_lo, ncell, cell_sizes
 def largest_share(coords, faces, width):
     """The most particles any rank holds at the start, its own and its ghosts (those within
     `width` beyond its faces), for the points at `coords` along the axis and the inner `faces`."""
+    own, ghosts = own_and_ghosts(coords, faces, width)
+    return int((own + ghosts).max())
+
+
+def own_and_ghosts(coords, faces, width):
+    """(own, ghosts) per rank for the points at `coords` along the axis: those between its faces,
+    and those within `width` beyond them (its halo)."""
     coords = np.sort(np.asarray(coords))
     bounds = np.concatenate([[-np.inf], faces, [np.inf]])
+    own = np.searchsorted(coords, bounds[1:]) - np.searchsorted(coords, bounds[:-1])
     reach = np.searchsorted(coords, bounds[1:] + width) - np.searchsorted(coords, bounds[:-1] - width)
-    return int(reach.max())
+    return own, reach - own
 
 
 def choose_axis(lo, hi, periodic=()):
