@@ -416,8 +416,10 @@ def test_an_accelerated_rotation_goes_on_from_the_speed_before(dambreak):
          "start": 1.0, "stop": 1.5}]
 
 
-def test_motions_from_files_become_tables_beside_the_case(dambreak, tmp_path):
-    """mvfile from t = 0.2 s (a DualSPHysics data file: `#` lines, `;` between cells, its time and
+@pytest.mark.parametrize("tag", ["mvfile", "mvpredef"])
+def test_motions_from_files_become_tables_beside_the_case(dambreak, tmp_path, tag):
+    """mvfile (or mvpredef, which DualSPHysics reads as it reads mvfile) from t = 0.2 s (a
+    DualSPHysics data file: `#` lines, `;` between cells, its time and
     x, z in columns 0, 1 and 3 of 4) and then mvrotfile (time and angle in degrees about +y): two
     table motions whose files, written beside the case, hold each row's difference from the
     first, times on the run's clock, angles in radians in taichisph's sense (clockwise in x-y);
@@ -426,8 +428,8 @@ def test_motions_from_files_become_tables_beside_the_case(dambreak, tmp_path):
     (folder / "path.csv").write_text("# time;x;y;z\n0.0;1.0;0;2.0\n0.5;1.1;0;2.05\n1.0;1.3;0;2.0\n")
     (folder / "turn.csv").write_text("#time;angle\n0;10\n0.3;40\n")
     with_objreal(dambreak, '<objreal ref="1"><begin mov="1" start="0.2" />'
-                           '<mvfile id="1" duration="1" next="2"><file name="path.csv" fields="4" fieldtime="0" '
-                           'fieldx="1" fieldz="3" /></mvfile><mvrotfile id="2" duration="0.3" anglesunits="degrees">'
+                           f'<{tag} id="1" duration="1" next="2"><file name="path.csv" fields="4" fieldtime="0" '
+                           f'fieldx="1" fieldz="3" /></{tag}><mvrotfile id="2" duration="0.3" anglesunits="degrees">'
                            f'<file name="turn.csv" />{AXIS_Y}</mvrotfile></objreal>')
     out = tmp_path / "imported"
     out.mkdir()

@@ -315,12 +315,12 @@ def _segment(imp, seg, where, carried, duration, start):
         return {"type": "rotation", "omega": sign * omega, "acceleration": sign * alpha, **pivot}
     if seg.tag in ("mvrectsinu", "mvrotsinu"):
         return _sinusoid(imp, seg, where, radians, follows, carried, duration)
-    if seg.tag in ("mvfile", "mvrectfile", "mvrotfile"):
+    if seg.tag in ("mvfile", "mvrectfile", "mvpredef", "mvrotfile"):
         return _motion_file(imp, seg, where, radians, start)
     if seg.tag in ("mvcir", "mvcirace", "mvcirsinu"):
         return _circular(imp, seg, where, radians, follows, carried, duration, start)
     imp.drop(where, "not read yet (taichisph import reads mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, "
-                    "mvrotsinu, mvcir, mvcirace, mvcirsinu, mvfile, mvrectfile, mvrotfile, wait and mvnull)")
+                    "mvrotsinu, mvcir, mvcirace, mvcirsinu, mvfile, mvrectfile, mvpredef, mvrotfile, wait and mvnull)")
     return False
 
 
@@ -377,8 +377,9 @@ def _circular(imp, seg, where, radians, follows, carried, duration, start):
 
 
 def _motion_file(imp, seg, where, radians, start):
-    """mvfile / mvrectfile (positions in the columns `fieldx`, `fieldy`, `fieldz` of `fields`,
-    time in `fieldtime`) or mvrotfile (time and angle, about axisp1 -> axisp2) as a taichisph
+    """mvfile / mvrectfile / mvpredef (DualSPHysics reads the three alike: positions in the
+    columns `fieldx`, `fieldy`, `fieldz` of `fields`, time in `fieldtime`) or mvrotfile (time and
+    angle, about axisp1 -> axisp2) as a taichisph
     table motion: DualSPHysics moves the body by each row's difference from the first, its first
     time at the segment's `start`; the table written beside the case holds that, times shifted
     to the run's clock, angles in radians (taichisph's sense in 2D). The file is read as
