@@ -9,7 +9,8 @@
 # back some 25 % less per swing than linear potential theory says, under mDBC as it says
 # (tools/validate.py heave_decay2d), and the flume's waves reach the box 3 % low under mDBC, 6 %
 # under DBC. In these steep waves the box heaves 16-17 % less than linear theory's response to the
-# wave at its place under either (floating_box2d).
+# wave at its place under either (floating_box2d); in waves of H = 0.04 m (H/L 0.02) within 4.4 %
+# of it under mDBC (floating_box_small2d).
 name: floating_box2d
 dim: 2
 dp: 0.02

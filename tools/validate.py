@@ -23,7 +23,8 @@ irregular_flume2d (a JONSWAP sea from a piston against linear theory at the gaug
 harmonic a piston sheds, driven to first and to second order),
 floating_still2d (a floating box's draft, placed and after a drop; a neutral box stays put),
 heave_decay2d (a box's heave decay in open water against linear potential theory),
-floating_box2d (a free box in waves: heave, surge, drift and roll), standing_wave (the method's own
+floating_box2d (a free box in waves: heave, surge, drift and roll), floating_box_small2d (the same box
+in small waves, H / L = 0.02: its heave against linear theory), standing_wave (the method's own
 damping of a gravity wave, against the smoothing length and dp).
 Each case is a spec in taichisph/validation/specs/ (its case file, the runs of each tier, its
 measures and their tolerances); the tests run the same specs' "test" tier.

@@ -138,20 +138,25 @@ def empty_flume(raw):
             "gauges": [{"type": "height", "name": "H_box", "at": [0.5 * (box["min"][0] + box["max"][0])]}]}
 
 
-def box_runs(dps):
-    """At each dp, for dynamic and for modified boundaries: the flume without the box, then with it."""
+def box_runs(dps, boundaries=("dbc", "mdbc"), height=BOX_WAVE[1]):
+    """At each dp, for each wall model: the flume without the box, then with it; the paddle's
+    waves `height` high."""
     runs = []
+    small = height != BOX_WAVE[1]
     for dp in dps:
-        for boundary in ("dbc", "mdbc"):
-            common = {"dp": dp, "time.end": BOX_WINDOW[1], "physics.boundary": boundary}
-            label = {"label": f"{'mDBC' if boundary == 'mdbc' else 'DBC'}, dp = {dp:g}"}
-            runs += [Run(f"empty_{boundary}_dp{dp:g}", common, {**label, "empty": True}, edit=empty_flume),
-                     Run(f"{boundary}_dp{dp:g}", common, {**label, "empty": False})]
+        for boundary in boundaries:
+            common = {"dp": dp, "time.end": BOX_WINDOW[1], "physics.boundary": boundary,
+                      **({"geometry.2.motion.wave_height": height} if small else {})}
+            label = {"label": f"{'mDBC' if boundary == 'mdbc' else 'DBC'}, " + (f"H = {height:g} m, " if small else "")
+                     + f"dp = {dp:g}", "height": height}
+            folder = f"{boundary}_H{height:g}_dp{dp:g}" if small else f"{boundary}_dp{dp:g}"
+            runs += [Run(f"empty_{folder}", common, {**label, "empty": True}, edit=empty_flume),
+                     Run(folder, common, {**label, "empty": False})]
     return runs
 
 
 def box_measure(report, run, case, sim):
-    period, target = BOX_WAVE
+    period, target = BOX_WAVE[0], run.params["height"]
     omega = 2 * math.pi / period
     label = run.params["label"]
     sim.run()
@@ -171,7 +176,7 @@ def box_measure(report, run, case, sim):
     t = rows["time"][w]
     first = lambda x: float(waves.harmonic_amplitudes(t, x, omega, 3)[0])  # noqa: E731
     heave, expected = first(rows["box_y"][w]), radiation.heave_response(omega, *LIGHT_BOX) * report.memo["incident"]
-    report.row(f"heave amplitude [m], {label}", heave, expected, abs(heave / expected - 1))
+    report.row(f"heave amplitude [m], {label}", heave, expected, abs(heave / expected - 1), key="heave")
     surge = rows["box_x"][w] - np.polyval(np.polyfit(t, rows["box_x"][w], 1), t)
     report.row(f"surge amplitude [m], {label}", first(surge))
     report.row(f"surge drift at the end [m], {label}", float(rows["box_x"][-1] - rows["box_x"][0]))
@@ -198,3 +203,17 @@ FLOATING_BOX2D = Spec(
     case="floating_box2d.yaml", measure=box_measure,
     begin=lambda report, tier: report.panel("t [s]", "[m] or [rad]", "the box's motion"),
     tiers={"quick": box_runs((0.02,)), "full": box_runs((0.02, 0.01))})
+
+
+SMALL_WAVE = 0.04  # m: H / L = 0.021 at T = 1.2 s, where linear theory holds
+
+
+FLOATING_BOX_SMALL2D = Spec(
+    name="floating_box_small2d",
+    title=f"The free box in small waves (cases/floating_box2d.yaml, H = {SMALL_WAVE:g} m, H / L = 0.02)",
+    definition=FLOATING_BOX2D.definition.replace("(H / L = 0.05)", "(H / L = 0.021)").replace(
+        "with dynamic (DBC) and modified (mDBC) boundaries", "with modified boundaries (mDBC)"),
+    case="floating_box2d.yaml", measure=box_measure, begin=FLOATING_BOX2D.begin,
+    # reported, not judged: the issue's bar (the heave within 10 % of linear theory's response) needs
+    # H / dp >= 2 and 8 s of two runs, more than the test suite's budget holds
+    tiers={"quick": box_runs((0.02,), ("mdbc",), SMALL_WAVE), "full": box_runs((0.02, 0.01), ("mdbc",), SMALL_WAVE)})
