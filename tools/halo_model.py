@@ -80,7 +80,7 @@ def table(extent, particles, width, ranks, integrator):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--extent", type=float, nargs="+", help="the water's extent [m] (default: the oil rig's basin)")
-    ap.add_argument("--dp", type=float, default=RIG_DP, help="particle spacing [m]")
+    ap.add_argument("--dp", type=float, default=RIG_DP, help="particle spacing [m], with --extent (the rig: 0.06)")
     ap.add_argument("--h", type=float, default=RIG_H, help="smoothing length [m]")
     ap.add_argument("--particles", type=float, help="fluid particles (default: the extent's volume / dp^3)")
     ap.add_argument("--ranks", type=int, nargs="+", default=[16, 64, 128, 1024])
