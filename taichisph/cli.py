@@ -111,6 +111,12 @@ def _print_slabs(case, ranks):
           f"{case.parallel.balance}), halo {plan.halo_width:.4g} m, {plan.capacity:,} slots a rank")
     for r in range(ranks):
         print(f"    rank {r}: {own[r]:,} particles ({fluid[r]:,} fluid), {ghosts[r]:,} ghosts")
+    dry = int((fluid == 0).sum())
+    if dry:
+        water = census.coords[census.fluid]
+        print(f"  {dry} of {ranks} ranks start with no fluid: the water spans {'xyz'[plan.axis]} = "
+              f"{water.min():.4g} - {water.max():.4g} m and no slab is thinner than the halo; fewer ranks, "
+              f"or another parallel.axis, share it out")
 
 
 def _theory_wavelength(zone):

@@ -116,7 +116,8 @@ def test_check_prints_the_slabs_each_rank_starts_with(tmp_path):
     """`taichisph check --ranks 3`: the faces a 3-rank run starts with (the same plan,
     driver/particles.py slab_plan) and each rank's particles, which add up to the case's, the fluid
     split evenly to a column of the lattice (50 particles at dp 0.04); too many ranks for the
-    domain is the run's own error, naming parallel.axis."""
+    domain is the run's own error, naming parallel.axis; ranks the water cannot reach (a 1 m
+    column over 20 slabs of the 4 m tank) are counted and said."""
     from conftest import taichisph_cli
 
     run = taichisph_cli("check", CASE, "--ranks", "3", "--set", "dp=0.04")
@@ -128,8 +129,13 @@ def test_check_prints_the_slabs_each_rank_starts_with(tmp_path):
     counts = [(int(line.split()[2].replace(",", "")), int(line.split("(")[1].split()[0].replace(",", ""))) for line in lines]
     assert sum(c[0] for c in counts) == total and sum(c[1] for c in counts) == fluid
     assert max(c[1] for c in counts) - min(c[1] for c in counts) <= 50  # by fluid count, to a column of the lattice
+    assert "start with no fluid" not in run.stdout
     crowded = taichisph_cli("check", CASE, "--ranks", "40", "--set", "dp=0.04")  # 33 slabs of the halo's width at most
     assert crowded.returncode != 0 and "parallel.axis" in crowded.stderr + crowded.stdout
+    spread = taichisph_cli("check", CASE, "--ranks", "20", "--set", "dp=0.04")  # the 1 m column over 20 slabs
+    assert spread.returncode == 0, spread.stderr
+    dry = sum(1 for line in spread.stdout.splitlines() if line.strip().startswith("rank ") and "(0 fluid)" in line)
+    assert dry > 0 and f"{dry} of 20 ranks start with no fluid" in spread.stdout
 
 
 def test_the_slab_axis_of_a_2d_case_is_checked():
