@@ -104,7 +104,8 @@ def _print_slabs(case, ranks):
 
     census, _, plan = slab_plan(case, params_from_case(case), ranks)
     own, ghosts = own_and_ghosts(census.coords, plan.faces, plan.halo_width)
-    fluid = np.bincount(owners(census.coords[census.fluid], plan.faces), minlength=ranks)
+    water = census.coords[census.fluid]
+    fluid = np.bincount(owners(water, plan.faces), minlength=ranks)
     faces = ", ".join(f"{f:.4g}" for f in plan.faces)
     print(f"  on {ranks} ranks: slabs along {'xyz'[plan.axis]} (parallel.axis {case.parallel.axis}), "
           f"faces at {faces or 'none'} m (by fluid count at the start; then parallel.balance "
@@ -113,7 +114,6 @@ def _print_slabs(case, ranks):
         print(f"    rank {r}: {own[r]:,} particles ({fluid[r]:,} fluid), {ghosts[r]:,} ghosts")
     dry = int((fluid == 0).sum())
     if dry:
-        water = census.coords[census.fluid]
         print(f"  {dry} of {ranks} ranks start with no fluid: the water spans {'xyz'[plan.axis]} = "
               f"{water.min():.4g} - {water.max():.4g} m and no slab is thinner than the halo; fewer ranks, "
               f"or another parallel.axis, share it out")

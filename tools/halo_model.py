@@ -50,19 +50,22 @@ def efficiency(report, integrator):
 
 
 def rows(extent, particles, width, ranks):
-    """(label, report) for the slabs and the grid at each rank count."""
+    """(label, report) for the slabs (the grid cut along the longest axis only; None where they are
+    thinner than the halo) and the grid at each rank count."""
     extent = np.asarray(extent, dtype=np.float64)
     longest = int(np.argmax(extent))
     for r in ranks:
-        slabs = tuple(r if a == longest else 1 for a in range(len(extent)))
-        if extent[longest] / r >= width:
-            yield f"{r} slabs", halo_report(slabs, extent, width, particles)
-        else:
+        try:
+            slabs = choose_grid(r, extent, width, cuttable=(longest,))
+        except ValueError:
             yield f"{r} slabs", None
+        else:
+            yield f"{r} slabs", halo_report(slabs, extent, width, particles)
         yield f"{r} grid", halo_report(choose_grid(r, extent, width), extent, width, particles)
 
 
 def table(extent, particles, width, ranks, integrator):
+    """The model's rows as a text table."""
     lines = [f"{'':>12s} {'grid':>12s} {'own/rank':>12s} {'halo mean':>12s} {'halo max':>12s} "
              f"{'ghosts/own':>10s} {'MB sent/step':>12s} {'efficiency':>10s}"]
     for label, rep in rows(extent, particles, width, ranks):
