@@ -78,7 +78,7 @@ def cmd_check(args):
     if case.open_boundaries:
         _print_zones(case, p.n, p.n_fluid)
     if args.ranks:
-        _print_slabs(case, args.ranks)
+        _print_grid(case, args.ranks)
     if args.preview:
         import numpy as np
 
@@ -93,30 +93,33 @@ def cmd_check(args):
               f"the boundary particles' outward normal and density")
 
 
-def _print_slabs(case, ranks):
-    """`check --ranks R`'s lines: the slabs a run on R ranks starts with (the axis, the faces,
-    balanced by fluid count) and each rank's share: its particles, its fluid, its ghosts."""
+def _print_grid(case, ranks):
+    """`check --ranks R`'s lines: the grid of boxes a run on R ranks starts with (its faces along
+    each cut axis, balanced by fluid count) and each rank's share: its particles, its fluid, its
+    ghosts."""
     import numpy as np
 
-    from .driver.particles import slab_plan
-    from .parallel.slabs import owners, own_and_ghosts
+    from .driver.particles import box_plan
     from .sph.params import params_from_case
 
-    census, _, plan = slab_plan(case, params_from_case(case), ranks)
-    own, ghosts = own_and_ghosts(census.coords, plan.faces, plan.halo_width)
+    census, _, plan = box_plan(case, params_from_case(case), ranks)
+    own, ghosts = plan.own_and_ghosts(census.coords)
     water = census.coords[census.fluid]
-    fluid = np.bincount(owners(water, plan.faces), minlength=ranks)
-    faces = ", ".join(f"{f:.4g}" for f in plan.faces)
-    print(f"  on {ranks} ranks: slabs along {'xyz'[plan.axis]} (parallel.axis {case.parallel.axis}), "
-          f"faces at {faces or 'none'} m (by fluid count at the start; then parallel.balance "
-          f"{case.parallel.balance}), halo {plan.halo_width:.4g} m, {plan.capacity:,} slots a rank")
+    fluid = np.bincount(plan.owners(water), minlength=ranks)
+    chosen = "parallel.axis" if case.parallel.axis != "auto" else "parallel.grid"
+    print(f"  on {ranks} ranks: {plan.describe()} ({chosen} {getattr(case.parallel, chosen.split('.')[1])}; "
+          f"faces by fluid count at the start, then parallel.balance {case.parallel.balance}), "
+          f"halo {plan.halo_width:.4g} m, {plan.capacity:,} slots a rank")
     for r in range(ranks):
-        print(f"    rank {r}: {own[r]:,} particles ({fluid[r]:,} fluid), {ghosts[r]:,} ghosts")
+        index = " ".join(f"{'xyz'[a]}{i}" for a, i in enumerate(plan.index(r)) if a in plan.cut_axes)
+        print(f"    rank {r} ({index}): {own[r]:,} particles ({fluid[r]:,} fluid), {ghosts[r]:,} ghosts")
     dry = int((fluid == 0).sum())
     if dry:
-        print(f"  {dry} of {ranks} ranks start with no fluid: the water spans {'xyz'[plan.axis]} = "
-              f"{water.min():.4g} - {water.max():.4g} m and no slab is thinner than the halo; fewer ranks, "
-              f"or another parallel.axis, share it out")
+        spans = ", ".join(f"{'xyz'[a]} = {water[:, c].min():.4g} - {water[:, c].max():.4g} m"
+                          for c, a in enumerate(plan.cut_axes))
+        print(f"  {dry} of {ranks} ranks start with no fluid: the water spans {spans} and no box is "
+              f"thinner than the halo along an axis it cuts; fewer ranks, or another parallel.grid, "
+              f"share it out")
 
 
 def _theory_wavelength(zone):
@@ -217,7 +220,7 @@ def main(argv=None):
             p.add_argument("--preview", metavar="FILE.vtu",
                            help="write the initial particles (body, kind, normal) for ParaView, without running")
             p.add_argument("--ranks", type=int, metavar="R",
-                           help="print the slabs a run on R ranks starts with and each rank's share")
+                           help="print the grid of boxes a run on R ranks starts with and each rank's share")
         if name == "run":
             p.add_argument("--resume", action="store_true",
                            help="continue from the newest valid checkpoint in the output folder")

@@ -1,5 +1,6 @@
-"""Multi-process runs (parallel/): 2 and 3 MPI ranks against 1 on a 2D dam break (the slab arithmetic,
-which needs no MPI, is in test_slabs.py).
+"""Multi-process runs (parallel/): 2, 3 and 4 MPI ranks against 1 on a 2D dam break, slabs and grids
+of boxes, 8 as 2 x 2 x 2 on the 3D one (the arithmetic of the grid, which needs no MPI, is in
+test_plan.py).
 
 Ghosts give every rank the same neighbours in the same order as a single process, so in f64 (and
 f32) the particle data of 2 ranks are bit-identical to 1 rank's, through migrations and
@@ -68,8 +69,10 @@ def gauges(out_dir):
 def runs(tmp_path_factory):
     """One rank to t = 0.36 s; two ranks (count balancing every 50 steps) to 0.28 s; then two
     ranks and one rank resumed from the two ranks' last checkpoint to 0.32 s and 0.36 s; and three
-    ranks with time balancing to 0.08 s (the middle one has halos and migrants on both sides),
-    four to 0.04 s (their faces move from the 100th step on, some 0.013 s)."""
+    ranks with time balancing to 0.08 s (slabs along y: the middle one has halos and migrants on
+    both sides), and three cut along x instead (3 x 1) to 0.04 s; four to 0.04 s (a 2 x 2 grid:
+    each box has its neighbours across two faces and a corner; their faces move from the 100th
+    step on, some 0.013 s), then resumed on four ranks to 0.08 s."""
     base = tmp_path_factory.mktemp("mpi")
     one, two = str(base / "one"), str(base / "two")
     single = taichisph("run", CASE, *SETTINGS, *ONE_RANK, "--end", "0.36", "--set", f"output.dir={one}")
@@ -83,13 +86,22 @@ def runs(tmp_path_factory):
     by_time = taichisph("run", CASE, *SETTINGS, "--end", "0.08", "--ranks", "3", "--set", f"output.dir={timed}",
                         "--set", "parallel.balance_every=50")
     assert by_time.returncode == 0, by_time.stderr
-    four = str(base / "four")  # two middle slabs side by side
+    across = str(base / "across")
+    by_x = taichisph("run", CASE, *SETTINGS, "--end", "0.04", "--ranks", "3", "--set", f"output.dir={across}",
+                     "--set", "parallel.grid=[3,1]", "--set", "parallel.balance_every=50")
+    assert by_x.returncode == 0, by_x.stderr
+    four = str(base / "four")  # the 1.5 m x 3 m domain: 2 x 2 boxes cut as little as 4 slabs along y
     by_four = taichisph("run", CASE, *SETTINGS, "--end", "0.04", "--ranks", "4", "--set", f"output.dir={four}",
                         "--set", "parallel.balance_every=50")
     assert by_four.returncode == 0, by_four.stderr
+    four_frames, four_balance = frames(four), np.genfromtxt(os.path.join(four, "balance.csv"), delimiter=",", names=True)
+    four_saved = dict(np.load(checkpoint.candidates(four)[0]))
+    on_four = taichisph("run", CASE, *SETTINGS, "--end", "0.08", "--ranks", "4", "--resume", "--set",
+                        f"output.dir={four}", "--set", "parallel.balance_every=50")
+    assert on_four.returncode == 0, on_four.stderr
     again = str(base / "again")  # the same checkpoint, resumed on two ranks
     shutil.copytree(two, again)
-    saved = np.load(checkpoint.candidates(two)[0])["faces"]  # the newest main file
+    saved = np.load(checkpoint.candidates(two)[0])["faces_y"]  # the newest main file
     on_two = taichisph("run", CASE, *SETTINGS, "--end", "0.32", "--ranks", "2", "--resume", "--set",
                        f"output.dir={again}", "--set", "parallel.balance=count", "--set", "parallel.balance_every=50",
                        "--set", "output.vtk=true")
@@ -103,8 +115,10 @@ def runs(tmp_path_factory):
                                                                    names=True),
             "balance": np.genfromtxt(os.path.join(two, "balance.csv"), delimiter=",", names=True),
             "log": double.stdout + double.stderr, "timed": frames(timed), "two_files": two_files,
-            "four": frames(four), "four_balance": np.genfromtxt(os.path.join(four, "balance.csv"), delimiter=",",
-                                                                 names=True),
+            "four": four_frames, "four_balance": four_balance, "four_log": by_four.stdout + by_four.stderr,
+            "four_saved": four_saved, "four_resumed": frames(four),
+            "four_resumed_log": on_four.stdout + on_four.stderr, "across": frames(across),
+            "across_log": by_x.stdout + by_x.stderr,
             "two_vtk": two_vtk,
             "excluded": int(double.stdout.split(" particles excluded")[0].split()[-1]),
             "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
@@ -201,7 +215,7 @@ def test_the_faces_follow_the_water_and_the_run_stays_exact(runs):
     the fluid (faces move half way to balance each time: within 10 % of the fluid)."""
     assert "ranks: slabs along y" in runs["log"]
     balance = runs["balance"]
-    faces = balance["face_1"]
+    faces = balance["face_y1"]
     assert faces[0] == pytest.approx(1.0, abs=0.03)  # half of the 2 m column
     assert faces[-1] <= faces[0] - 0.15, faces       # 0.98 -> 0.74 m by t = 0.28 s
     fluid = np.column_stack([balance["fluid_0"], balance["fluid_1"]])
@@ -214,7 +228,7 @@ def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
     """parallel.balance: time (the default), on three ranks: faces follow the measured PI times
     (they moved), and the particles stay those of one rank."""
     balance = runs["timed_balance"]
-    assert all(len(np.unique(balance[f"face_{k}"])) > 1 for k in (1, 2)), balance
+    assert all(len(np.unique(balance[f"face_y{k}"])) > 1 for k in (1, 2)), balance
     assert balance["fluid_1"].min() > 0  # the middle slab holds water
     assert len(runs["timed"]) == 3  # t = 0, 0.04, 0.08
     for a, b in zip(runs["one"], runs["timed"]):
@@ -224,17 +238,47 @@ def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
 
 
 @pytest.mark.slow
-def test_four_ranks_keep_the_bits_of_one(runs):
-    """Four ranks (two middle slabs side by side, each with halos and migrants on both sides),
-    faces moved by time balancing: the particles of one rank."""
+def test_three_ranks_across_the_other_axis_keep_the_bits_of_one(runs):
+    """parallel.grid [3, 1]: three slabs along x (the column and the dry tank beyond it): the
+    particles of one rank."""
+    assert "ranks: slabs along x" in runs["across_log"]
+    assert len(runs["across"]) == 2  # t = 0, 0.04
+    for a, b in zip(runs["one"], runs["across"]):
+        assert a["time"] == b["time"]
+        for key in ("pos", "vel", "rho", "id"):
+            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+
+
+@pytest.mark.slow
+def test_four_ranks_on_a_2_by_2_grid_keep_the_bits_of_one(runs):
+    """Four ranks, chosen by themselves as a 2 x 2 grid (each box has halos and migrants across
+    two faces and a corner), faces moved along both axes by time balancing: the particles of one
+    rank; every rank holds water."""
+    assert "ranks: a 2 x 2 grid of boxes" in runs["four_log"]
     balance = runs["four_balance"]
     assert min(balance[f"fluid_{r}"].min() for r in range(4)) > 0
-    assert any(len(np.unique(balance[f"face_{k}"])) > 1 for k in (1, 2, 3)), balance
+    assert len(np.unique(balance["face_x1"])) > 1 and len(np.unique(balance["face_y1"])) > 1, balance
     assert len(runs["four"]) == 2  # t = 0, 0.04
     for a, b in zip(runs["one"], runs["four"]):
         assert a["time"] == b["time"]
         for key in ("pos", "vel", "rho", "id"):
             np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+
+
+@pytest.mark.slow
+def test_a_2_by_2_grid_resumes_where_it_stopped_with_the_bits_of_one(runs):
+    """The 2 x 2 run's checkpoint keeps its grid and both axes' faces; four ranks resumed from it
+    take them up and go on to 0.08 s with the particles of one rank."""
+    saved, balance = runs["four_saved"], runs["four_balance"]
+    assert saved["grid"].tolist() == [2, 2]
+    assert saved["faces_x"] == pytest.approx([balance["face_x1"][-1]], rel=1e-5)  # the CSV's 6 digits
+    assert saved["faces_y"] == pytest.approx([balance["face_y1"][-1]], rel=1e-5)
+    assert "resum" in runs["four_resumed_log"].lower()
+    one = {frame["time"]: frame for frame in runs["one"]}
+    assert [frame["time"] for frame in runs["four_resumed"]][-1] == pytest.approx(0.08, abs=0.002)
+    for frame in runs["four_resumed"]:
+        for key in ("pos", "vel", "rho", "id"):
+            np.testing.assert_array_equal(frame[key], one[frame["time"]][key], err_msg=f"{key} at {frame['time']}")
 
 
 @pytest.mark.slow
@@ -260,12 +304,12 @@ def test_a_run_resumed_on_as_many_ranks_takes_up_the_faces_where_it_stopped(runs
     rank's share is the one that fitted its slots; balance.csv goes on from the rows before; the
     run keeps the bits of one rank."""
     balance, again = runs["balance"], runs["again_balance"]
-    assert runs["saved_faces"] == pytest.approx([balance["face_1"][-1]], abs=1e-6)  # the CSV's 6 decimals
-    assert balance["face_1"][0] - runs["saved_faces"][0] > 0.2
+    assert runs["saved_faces"] == pytest.approx([balance["face_y1"][-1]], abs=1e-6)  # the CSV's 6 decimals
+    assert balance["face_y1"][0] - runs["saved_faces"][0] > 0.2
     before, after = again[:len(balance)], again[len(balance):]
     np.testing.assert_array_equal(before, balance)
     assert len(after) and after["step"][0] > balance["step"][-1]
-    assert after["face_1"][0] == pytest.approx(runs["saved_faces"][0], abs=0.05)  # the next balance's step
+    assert after["face_y1"][0] == pytest.approx(runs["saved_faces"][0], abs=0.05)  # the next balance's step
     one = {frame["time"]: frame for frame in runs["one"]}
     assert len(runs["again"]) == len(runs["two"]) + 1  # 0.32 s
     for frame in runs["again"]:
@@ -284,7 +328,7 @@ def test_a_slab_the_water_fills_sheds_particles_before_its_slots_run_out(runs, t
                     "--set", "parallel.balance=none", "--set", "parallel.capacity=1.2")
     assert run.returncode == 0, run.stderr
     assert "rebalances by particle count when a rank had used 85% of its slots" in run.stdout + run.stderr
-    faces = np.atleast_1d(np.genfromtxt(os.path.join(out, "balance.csv"), delimiter=",", names=True)["face_1"])
+    faces = np.atleast_1d(np.genfromtxt(os.path.join(out, "balance.csv"), delimiter=",", names=True)["face_y1"])
     assert len(faces) >= 2 and np.all(np.diff(faces) < 0), faces  # down with the water
     crowded = frames(out)
     assert len(crowded) == len(runs["one"])
@@ -364,20 +408,21 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
-    """A box dropped into a tank (test_floating.dropped_box) on 1 and 2 ranks, the slab face
-    through the box: its loads are sums of whole quanta (bodies/floating.py), so the two ranks' partial
-    sums add up to one rank's exactly, and the box and every particle move to the same bits; under
-    mDBC, so the box's mirror nodes turn with it on both ranks."""
+def test_a_floating_box_on_a_2_by_2_grid_gives_the_bits_of_one(tmp_path):
+    """A box dropped into a tank (test_floating.dropped_box) on 1 rank and on 4 as a 2 x 2 grid,
+    the face between the columns of boxes through the box: its loads are sums of whole quanta
+    (bodies/floating.py), so the ranks' partial sums add up to one rank's exactly, and the box and
+    every particle move to the same bits; under mDBC, so the box's mirror nodes turn with it on
+    every rank."""
     import yaml
 
     from test_floating import dropped_box
 
     outs = {}
-    for ranks in (1, 2):
+    for ranks in (1, 4):
         out = tmp_path / f"r{ranks}"
         raw = dropped_box(out)
-        raw["parallel"] = {"axis": "x", "balance": "none"}
+        raw["parallel"] = {"grid": [2, 2], "balance": "none"}
         raw["physics"] = {"boundary": "mdbc"}
         raw["output"]["hdf5"] = True
         path = tmp_path / f"box{ranks}.yaml"
@@ -385,9 +430,35 @@ def test_a_floating_box_on_two_ranks_gives_the_bits_of_one(tmp_path):
         result = taichisph("run", str(path), "--ranks", str(ranks), "--arch", "cpu", *threads(ranks))
         assert result.returncode == 0, result.stderr[-2000:]
         outs[ranks] = (last_frame(out / "dropped_box.h5"), np.genfromtxt(out / "bodies.csv", delimiter=",", names=True))
-    (one, bodies_one), (two, bodies_two) = outs[1], outs[2]
+    (one, bodies_one), (two, bodies_two) = outs[1], outs[4]
     for key in ("pos", "vel", "rho", "id"):
         np.testing.assert_array_equal(one[key], two[key])
     for column in ("box_x", "box_y", "box_angle", "box_omega"):
         np.testing.assert_array_equal(bodies_one[column], bodies_two[column])
     assert bodies_one["box_y"][0] - bodies_one["box_y"][-1] > 0.01 and np.abs(bodies_one["box_angle"]).max() > 0
+
+
+@pytest.mark.slow
+def test_eight_ranks_on_a_2_by_2_by_2_grid_give_the_bits_of_one_in_3d(tmp_path):
+    """The 3D dam break with its column (cases/dambreak3d.yaml, dp 0.04 m, 7,377 particles) to
+    0.03 s on 1 rank and on 8 as 2 x 2 x 2 boxes (each with 7 neighbours: across faces, edges and
+    a corner; the column stands across the faces): the same particles to the bit, and the force
+    on the column to rounding (partial sums over ranks)."""
+    case = case_path("dambreak3d.yaml")
+    sets = ["--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.03",
+            "--set", "time.gauge_every=0.01", "--set", "output.frames=false", "--set", "output.vtk=false",
+            "--set", "output.hdf5=true", "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.03"]
+    outs = {}
+    for ranks, grid in ((1, []), (8, ["--set", "parallel.grid=[2,2,2]"])):
+        out = str(tmp_path / f"r{ranks}")
+        result = taichisph("run", case, *sets, *grid, *threads(ranks), "--ranks", str(ranks), "--set", f"output.dir={out}")
+        assert result.returncode == 0, result.stderr[-2000:]
+        outs[ranks] = (last_frame(os.path.join(out, "dambreak3d.h5")), gauges(out), result.stdout + result.stderr)
+    (one, gauges_one, _), (eight, gauges_eight, log) = outs[1], outs[8]
+    assert "ranks: a 2 x 2 x 2 grid of boxes" in log
+    assert len(one["id"]) == 7377
+    for key in ("pos", "vel", "rho", "id"):
+        np.testing.assert_array_equal(one[key], eight[key])
+    for name in ("F_structure_x", "F_structure_y", "F_structure_z"):
+        scale = max(np.abs(gauges_one[name]).max(), 1.0)
+        np.testing.assert_allclose(gauges_eight[name], gauges_one[name], rtol=0, atol=1e-11 * scale)

@@ -10,7 +10,7 @@ the halo particles of the busiest rank and the mean, the ghosts per own particle
 rank sends per step (the busiest rank's halo: at NL with every carried field, 56 bytes a particle
 for a 3D f32 run with DBC under Verlet, 40 under the symplectic scheme; and again with position,
 velocity and density, 28 bytes, before the symplectic scheme's second PI). Halo width:
-slabs.HALO_WIDTH h, as the runs use with DBC. Efficiency: a GPU rank's compute for its own
+faces.HALO_WIDTH h, as the runs use with DBC. Efficiency: a GPU rank's compute for its own
 particles at the rate of Domínguez et al. 2015 (tools/scaling.py GPU_RATE) over that plus sending
 the busiest halo (one message to each neighbour per exchange, at tools/scaling.py's network
 latency and bandwidth, not overlapped).
@@ -29,7 +29,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 
 from scaling import GPU_RATE, NETWORK_BANDWIDTH, NETWORK_LATENCY  # noqa: E402
 from taichisph.parallel.grid import choose_grid, halo_report  # noqa: E402
-from taichisph.parallel.slabs import HALO_WIDTH  # noqa: E402
+from taichisph.parallel.faces import HALO_WIDTH  # noqa: E402
 
 RIG_FLUID = 1_004_375_142
 RIG_DP, RIG_H, RIG_DEPTH = 0.06, 0.09, 10.0

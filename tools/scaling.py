@@ -5,6 +5,12 @@ from those measurements a model of the weak-scaling efficiency at 8, 64 and 128 
     python tools/scaling.py                    # cases/bench/dambreak3d_dsph.yaml, 10 steps
     python tools/scaling.py --steps 5 --repeats 1 --coarse 2.0 --out out/scaling
     python tools/scaling.py --set solver.integrator=symplectic   # two PIs a step: a refresh overlapped
+    python tools/scaling.py --grids 4 16 --case cases/bench/basin3d.yaml   # slabs against a grid of boxes
+
+With `--grids R ...` it runs, for each R, R ranks x 1 thread cut into slabs along x and into the
+grid a run chooses by itself (parallel.grid auto), and prints what each rank sends per step (the
+busiest and the mean), its ghosts and its halo time: on R processes of this machine's cores, so
+the bytes are what a cluster would send and the times are not (the ranks share the cores).
 
 Each configuration runs in its own processes (`mpiexec -n 2` for the ranks), starts flowing at
 sqrt(2 g H) along x as tools/bench.py does (so particles cross the face and migrate), runs
@@ -73,6 +79,8 @@ def worker(args):
     row = {"wall": wall, "steps": args.steps, "particles": sim.solver.n_initial, "stages": sim.solver.timers.totals(),
            "slots": n_live, "owned": int(sim.solver.state.owned().sum())}
     if slabs:
+        row["grid"] = domain.plan.describe()
+    if slabs:
         row.update({k: domain.seconds[k] - before[k] for k in domain.seconds})
         row.update(bytes=domain.bytes_sent - before["bytes"], compute=domain.total_compute - before["compute"],
                    ghosts=n_live - row["owned"], halo_width=domain.halo_width,
@@ -86,11 +94,11 @@ def worker(args):
         json.dump(rows, f)
 
 
-def run_config(args, ranks, threads, dp, name):
+def run_config(args, ranks, threads, dp, name, sets=()):
     path = os.path.join(args.out, f"{name}.json")
     command = [sys.executable, os.path.abspath(__file__), "--worker", "--case", args.case, "--dp", str(dp),
                "--threads", str(threads), "--steps", str(args.steps), "--json", path]
-    command += [item for text in args.set for item in ("--set", text)]
+    command += [item for text in list(args.set) + list(sets) for item in ("--set", text)]
     if ranks > 1:
         here = os.path.join(os.path.dirname(sys.executable), "mpiexec")
         command = [here if os.path.exists(here) else "mpiexec", "-n", str(ranks)] + command
@@ -165,6 +173,30 @@ def report(args, single, pair, coarse):
     return "\n".join(lines)
 
 
+def grid_report(args, dp):
+    """Slabs along x against the grid a run chooses, for each rank count of --grids."""
+    import taichisph
+
+    dim = taichisph.load_case(args.case).dim
+    lines = [f"case {os.path.relpath(args.case, ROOT)}, dp {dp:g}: {args.steps} steps after {WARM_UP} "
+             f"(flowing along x at sqrt(2 g H)), R ranks x 1 thread on this machine's cores", "",
+             "| ranks | cut | bytes sent/step, busiest rank | mean rank | ghosts/own, busiest | halo s/step, busiest |",
+             "|---|---|---|---|---|---|"]
+    for ranks in args.grids:
+        sent = {}
+        for label, sets in (("slabs", [f"parallel.grid=[{ranks}{', 1' * (dim - 1)}]"]), ("grid", [])):
+            rows = run_config(args, ranks, 1, dp, f"{label}_{ranks}", sets)
+            per_step = [r["bytes"] / r["steps"] for r in rows]
+            ghosts = max(r["ghosts"] / max(r["owned"], 1) for r in rows)
+            halo = max(r["halo"] for r in rows) / rows[0]["steps"]
+            sent[label] = (max(per_step), float(np.mean(per_step)))
+            lines.append(f"| {ranks} | {rows[0]['grid']} | {max(per_step):,.0f} | {np.mean(per_step):,.0f} | "
+                         f"{ghosts:.3f} | {halo:.4f} |")
+        lines.append(f"| {ranks} | grid / slabs | {sent['grid'][0] / sent['slabs'][0]:.2f} | "
+                     f"{sent['grid'][1] / sent['slabs'][1]:.2f} | | |")
+    return "\n".join(lines)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--case", default=CASE)
@@ -175,6 +207,8 @@ def main(argv=None):
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override a case key, e.g. --set solver.integrator=symplectic")
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "scaling"))
+    parser.add_argument("--grids", type=int, nargs="+", metavar="R",
+                        help="compare slabs with the chosen grid of boxes on each of these rank counts")
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--threads", type=int, default=1, help=argparse.SUPPRESS)
     parser.add_argument("--json", help=argparse.SUPPRESS)
@@ -186,6 +220,12 @@ def main(argv=None):
     import taichisph
 
     dp = args.dp or taichisph.load_case(args.case).dp
+    if args.grids:
+        text = grid_report(args, dp)
+        print(text)
+        with open(os.path.join(args.out, "grids.md"), "w") as f:
+            f.write(text + "\n")
+        return
     single, pair = None, None
     for _ in range(args.repeats):  # interleaved; each configuration keeps its fastest run
         rows = run_config(args, 1, 2, dp, "one_rank_two_threads")

@@ -20,7 +20,7 @@ from .motion import DAMPING_LIST, MOTION, check_motions, check_wavemaker_depth
 from .open_boundaries import OPEN_BOUNDARY_LIST, check_open_boundaries
 from ..geometry.particles import default_layers, smoothing_length
 from ..geometry.shapes import make_shape
-from .schema import (Axes, Box, CaseError, Choice, Faces, Flag, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join)
+from .schema import (Axes, Box, CaseError, Choice, Faces, Flag, Grid, ListOf, Number, OneOf, Raw, Section, Text, Vector, _join)
 
 FRAME_FIELDS = ("speed", "pressure", "vorticity")  # what can colour the frames (output/frames.py)
 
@@ -170,10 +170,14 @@ SCHEMA = Section({
     "damping": DAMPING_LIST,
     "open_boundaries": OPEN_BOUNDARY_LIST,
     "parallel": Section({
+        "grid": Grid("auto", doc="boxes per axis of a multi-process run, their product the ranks "
+                                 "([4, 2, 1]: 4 along x, 2 along y); auto: the grid whose cuts have "
+                                 "the least area over the domain, each box at least the halo across"),
         "axis": Choice(["auto", "x", "y", "z"], "auto",
-                       doc="slab axis of a multi-process run; auto: the domain's longest non-periodic axis"),
+                       doc="cut the domain into slabs along this axis instead of a grid (with grid auto)"),
         "balance": Choice(["time", "count", "none"], "time",
-                          doc="move the slab faces to equal PI time, equal particle counts, or never"),
+                          doc="move the faces along each cut axis to equal PI time, equal particle counts, "
+                              "or never"),
         "balance_every": Number(200, low=1, integer=True, doc="steps between rebalances"),
         "capacity": Number(2.0, low=1.0, doc="particle slots per rank, as a multiple of the most "
                                              "particles a rank holds at the start, its own and its "
@@ -413,6 +417,9 @@ def _check_consistency(case):
         _check_inside_domain(body, lo, hi)
     if case.parallel.axis != "auto" and "xyz".index(case.parallel.axis) >= case.dim:
         raise CaseError("parallel.axis", case.parallel.axis, f"auto or an axis of a {case.dim}D case")
+    if case.parallel.axis != "auto" and case.parallel.grid != "auto":
+        raise CaseError("parallel.axis", case.parallel.axis, f"auto when parallel.grid is given "
+                        f"({case.parallel.grid})")
     moving = [b for b in case.geometry if b.motion]
     fluids = [b for b in case.geometry if b.role == "fluid"]
     for body in moving:

@@ -233,6 +233,22 @@ class OneOf(Spec):
         return section
 
 
+class Grid(Spec):
+    """`auto`, or a list of dim whole numbers >= 1 (boxes per axis)."""
+
+    def describe(self):
+        return "`auto`, or a list of dim integers >= 1"
+
+    def check(self, value, path, ctx):
+        if value == "auto":
+            return value
+        n = ctx["dim"]
+        if (not isinstance(value, (list, tuple)) or len(value) != n
+                or any(isinstance(v, bool) or not isinstance(v, int) or v < 1 for v in value)):
+            raise CaseError(path, value, f"auto or a list of {n} integers >= 1, boxes per axis (dim is {n})")
+        return [int(v) for v in value]
+
+
 class ListOf(Spec):
     def __init__(self, item, default=REQUIRED, min_items=0, doc=""):
         super().__init__(default, doc)

@@ -1,12 +1,12 @@
 """This process's particles and state: every particle in one process, or over several ranks this
-rank's slab of them, built without holding the others (parallel/build.py, parallel/slabs.py)."""
+rank's box of them, built without holding the others (parallel/build.py, parallel/plan.py)."""
 import numpy as np
 
 from ..geometry.buffers import flow_axis, zone_body, zone_thickness
 from ..geometry.particles import build_particles
 from ..geometry.roles import moves
 from ..parallel.build import BuildSummary, Census
-from ..parallel.slabs import plan_slabs, slab_axis
+from ..parallel.plan import check_solver, grid_of, plan_boxes
 from ..sph.open_boundary import planned_capacity
 from ..sph.params import grid_bounds
 from ..sph.state import ParticleState
@@ -14,9 +14,9 @@ from ..sph.viscosity import MODELS as VISCOSITY_MODELS
 
 
 def partition(comm, case, params, real):
-    """(this process's ParticleState, the slab plan or None, the build's summary, the cell grid
+    """(this process's ParticleState, the box plan or None, the build's summary, the cell grid
     (lo, cells per axis, cell sizes)): every particle in one process; over several ranks, this
-    rank's slab of them (with room for migrants and ghosts), built without holding the others
+    rank's box of them (with room for migrants and ghosts), built without holding the others
     (parallel/build.py)."""
     shifting = params.shift_coef != 0
     options = dict(shifting=shifting, layout=case.solver.layout,
@@ -29,21 +29,26 @@ def partition(comm, case, params, real):
         grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
         capacity = planned_capacity(case, particles.n, particles.n_fluid)
         return ParticleState(particles, real, capacity=capacity, **options), None, summary, grid
-    census, grid, plan = slab_plan(case, params, comm.Get_size())
-    particles, ids = census.share(lambda coords: plan.owns_coords(coords, comm.Get_rank()))
+    census, grid, plan = box_plan(case, params, comm.Get_size())
+    particles, ids = census.share(plan, comm.Get_rank())
     state = ParticleState(particles, real, capacity=plan.capacity, ids=ids, roles=True, **options)
     return state, plan, census.summary, grid
 
 
-def slab_plan(case, params, ranks):
-    """(the census of every initial particle, the cell grid, the slab plan) of `case` cut for
+def box_plan(case, params, ranks):
+    """(the census of every initial particle, the cell grid, the box plan) of `case` cut for
     `ranks` ranks, as a run on that many ranks cuts it at its start (`taichisph check --ranks`
     prints it); CaseError naming the key where it cannot be cut."""
-    census = Census(case, slab_axis(case))
+    check_solver(case)
+    grid, key = grid_of(case, ranks, params.h)
+    census = Census(case, [a for a, parts in enumerate(grid) if parts > 1])
     summary, walls = census.summary, census.wall_offsets
-    grid = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
+    cells = grid_bounds(case, summary.lo, summary.hi, params.cell_size)
     mirrors = 0.0 if walls is None else float(np.linalg.norm(walls, axis=1).max(initial=0.0))
-    mirrors = max([mirrors] + [2 * zone_thickness(z) for z in case.open_boundaries  # a buffer's mirror images,
-                               if flow_axis(z)[0] == census.axis])                  # along its flow
-    plan = plan_slabs(case, params.h, ranks, census.axis, census.coords, census.fluid, *grid, mirror_reach=mirrors)
-    return census, grid, plan
+    buffers = {}  # a buffer's mirror images lie along its flow, 2 thicknesses away at most
+    for zone in case.open_boundaries:
+        axis = flow_axis(zone)[0]
+        buffers[axis] = max(buffers.get(axis, 0.0), 2 * zone_thickness(zone))
+    plan = plan_boxes(case, params.h, grid, key, census.coords, census.fluid, *cells, mirror_reach=mirrors,
+                      flow_reach=buffers)
+    return census, cells, plan

@@ -4,7 +4,7 @@ A `Solver` builds the particles, the Taichi runtime and every stage at once, and
 what happens around the steps (outputs, gauges, checkpoints, signals) is the driver's, in
 driver/simulation.py. The stages receive the state and return nothing but dt; PI is handed to the
 integrator as the `evaluate` callable, the seam where a multi-process run refreshes its halo
-before each PI. The domain (parallel/local.py for one process, parallel/domain.py for a slab of an
+before each PI. The domain (parallel/local.py for one process, parallel/domain.py for a box of an
 MPI run) does what differs between one rank and many: NL's migration and halos, the reductions
 and the gathers; on one rank each of them is the identity.
 """

@@ -64,8 +64,9 @@ def particle_parts(case, window=None):
     the solids, each in the case's order, then the inlets' buffers, geometry/buffers.py):
     (positions, densities, kind, geometry index (a zone's: zone_body), initial velocity or None). A solid is one piece; a fluid block may come in several (shapes.fill_pieces).
     A piece needs none of another's particles, so a caller may keep what it wants of each and let
-    the rest go. With `window` (axis, keep: which coordinates along axis to keep), only the
-    particles whose coordinates it keeps, in the same order (a fluid block's others are not made)."""
+    the rest go. With `window` ((axis, keep), ...: which coordinates along each axis to keep), only
+    the particles whose coordinates it keeps along every one of those axes, in the same order (a
+    fluid block's others are not made)."""
     dp, dim = case.dp, case.dim
     phys = case.physics
     g = max(0.0, -phys.gravity[dim - 1])  # the downward part: a body force along x is no weight

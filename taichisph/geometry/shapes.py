@@ -62,15 +62,14 @@ def even_rows(lo, hi, dp):
 def fill_pieces(shape, dp, window=None):
     """`shape.fill(dp)` in consecutive pieces, in its order: a box's lattice a few planes of its
     slowest axis at a time (at most PIECE_POINTS points, one plane at least), so that a build need
-    not hold a large block's lattice whole; other shapes whole. With `window` (axis, keep), only
-    the points whose coordinates along axis keep holds, in the same order (a rank's slab): a box's
-    lattice is cut before its points are made, another shape's points after."""
+    not hold a large block's lattice whole; other shapes whole. With `window` ((axis, keep), ...),
+    only the points whose coordinates along each of those axes keep holds, in the same order (a
+    rank's box): a box's lattice is cut before its points are made, another shape's points after."""
     if shape.kind != "box":
         yield windowed(shape.fill(dp), window)
         return
     axes = lattice_axes(shape.min, shape.max, dp)
-    if window is not None:
-        axis, keep = window
+    for axis, keep in window or ():
         axes[axis] = axes[axis][keep(axes[axis])]
     planes = max(1, PIECE_POINTS // max(1, math.prod(len(a) for a in axes[:-1])))
     for start in range(0, len(axes[-1]), planes):
@@ -78,11 +77,14 @@ def fill_pieces(shape, dp, window=None):
 
 
 def windowed(points, window):
-    """The points whose coordinates along the window's axis it keeps (all without a window)."""
-    if window is None:
+    """The points whose coordinates along each of the window's axes it keeps (all without a
+    window)."""
+    if not window:
         return points
-    axis, keep = window
-    return points[keep(points[:, axis])]
+    keep = np.ones(len(points), dtype=bool)
+    for axis, kept in window or ():
+        keep &= kept(points[:, axis])
+    return points[keep]
 
 
 def lattice_of(axes):

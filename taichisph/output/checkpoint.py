@@ -9,7 +9,7 @@ another case is refused with the reason, and the previous checkpoint is tried.
 Over R ranks each rank writes its own particles to `checkpoint_STEP.part_RRRR.npz` and rank 0
 then writes `checkpoint_STEP.npz` with the bookkeeping and the number of parts, so no rank holds
 more than its own particles. A checkpoint of any rank count resumes on any other: each rank reads
-the parts one at a time and keeps the particles of its slab, in the order one file of all the
+the parts one at a time and keeps the particles of its box, in the order one file of all the
 particles would give (the fluid of every part, then the boundary of every part).
 """
 import glob

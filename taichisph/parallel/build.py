@@ -2,14 +2,15 @@
 
 A multi-process run makes each rank's particles in two passes over the pieces of the build
 (geometry.particle_parts: each solid whole, a fluid block a few lattice planes at a time). The
-census keeps what the slabs and the bodies need of all of them: each particle's coordinate along
-the slab axis and whether it is fluid (the faces are balanced on them), the extent (the cell
-grid), each body's centroid and a floating body's positions (its mass properties), and with mDBC
-every wall particle's mirror offset (the widest sets the halo; walls are a surface, a small share
-in 3D). The share then makes the particles of this rank's slab only (a fluid block's lattice cut
-to the slab before its points are made; a solid made whole and cut), with the ids one process
-gives them: a particle's id is its place in the build's order, which is the census's, so 1 rank
-and R ranks hold the same particles with the same ids and mirror offsets, bit for bit.
+census keeps what the boxes and the bodies need of all of them: each particle's coordinates
+along the cut axes and whether it is fluid (the faces are balanced on them), the extent (the cell grid), each body's
+centroid and a floating body's positions (its mass properties), and with mDBC every wall
+particle's mirror offset (the widest sets the halo; walls are a surface, a small share in 3D).
+The share then makes the particles of this rank's box only (a fluid block's lattice cut to the
+box along each cut axis before its points are made; a solid made whole and cut), with the ids
+one process gives them: a particle's id is its place in the build's order, which is the
+census's, so 1 rank and R ranks hold the same particles with the same ids and mirror offsets,
+bit for bit.
 """
 from __future__ import annotations
 
@@ -49,18 +50,18 @@ def _centroid(case, pos):
 
 
 class Census:
-    """The first pass: the summary, every particle's coordinate along `axis` (`coords`) and whether
-    it is fluid (`fluid`), and under mDBC every wall particle's mirror offset (`wall_offsets`, else
-    None)."""
+    """The first pass: the summary, every particle's coordinates along `axes` (`coords`, N x
+    len(axes): the grid's cut axes) and whether it is fluid (`fluid`), and under mDBC every wall
+    particle's mirror offset (`wall_offsets`, else None)."""
 
-    def __init__(self, case, axis):
-        self.case, self.axis = case, axis
-        coords, fluid, walls = [], [], []
+    def __init__(self, case, axes):
+        self.case, self.axes = case, list(axes)
+        points, fluid, walls = [], [], []
         lo, hi = np.full(case.dim, np.inf), np.full(case.dim, -np.inf)
         centroids, floating = {}, {}
         mirrors = case.physics.mirror_nodes
         for pts, rho, kind, index, _ in particle_parts(case):
-            coords.append(pts[:, axis].copy())
+            points.append(pts[:, self.axes])
             fluid.append(np.full(len(pts), kind == FLUID))
             if len(pts):
                 lo, hi = np.minimum(lo, pts.min(axis=0)), np.maximum(hi, pts.max(axis=0))
@@ -70,21 +71,25 @@ class Census:
                     floating[index] = pts
                 if mirrors:
                     walls.append([pts, rho, kind, index, None])
-        self.coords, self.fluid = np.concatenate(coords), np.concatenate(fluid)
+        self.coords = np.concatenate(points).reshape(-1, len(self.axes))
+        self.fluid = np.concatenate(fluid)
         self.wall_offsets = (mirror_offsets(case, joined_particles(case, walls), 2 * smoothing_length(case))
                              if mirrors else None)
         self.summary = BuildSummary(len(self.coords), int(self.fluid.sum()), lo, hi, centroids, floating)
 
-    def share(self, mine):
-        """(Particles, ids) of one rank: the particles for whose coordinates along the axis `mine`
-        holds, with their mirror offsets under mDBC. The ids are the places of those coordinates
-        in the census; the census's coordinates and flags are let go before the particles are
-        made (the faces are placed by then)."""
+    def share(self, plan, rank):
+        """(Particles, ids) of one rank: the particles in its box of `plan` (plan.py, cut along
+        the census's axes), with their mirror offsets under mDBC. The ids are their places in the
+        census; the census's coordinates and flags are let go before the particles are made (the
+        faces are placed by then)."""
         case, offsets = self.case, self.wall_offsets
-        keep = mine(self.coords)
+        window = tuple((a, lambda coords, a=a: plan.owns_along(a, coords, rank)) for a in plan.cut_axes)
+        keep = np.ones(len(self.coords), dtype=bool)
+        for (axis, mine), column in zip(window, self.coords.T):
+            keep &= mine(column)
         walls_kept = keep[~self.fluid]  # the census's walls, in its order (inlets' buffers come after them)
         self.coords = self.fluid = None
-        parts = [list(part) for part in particle_parts(case, window=(self.axis, mine))]
+        parts = [list(part) for part in particle_parts(case, window=window)]
         particles = joined_particles(case, parts)
         if offsets is not None:
             particles.wall = np.zeros((particles.n, case.dim))

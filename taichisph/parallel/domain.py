@@ -1,32 +1,35 @@
-"""One rank's slab of a multi-process run: migration, halos, global reductions.
+"""One rank's box of a multi-process run: migration, halos, global reductions.
 
-Domínguez et al. 2015, "Optimisation and SPH tricks", section 5, on MPI (mpi4py). Rank r owns the
-particles in its slab (slabs.py) and holds, as ghosts, the particles of its two neighbours within
-HALO_WIDTH of the faces; ghosts take part in PI as neighbours and are not integrated (sph/state.py's
-role bits).
+Domínguez et al. 2015, "Optimisation and SPH tricks", section 5, on MPI (mpi4py); the 2D and 3D
+decomposition its future work asks for. Rank r owns the particles in its box of the grid (plan.py)
+and holds, as ghosts, its neighbours' particles within the halo width of its box (across faces,
+edges and corners); ghosts take part in PI as neighbours and are not integrated (sph/state.py's
+role bits, which also say which neighbour sent a ghost).
 
-- NL, once a step (`redistribute`): owned particles that left the slab migrate to their new owner
-  (all carried fields, so a Verlet integrator's v^{n-1} goes with them), the old ghosts go, the
-  particles within the halo width of a face are sent to that neighbour as its new ghosts, and the
-  one sort of the step puts owned particles and ghosts into the cells. Every message is a typed
-  buffer of the packed particles (mpi4py's buffer calls: no pickles); a receive learns its size
-  from an all-to-all of the counts (migration) or by probing (halos). Both sides list a halo in
-  particle-id order, so a refresh sends only the moving fields, slot to slot, with no ids.
+- NL, once a step (`redistribute`): owned particles that left the box migrate to their new owner,
+  any rank (all carried fields, so a Verlet integrator's v^{n-1} goes with them), the old ghosts
+  go, the particles within the halo width of a neighbour's box are sent to it as its new ghosts,
+  and the one sort of the step puts owned particles and ghosts into the cells. Every message is a
+  typed buffer of the packed particles (mpi4py's buffer calls: no pickles); a receive learns its
+  size from an all-to-all of the counts (migration) or by probing (halos). Both sides list a halo
+  in particle-id order, so a refresh sends only the moving fields, slot to slot, with no ids.
 - PI (`interact`): the first PI after NL sees fresh ghosts; any later one in the step (the
   symplectic corrector's) refreshes positions, velocities and densities (and the models' fields
   a ghost needs, a sub-particle stress: sph/state.py's halo_fields) first, overlapped with the
   interior particles' PI: post the exchange, evaluate the particles with no ghost in reach, wait,
-  evaluate the particles next to the faces.
+  evaluate the particles next to the neighbours' boxes.
 - The time step is the global minimum (the PI maxima are reduced over ranks), exclusions and
   boundary failures are counted globally, gauges are summed over ranks (each probe point is
   evaluated by the rank that owns it); each rank writes its own particles' part of an output or a
   checkpoint (output/), and only the PNG frames are gathered on rank 0.
-- Balancing (`rebalance`): the faces move so that each slab carries the same weight: particles
-  (count) or particles weighted by their rank's measured PI time per particle (time, for unequal
-  hardware or load), from each rank's particles counted per bin of the faces' lattice on the
-  device (only the bins come to the host). A rank that has filled CROWDED of its slots (owned and
-  ghosts) makes the faces move at the next step, whatever the setting, to even out every rank's
-  owned particles, walls too: the water that gathers in one slab does not run it out of slots.
+- Balancing (`rebalance`): the faces along each cut axis move so that each interval of it carries
+  the same weight: particles (count) or particles weighted by their rank's measured PI time per
+  particle (time, for unequal hardware or load), from each rank's particles counted per bin of
+  each axis's lattice on the device (only the bins come to the host). A rank that has filled
+  CROWDED of its slots (owned and ghosts) makes the faces move at the next step, whatever the
+  setting, to even out the owned particles, walls too: the water that gathers in one box does
+  not run it out of slots. The faces of one axis are shared by every box along it (a rectilinear
+  grid), so a balanced axis evens out the boxes' sums over the others, not each box.
 
 Ghosts make a rank's sums the same sums, in the same order, as a single process makes: the cells
 hold the same particles in the same (cell, x, id) order near a particle, and those farther than 2h
@@ -42,20 +45,17 @@ import taichi as ti
 
 from ..files import atomic_path
 from ..sph.forces import ALL, FACE, INTERIOR
-from ..sph.state import GHOST, GHOST_LOWER, GHOST_UPPER, ROLE_BOUNDARY, SEND, SEND_LOWER, SEND_UPPER
-from . import slabs
+from ..sph.state import GHOST, ROLE_BOUNDARY, SEND, SOURCE_SHIFT
+from . import faces as lattice
 from .compact import Compactor
 
-LOWER, UPPER = 0, 1
 RELAXATION = 0.5  # share of the way a face moves towards its balanced place at a rebalance
-# share of its slots past which a rank's slab sheds particles at the next step, whatever
-# parallel.balance says: a slab the water gathers in would otherwise run out of slots
+# share of its slots past which a rank's box sheds particles at the next step, whatever
+# parallel.balance says: a box the water gathers in would otherwise run out of slots
 CROWDED = 0.85
-TAG = {LOWER: 11, UPPER: 12}  # a message sent to the lower neighbour carries TAG[LOWER]
-FROM_TAG = {LOWER: TAG[UPPER], UPPER: TAG[LOWER]}  # ... so what the lower one sends us, TAG[UPPER]
-SWAP_TAG = 100  # the NL halo's messages: tags from here, apart from the refresh's
-LEAVING, NEAR_LOWER, NEAR_UPPER = -1, -2, -3  # what SlabDomain.wanted picks (role bits are positive)
-NEAR = {LOWER: NEAR_LOWER, UPPER: NEAR_UPPER}
+REFRESH_TAG = 11  # a halo refresh's message; the NL halo's two (reals, ints) from SWAP_TAG
+SWAP_TAG = 100    # (one message each way between two neighbours in each: no more tags are needed)
+LEAVING, NEAR, FROM = -1, -2, -3  # what GridDomain.wanted picks: emigrants, a halo to send, ghosts
 
 
 def offsets(counts):
@@ -64,7 +64,7 @@ def offsets(counts):
 
 
 @ti.data_oriented
-class SlabDomain:
+class GridDomain:
     def __init__(self, comm, state, grid, forces, plan, balance, balance_every, integrator):
         from mpi4py import MPI
         from mpi4py.util.dtlib import from_numpy_dtype
@@ -72,21 +72,25 @@ class SlabDomain:
         self.MPI, self.comm, self.mpi_type = MPI, comm, from_numpy_dtype
         self.rank, self.size = comm.Get_rank(), comm.Get_size()
         self.state, self.grid, self.forces = state, grid, forces
-        self.plan, self.axis, self.dim = plan, plan.axis, state.dim
+        self.plan, self.dim = plan, state.dim
         self.halo_width = plan.halo_width
-        self.face_values = ti.field(ti.f64, max(self.size - 1, 1))  # the faces, on the device
-        self.halo_edges = ti.field(ti.f64, 2)  # where this rank's lower and upper halos begin
+        self.shape, self.cut_axes = plan.grid, plan.cut_axes
+        self.strides = [int(np.prod(plan.grid[a + 1:])) for a in range(self.dim)]  # C order over the grid
+        self.periods = [plan.period(a) for a in range(self.dim)]
+        self.neighbours = plan.neighbours(self.rank)  # ranks, ascending: a ghost's source is its place here
+        # the faces per axis, and each neighbour's box (lo, hi per axis), on the device
+        self.face_values = ti.field(ti.f64, (self.dim, max(max(plan.grid) - 1, 1)))
+        self.neighbour_boxes = ti.field(ti.f64, (max(len(self.neighbours), 1), 2, self.dim))
+        self.target = ti.field(ti.i32, ())  # the neighbour that NEAR and FROM pick for
         self.owner = ti.field(ti.i32, state.capacity)  # an emigrant's new owner at the last NL, else -1
-        self.bin_edges = slabs.bin_edges(plan.lo, plan.hi, plan.step)
-        # per bin of the faces' lattice: this rank's owned particles, and its owned fluid ones
-        self.bin_counts = ti.field(ti.i32, (2, len(self.bin_edges) - 1))
+        self.bin_edges = [lattice.bin_edges(plan.lo[a], plan.hi[a], plan.step) for a in range(self.dim)]
+        # per cut axis and bin of its lattice: this rank's owned particles, and its owned fluid ones
+        self.bin_counts = ti.field(ti.i32, (self.dim, 2, max(len(e) for e in self.bin_edges) - 1))
         self.compactor = Compactor(state.capacity)
-        self.set_faces(np.asarray(plan.faces, dtype=np.float64))
+        self.set_faces(plan.faces)
         self.balance, self.balance_every = balance, balance_every
         self.integrator = integrator
         self.excluded_total = 0      # over all ranks, as of the last count (health checks)
-        self.neighbours = {LOWER: self.rank - 1 if self.rank > 0 else None,
-                           UPPER: self.rank + 1 if self.rank < self.size - 1 else None}
         self.real_columns, self.int_columns = self._columns(state)
         # pos, vel, rho, the mass where open boundaries set it (a wave inlet's buffer), then each model
         # field a ghost needs (a sub-particle stress PI reads), at its offset
@@ -94,8 +98,8 @@ class SlabDomain:
         offsets = np.cumsum([2 * self.dim + 1 + int(self.sends_mass)] + [f.n for f in state.halo_fields])
         self.halo_layout = tuple(zip(state.halo_fields, offsets[:-1].tolist(), [f.n for f in state.halo_fields]))
         self.motion_columns = int(offsets[-1])
-        self.send_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
-        self.ghost_slots = {LOWER: np.zeros(0, np.int32), UPPER: np.zeros(0, np.int32)}
+        self.send_slots = [np.zeros(0, np.int32) for _ in self.neighbours]  # per neighbour, in id order
+        self.ghost_slots = [np.zeros(0, np.int32) for _ in self.neighbours]
         self.fresh = False           # ghosts current for the next PI (set by NL, used by PI)
         self.compute_seconds = 0.0   # this rank's PI time since the last balance (time balancing)
         self.total_compute = 0.0
@@ -119,20 +123,22 @@ class SlabDomain:
 
     # ------------------------------------------------------------------ kernels
     @ti.kernel
-    def _count_in_bins(self, lo: ti.f64, step: ti.f64):
-        """`bin_counts`: the owned particles (row 0) and the owned fluid ones (row 1) in each bin
-        of the faces' lattice, as slabs.histogram bins them (outside it: the end bins)."""
+    def _count_in_bins(self):
+        """`bin_counts`: along each cut axis, the owned particles (row 0) and the owned fluid ones
+        (row 1) in each bin of its lattice, as faces.histogram bins them (outside it: the end
+        bins)."""
         s = self.state
-        for row, k in self.bin_counts:
-            self.bin_counts[row, k] = 0
-        last = self.bin_counts.shape[1] - 1
+        for a, row, k in self.bin_counts:
+            self.bin_counts[a, row, k] = 0
         for i in range(s.n_live[None]):
             if (s.role[i] & GHOST) == 0:
-                place = (ti.cast(s.pos[i][self.axis], ti.f64) - lo) / step
-                k = ti.cast(ti.min(ti.max(place, 0.0), ti.cast(last, ti.f64)), ti.i32)
-                ti.atomic_add(self.bin_counts[0, k], 1)
-                if (s.role[i] & ROLE_BOUNDARY) == 0:
-                    ti.atomic_add(self.bin_counts[1, k], 1)
+                for a in ti.static(self.cut_axes):
+                    last = ti.static(len(self.bin_edges[a]) - 2)
+                    place = (ti.cast(s.pos[i][a], ti.f64) - ti.static(float(self.plan.lo[a]))) / ti.static(self.plan.step)
+                    k = ti.cast(ti.min(ti.max(place, 0.0), ti.cast(last, ti.f64)), ti.i32)
+                    ti.atomic_add(self.bin_counts[a, 0, k], 1)
+                    if (s.role[i] & ROLE_BOUNDARY) == 0:
+                        ti.atomic_add(self.bin_counts[a, 1, k], 1)
 
     @ti.kernel
     def _pack(self, slots: ti.types.ndarray(), reals: ti.types.ndarray(), ints: ti.types.ndarray()):
@@ -150,7 +156,7 @@ class SlabDomain:
     @ti.kernel
     def _append(self, reals: ti.types.ndarray(), ints: ti.types.ndarray(), origin: ti.i32):
         """Particles from a message into the slots after the live ones: owned (origin 0) or
-        ghosts from one side (GHOST_LOWER / GHOST_UPPER)."""
+        ghosts from one neighbour (GHOST and the neighbour's place from SOURCE_SHIFT up)."""
         s = self.state
         first = s.n_live[None]
         for k in range(reals.shape[0]):
@@ -168,20 +174,45 @@ class SlabDomain:
         s.n_live[None] = first + reals.shape[0]
 
     @ti.func
-    def _coord(self, i):
-        return ti.cast(self.state.pos[i][self.axis], ti.f64)
+    def _owner(self, i):
+        """The rank whose box holds particle i (a coordinate on a face belongs to the box above)."""
+        owner = 0
+        for a in ti.static(self.cut_axes):
+            x, index = ti.cast(self.state.pos[i][a], ti.f64), 0
+            for f in range(ti.static(self.shape[a] - 1)):
+                if self.face_values[a, f] <= x:
+                    index += 1
+            owner += index * ti.static(self.strides[a])
+        return owner
+
+    @ti.func
+    def _outside_by(self, x, lo, hi):
+        return ti.max(ti.max(lo - x, x - hi), 0.0)
+
+    @ti.func
+    def _near(self, i, k):
+        """Whether particle i lies in neighbour k's box grown by the halo width along every cut
+        axis (the nearest image along a periodic one): plan.BoxPlan.near on the device."""
+        near = True
+        for a in ti.static(self.cut_axes):
+            x = ti.cast(self.state.pos[i][a], ti.f64)
+            lo, hi = self.neighbour_boxes[k, 0, a], self.neighbour_boxes[k, 1, a]
+            gap = self._outside_by(x, lo, hi)
+            if ti.static(self.periods[a] > 0):
+                length = ti.static(self.periods[a])
+                gap = ti.min(gap, ti.min(self._outside_by(x + length, lo, hi), self._outside_by(x - length, lo, hi)))
+            if gap >= self.halo_width:
+                near = False
+        return near
 
     @ti.kernel
     def _classify(self):
-        """Each owned live particle that left the slab gets its new owner in `owner` (-1 for the
-        rest: a coordinate on a face belongs to the slab above it); those and the ghosts are marked
-        for the next sort to remove (not counted as excluded); the SEND bits are cleared."""
+        """Each owned live particle that left the box gets its new owner in `owner` (-1 for the
+        rest); those and the ghosts are marked for the next sort to remove (not counted as
+        excluded); the SEND bits are cleared."""
         s = self.state
         for i in range(s.n_live[None]):
-            x, owner = self._coord(i), 0
-            for f in range(self.size - 1):
-                if self.face_values[f] <= x:
-                    owner += 1
+            owner = self._owner(i)
             ghost = (s.role[i] & GHOST) != 0
             leaving = (not ghost) and s.excluded[i] == 0 and owner != self.rank
             self.owner[i] = owner if leaving else -1
@@ -192,26 +223,23 @@ class SlabDomain:
     @ti.func
     def wanted(self, i, mode: ti.template()):
         """Whether the compactor takes slot i (compact.py): an emigrant (mode LEAVING, after
-        _classify), an owned particle within the halo width of the face below or above (NEAR_LOWER,
-        NEAR_UPPER), or one whose role has a given SEND or GHOST bit (the bit itself)."""
+        _classify), an owned particle within the halo width of neighbour `target`'s box (NEAR), or
+        a ghost that neighbour sent (FROM)."""
         s = self.state
         take = False
         if ti.static(mode == LEAVING):
             take = self.owner[i] >= 0
-        elif ti.static(mode == NEAR_LOWER or mode == NEAR_UPPER):
-            x = self._coord(i)
-            near = x >= self.halo_edges[UPPER]
-            if ti.static(mode == NEAR_LOWER):
-                near = x < self.halo_edges[LOWER]
-            take = near and s.excluded[i] == 0 and (s.role[i] & GHOST) == 0
+        elif ti.static(mode == NEAR):
+            if s.excluded[i] == 0 and (s.role[i] & GHOST) == 0:
+                take = self._near(i, self.target[None])
         else:
-            take = (s.role[i] & mode) != 0
+            take = (s.role[i] & GHOST) != 0 and (s.role[i] >> SOURCE_SHIFT) == self.target[None]
         return take
 
     @ti.kernel
-    def _mark_sent(self, slots: ti.types.ndarray(), bit: ti.i32):
+    def _mark_sent(self, slots: ti.types.ndarray()):
         for k in range(slots.shape[0]):
-            self.state.role[slots[k]] |= bit
+            self.state.role[slots[k]] |= SEND
 
     @ti.kernel
     def _pack_motion(self, slots: ti.types.ndarray(), buf: ti.types.ndarray()):
@@ -279,7 +307,7 @@ class SlabDomain:
     def update_neighbours(self, steps, step, force):
         """NL over ranks: at a step due for it, or when a rank's slots were nearly full at the
         last NL, rebalance the faces; then migrate, refresh the ghosts and sort (cell lists
-        only: `force` is for Verlet lists, refused on slabs)."""
+        only: `force` is for Verlet lists, refused over ranks)."""
         due = self.balance != "none" and steps and steps % self.balance_every == 0
         if step and steps and (due or self.crowded):
             self.rebalance(steps, self.crowded)
@@ -313,14 +341,17 @@ class SlabDomain:
         return int(self.state.n_live[None])
 
     def set_faces(self, faces):
-        """The slab faces, on the host and the device, with this rank's halo edges."""
-        self.faces = faces
-        padded = np.zeros(self.face_values.shape[0])
-        padded[:len(faces)] = faces
+        """The faces per axis, on the host (the plan) and the device, with the neighbours' boxes."""
+        self.plan = self.plan.with_faces(faces)
+        self.faces = self.plan.faces
+        padded = np.zeros(self.face_values.shape)
+        for a, values in enumerate(self.faces):
+            padded[a, :len(values)] = values
         self.face_values.from_numpy(padded)
-        lower = faces[self.rank - 1] + self.halo_width if self.rank > 0 else -np.inf
-        upper = faces[self.rank] - self.halo_width if self.rank < self.size - 1 else np.inf
-        self.halo_edges.from_numpy(np.array([lower, upper]))
+        boxes = np.zeros(self.neighbour_boxes.shape)
+        for k, other in enumerate(self.neighbours):
+            boxes[k] = self.plan.box(other)
+        self.neighbour_boxes.from_numpy(boxes)
 
     def _migrate(self, message, counts):
         """All-to-all of the emigrants: `message` (reals, ints) holds counts[r] particles for
@@ -338,54 +369,51 @@ class SlabDomain:
         return tuple(received)
 
     def _exchange_ghosts(self):
-        """Send each neighbour the owned particles within the halo width of the face between
-        them, in id order; append what they send as ghosts."""
-        outgoing = {}
-        for side, bit in ((LOWER, SEND_LOWER), (UPPER, SEND_UPPER)):
-            if self.neighbours[side] is None:
-                continue
-            chosen = self._chosen_by_id(NEAR[side])
+        """Send each neighbour the owned particles within the halo width of its box, in id order
+        (marked SEND: PI takes them after the others); append what they send as ghosts, each
+        with its neighbour's place."""
+        outgoing = []
+        for k in range(len(self.neighbours)):
+            chosen = self._chosen_by_id(NEAR, k)
             if len(chosen):
-                self._mark_sent(chosen, bit)
-            outgoing[side] = self.pack(chosen)
-        received = self._swap(outgoing)
-        for side, origin in ((LOWER, GHOST_LOWER), (UPPER, GHOST_UPPER)):
-            if side in received:
-                self.append(received[side], origin)
+                self._mark_sent(chosen)
+            outgoing.append(self.pack(chosen))
+        for k, message in enumerate(self._swap(outgoing)):
+            self.append(message, GHOST | (k << SOURCE_SHIFT))
 
     def _swap(self, outgoing):
-        """Each neighbour side's message (reals, ints) sent, the neighbour's to us received, as typed
-        buffers (tags from SWAP_TAG, two per side: reals, ints); each receive is sized by probing
-        the message that came, so no count goes first."""
+        """Each neighbour's message (reals, ints) sent, the neighbour's to us received, as typed
+        buffers (tags SWAP_TAG and the next: reals, ints); each receive is sized by probing the
+        message that came, so no count goes first."""
         requests = []
-        for side, message in outgoing.items():
+        for other, message in zip(self.neighbours, outgoing):
             for k, sent in enumerate(message):
-                requests.append(self.comm.Isend(sent, dest=self.neighbours[side], tag=SWAP_TAG + 2 * TAG[side] + k))
-        received, status = {}, self.MPI.Status()
-        for side, message in outgoing.items():
+                requests.append(self.comm.Isend(sent, dest=other, tag=SWAP_TAG + k))
+        received, status = [], self.MPI.Status()
+        for other, message in zip(self.neighbours, outgoing):
             got = []
             for k, sent in enumerate(message):
-                source, tag = self.neighbours[side], SWAP_TAG + 2 * FROM_TAG[side] + k
-                self.comm.Probe(source=source, tag=tag, status=status)
+                self.comm.Probe(source=other, tag=SWAP_TAG + k, status=status)
                 width = sent.shape[1]
                 buf = np.empty((status.Get_count(self.mpi_type(sent.dtype)) // width, width), sent.dtype)
-                self.comm.Recv(buf, source=source, tag=tag)
+                self.comm.Recv(buf, source=other, tag=SWAP_TAG + k)
                 got.append(buf)
-            received[side] = tuple(got)
+            received.append(tuple(got))
         self.MPI.Request.Waitall(requests)
         return received
 
     def _index_halo(self):
-        """After the sort: the slots to send on a refresh, and to receive into, in id order."""
-        for side, send_bit, ghost_bit in ((LOWER, SEND_LOWER, GHOST_LOWER), (UPPER, SEND_UPPER, GHOST_UPPER)):
-            for table, bit in ((self.send_slots, send_bit), (self.ghost_slots, ghost_bit)):
-                if self.neighbours[side] is None:
-                    continue
-                table[side] = self._chosen_by_id(bit)
+        """After the sort: per neighbour, the slots to send on a refresh (chosen again: the same
+        particles as the exchange's, the positions unchanged since) and to receive into, in id
+        order."""
+        for k in range(len(self.neighbours)):
+            self.send_slots[k] = self._chosen_by_id(NEAR, k)
+            self.ghost_slots[k] = self._chosen_by_id(FROM, k)
 
-    def _chosen_by_id(self, mode):
-        """The live slots that `wanted(i, mode)` picks, in particle-id order (how both sides of a
-        halo list it)."""
+    def _chosen_by_id(self, mode, neighbour=0):
+        """The live slots that `wanted(i, mode)` picks for `neighbour` (its place in the list), in
+        particle-id order (how both sides of a halo list it)."""
+        self.target[None] = neighbour
         slots, pid = self.compactor.selected(self.n_live(), self, mode, self.state.pid)
         return slots[np.argsort(pid, kind="stable")]
 
@@ -410,7 +438,7 @@ class SlabDomain:
 
     def _refresh_overlapped(self):
         """Post the halo refresh, evaluate the interior, wait, update the ghosts, evaluate the
-        particles next to the faces."""
+        particles next to the neighbours' boxes."""
         start = wallclock.perf_counter()
         requests, received = self._post_refresh()
         posted = wallclock.perf_counter()
@@ -428,56 +456,61 @@ class SlabDomain:
         self.seconds["halo"] += wallclock.perf_counter() - start
 
     def _post_refresh(self):
-        """Post the halo refresh's sends and receives: (requests, {side: receive buffer})."""
-        requests, received, self._sent = [], {}, []
-        for side, other in self.neighbours.items():
-            if other is None:
-                continue
-            received[side] = np.empty((len(self.ghost_slots[side]), self.motion_columns), self.state.np_real)
-            requests.append(self.comm.Irecv(received[side], source=other, tag=FROM_TAG[side]))
-            out = np.empty((len(self.send_slots[side]), self.motion_columns), self.state.np_real)
+        """Post the halo refresh's sends and receives: (requests, a receive buffer per neighbour)."""
+        requests, received, self._sent = [], [], []
+        for k, other in enumerate(self.neighbours):
+            received.append(np.empty((len(self.ghost_slots[k]), self.motion_columns), self.state.np_real))
+            requests.append(self.comm.Irecv(received[k], source=other, tag=REFRESH_TAG))
+            out = np.empty((len(self.send_slots[k]), self.motion_columns), self.state.np_real)
             if len(out):
-                self._pack_motion(self.send_slots[side], out)
+                self._pack_motion(self.send_slots[k], out)
             self.bytes_sent += out.nbytes
             self._sent.append(out)  # alive until the send completes
-            requests.append(self.comm.Isend(out, dest=other, tag=TAG[side]))
+            requests.append(self.comm.Isend(out, dest=other, tag=REFRESH_TAG))
         return requests, received
 
     def _finish_refresh(self, requests, received):
         """Wait for the refresh and write the ghosts' new values."""
         self.MPI.Request.Waitall(requests)
-        for side, buf in received.items():
+        for k, buf in enumerate(received):
             if len(buf):
-                self._unpack_motion(self.ghost_slots[side], buf)
+                self._unpack_motion(self.ghost_slots[k], buf)
         self._sent = []
 
     # ------------------------------------------------------------------ balancing
     def rebalance(self, step, crowded=False):
-        """New faces from the global weight histogram on the cell lattice along the axis: by
+        """New faces along each cut axis from the global weight histogram on its lattice: by
         count, each fluid particle weighs 1 (the first approach of Domínguez et al. 2015: fluid
         particles carry the work); by time, each owned particle weighs its rank's PI seconds per owned
         particle (the second); `crowded` (a rank's slots nearly full), each owned particle, walls
-        too, weighs 1, so that every rank holds as many. Each face moves RELAXATION of the way from
-        where it is (measured times are noisy; a face that jumps to every estimate makes particles
-        migrate to and fro). The bins are counted on the device; only they come to the host."""
+        too, weighs 1, so that the boxes along each axis hold as many. Each face moves RELAXATION
+        of the way from where it is (measured times are noisy; a face that jumps to every estimate
+        makes particles migrate to and fro). The bins are counted on the device; only they come to
+        the host, every axis's in one reduction."""
         start = wallclock.perf_counter()
-        self._count_in_bins(self.plan.lo, self.plan.step)
-        owned, fluid = self.bin_counts.to_numpy().astype(np.float64)
+        self._count_in_bins()
+        bins = self.bin_counts.to_numpy().astype(np.float64)
+        owned, fluid = bins[self.cut_axes[0]]  # each particle counted once along any axis
         counts = self.comm.allgather((int(owned.sum()), int(fluid.sum())))
         seconds = self.compute_seconds
         times = self.comm.allgather(seconds)
         # by time once every rank has a period of PI behind it that holds no compilation
         if crowded:
-            hist = owned
+            hist = bins[:, 0]
             self.crowded_rebalances += 1
         elif self.balance == "time" and self.history and min(times) > 0:
-            hist = owned * (seconds / max(owned.sum(), 1.0))
+            hist = bins[:, 0] * (seconds / max(owned.sum(), 1.0))
         else:
-            hist = fluid
+            hist = bins[:, 1]
+        hist = np.ascontiguousarray(hist)
         self.comm.Allreduce(self.MPI.IN_PLACE, hist, op=self.MPI.SUM)
-        target = slabs.faces_from_histogram(self.bin_edges, hist, self.size, self.halo_width)
-        self.set_faces(slabs.relax_faces(self.faces, target, RELAXATION, self.bin_edges, self.halo_width))
-        self.history.append((step, self.faces.copy(), counts, times))
+        faces = list(self.faces)
+        for a in self.cut_axes:
+            edges = self.bin_edges[a]
+            target = lattice.faces_from_histogram(edges, hist[a, :len(edges) - 1], self.shape[a], self.halo_width)
+            faces[a] = lattice.relax_faces(self.faces[a], target, RELAXATION, edges, self.halo_width)
+        self.set_faces(faces)
+        self.history.append((step, self.faces, counts, times))
         self.compute_seconds = 0.0
         self.seconds["balance"] += wallclock.perf_counter() - start
 
@@ -497,17 +530,18 @@ class SlabDomain:
         return total if self.rank == 0 else 0
 
     def sharing(self):
-        """What a checkpoint keeps of how the particles are shared out: the faces."""
-        return {"faces": np.asarray(self.faces, dtype=np.float64)}
+        """What a checkpoint keeps of how the particles are shared out: the grid and its faces."""
+        return {"grid": np.asarray(self.shape, dtype=np.int64),
+                **{f"faces_{'xyz'[a]}": np.asarray(self.faces[a], dtype=np.float64) for a in range(self.dim)}}
 
     def adopt_sharing(self, saved):
-        """Before a checkpoint's particles are read: on as many ranks as wrote it, take its faces,
+        """Before a checkpoint's particles are read: on the grid that wrote it, take its faces,
         where each rank's share fitted its slots (the faces balanced since the start may lie far
-        from the build's: a dam break's water gathers in one slab); on another rank count, keep
-        the build's."""
-        faces = saved.get("faces")
-        if faces is not None and len(faces) == self.size - 1:
-            self.set_faces(np.asarray(faces, dtype=np.float64))
+        from the build's: a dam break's water gathers in one box); on another grid, keep the
+        build's."""
+        grid = saved.get("grid")
+        if grid is not None and tuple(int(n) for n in grid) == tuple(self.shape):
+            self.set_faces([np.asarray(saved[f"faces_{'xyz'[a]}"], dtype=np.float64) for a in range(self.dim)])
 
     def bcast(self, value):
         """Rank 0's `value` on every rank."""
@@ -517,8 +551,7 @@ class SlabDomain:
         return self.comm.allgather(value)
 
     def describe(self):
-        return (f", {self.size} ranks: slabs along {'xyz'[self.axis]}, faces "
-                f"{np.round(self.plan.faces, 4).tolist()}")
+        return f", {self.size} ranks: {self.plan.describe()}"
 
     def sum(self, value):
         return self.comm.allreduce(value, op=self.MPI.SUM)
@@ -545,9 +578,9 @@ class SlabDomain:
         field.from_numpy(values)
 
     def owns(self, points):
-        """Which of `points` (N, dim) lie in this rank's slab."""
+        """Which of `points` (N, dim) lie in this rank's box."""
         points = np.asarray(points).reshape(-1, self.dim)
-        return slabs.owners(points[:, self.axis], self.faces) == self.rank
+        return self.plan.owners(points[:, list(self.cut_axes)]) == self.rank
 
     def gather_snapshot(self, snap):
         """The owned snapshots of all ranks as one, ordered by id, on rank 0 (None elsewhere)."""
@@ -576,7 +609,8 @@ class SlabDomain:
         return self.comm.gather(line, root=0) or []
 
     def _balance_header(self):
-        return (["step"] + [f"face_{k}" for k in range(1, self.size)] + [f"particles_{r}" for r in range(self.size)]
+        return (["step"] + [f"face_{'xyz'[a]}{k}" for a in self.cut_axes for k in range(1, self.shape[a])]
+                + [f"particles_{r}" for r in range(self.size)]
                 + [f"fluid_{r}" for r in range(self.size)] + [f"pi_seconds_{r}" for r in range(self.size)])
 
     def resume_balance_table(self, folder, steps):
@@ -591,7 +625,8 @@ class SlabDomain:
             self.earlier_rows = [row for row in rows[1:] if int(row[0]) <= steps]
 
     def write_balance_table(self, folder):
-        """balance.csv: at every rebalance, the step, the new faces, each rank's owned particles
+        """balance.csv: at every rebalance, the step, the new faces (face_x1 .. along x, then y, z:
+        the cut axes), each rank's owned particles
         and owned fluid particles, and its PI seconds over the period before (a resumed run's
         table goes on from the rows of the run it resumed)."""
         path = os.path.join(folder, "balance.csv")
@@ -601,5 +636,5 @@ class SlabDomain:
                 out.writerow(self._balance_header())
                 out.writerows(self.earlier_rows)
                 for step, faces, counts, times in self.history:
-                    out.writerow([step] + [f"{x:.6g}" for x in faces] + [c[0] for c in counts]
+                    out.writerow([step] + [f"{x:.6g}" for a in self.cut_axes for x in faces[a]] + [c[0] for c in counts]
                                  + [c[1] for c in counts] + [f"{t:.4g}" for t in times])

@@ -7,7 +7,7 @@ communication per rank stays while the work per rank falls as 1/R.
 A rank's box is its share of the region's extent; its halo is the shell `width` thick around the
 box on the sides that have a neighbour (faces, edges and corners: the neighbours across an edge
 or a corner send theirs too). On a periodic axis cut into two boxes or more every box has both
-neighbours. Runs still cut slabs (parallel/slabs.py); tools/halo_model.py models both."""
+neighbours. A run cuts the grid chosen here (plan.py); tools/halo_model.py models it against slabs."""
 import itertools
 
 import numpy as np

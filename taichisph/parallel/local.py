@@ -1,4 +1,4 @@
-"""The domain of a run in one process: the interface of SlabDomain (domain.py) with nothing to
+"""The domain of a run in one process: the interface of GridDomain (domain.py) with nothing to
 exchange. Every reduction and gather returns its argument, so the driver (driver/simulation.py) has one
 code path for one rank and for R."""
 
@@ -84,7 +84,7 @@ class LocalDomain:
         return []
 
     def resume_balance_table(self, folder, steps):
-        """One process has no slabs to balance: no table to go on with."""
+        """One process has no faces to balance: no table to go on with."""
 
     def write_balance_table(self, folder):
-        """One process has no slabs to balance: no table."""
+        """One process has no faces to balance: no table."""

@@ -13,8 +13,8 @@ pos+press and vel+rho as float4).
 In a multi-process run (parallel/domain.py) a rank's slots also hold ghosts, copies of the
 neighbouring ranks' particles within the halo width: they take part in PI as neighbours and are not
 integrated. A `role` field then says, per particle, its kind and whether it is a ghost (and from
-which side) or an owned particle the neighbours need (ROLE_* bits); the sort reads the kind from
-it instead of from the slot.
+which neighbour) or an owned particle the neighbours need (ROLE_* bits); the sort reads the kind
+from it instead of from the slot.
 """
 
 from dataclasses import dataclass
@@ -26,10 +26,9 @@ from taichi.lang.util import to_numpy_type
 from ..geometry.particles import BOUNDARY, FLUID
 
 ROLE_BOUNDARY = 1                       # the kind: fluid 0, boundary 1
-GHOST_LOWER, GHOST_UPPER = 2, 4         # a ghost received from the lower / upper neighbour rank
-SEND_LOWER, SEND_UPPER = 8, 16          # an owned particle within the halo width of that face
-GHOST = GHOST_LOWER | GHOST_UPPER
-SEND = SEND_LOWER | SEND_UPPER
+GHOST = 2                               # a copy of a neighbouring rank's particle
+SEND = 4                                # an owned particle within the halo width of a neighbour's box
+SOURCE_SHIFT = 3                        # a ghost's bits from here: which neighbour sent it
 FILL_ROWS = 1 << 16  # particles per host-to-device copy when a field is filled (see _fill)
 
 
@@ -253,7 +252,7 @@ class ParticleState:
     def load(self, arrays):
         """Inverse of `save` (the excluded flags are clear: `save` follows a neighbour-list update)."""
         n_live, n_fluid = int(arrays["n_live"]), int(arrays["n_fluid"])
-        if n_live > self.capacity:  # a resume on other ranks than wrote it, into slabs that hold less
+        if n_live > self.capacity:  # a resume on other ranks than wrote it, into boxes that hold less
             raise RuntimeError(f"the checkpoint gives this rank {n_live} particles, more than its {self.capacity} "
                                "slots; raise parallel.capacity (a multiple of the most particles, owned and "
                                "ghosts, a rank held at the start)")

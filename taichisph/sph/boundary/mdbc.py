@@ -34,7 +34,7 @@ v_b = v_g - 2 ((v_g - v_w) . n) n (n along the node's offset), so that the wall 
 and lets no water through. A node with no fluid near shows v_w.
 
 Every live wall particle with a node is updated, another rank's copies too (the halo is wide
-enough for their nodes' fluid, parallel/slabs.py), so the copies equal their owners' bit for bit.
+enough for their nodes' fluid, parallel/plan.py), so the copies equal their owners' bit for bit.
 """
 
 import taichi as ti
