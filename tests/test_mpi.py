@@ -462,3 +462,32 @@ def test_eight_ranks_on_a_2_by_2_by_2_grid_give_the_bits_of_one_in_3d(tmp_path):
     for name in ("F_structure_x", "F_structure_y", "F_structure_z"):
         scale = max(np.abs(gauges_one[name]).max(), 1.0)
         np.testing.assert_allclose(gauges_eight[name], gauges_one[name], rtol=0, atol=1e-11 * scale)
+
+
+@pytest.mark.slow
+def test_periodic_axes_cut_in_two_give_the_bits_of_one(tmp_path):
+    """The periodic box of cases/validation/taylor_green.yaml (periodic along x and y) as a shear
+    layer, its lower half moving at (1, 0.3) m/s and its upper half at (-1, 0.3), at dp 0.04 m to
+    0.1 s on 1 rank and on 4 as 2 x 2 boxes: each box's neighbours lie across its inner faces and
+    across the wraps, the same ranks (the halo goes to each once, the nearest image decides), and
+    particles cross the wraps into other ranks' boxes: the same particles to the bit."""
+    case = case_path("validation/taylor_green.yaml")
+    layers = ("[{fluid: {box: {min: [0, 0], max: [1, 0.5]}, velocity: [1.0, 0.3]}}, "
+              "{fluid: {box: {min: [0, 0.5], max: [1, 1]}, velocity: [-1.0, 0.3]}}]")
+    sets = ["--set", f"geometry={layers}", "--set", "dp=0.04", "--set", "time.output_every=0.1", "--set", "output.hdf5=true",
+            "--set", "output.vtk=false", "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.1"]
+    outs = {}
+    for ranks, grid in ((1, []), (4, ["--set", "parallel.grid=[2,2]"])):
+        out = str(tmp_path / f"r{ranks}")
+        result = taichisph("run", case, *sets, *grid, *threads(ranks), "--ranks", str(ranks), "--set", f"output.dir={out}")
+        assert result.returncode == 0, result.stderr[-2000:]
+        with h5py.File(os.path.join(out, "taylor_green.h5")) as f:
+            names = sorted(f["frames"])
+            outs[ranks] = [by_id({k: f["frames"][n][k][()] for k in ("pos", "vel", "rho", "id")}) for n in names]
+    first, last = outs[1][0], outs[1][-1]
+    wrapped = np.abs(last["pos"] - first["pos"]).max(axis=1) > 0.5  # moved across a wrap
+    assert wrapped.sum() > 0
+    assert len(outs[4]) == len(outs[1]) == 2
+    for a, b in zip(outs[1], outs[4]):
+        for key in ("pos", "vel", "rho", "id"):
+            np.testing.assert_array_equal(a[key], b[key], err_msg=key)
