@@ -51,12 +51,21 @@ class Compactor:
             slots[k] = self.slots[k]
             values[k] = field[self.slots[k]]
 
-    def selected(self, n, chooser, mode, field):
-        """(slots, field at those slots) of the slots among [0, n) that `chooser.wanted(i, mode)`
-        picks, ascending; `field` an i32 field read at the chosen slots (ids, owners)."""
+    @ti.kernel
+    def _read_more(self, values: ti.types.ndarray(), field: ti.template()):
+        for k in range(values.shape[0]):
+            values[k] = field[self.slots[k]]
+
+    def selected(self, n, chooser, mode, field, *more):
+        """(slots, field at those slots, each of `more` at them) of the slots among [0, n) that
+        `chooser.wanted(i, mode)` picks, ascending; the fields i32 ones read at the chosen slots
+        (ids, owners, flags)."""
         self._compact(n, chooser, mode)
         count = int(self.total[None])
         slots, values = np.empty(count, np.int32), np.empty(count, np.int32)
+        extra = [np.empty(count, np.int32) for _ in more]
         if count:
             self._read(slots, values, field)
-        return slots, values
+            for array, other in zip(extra, more):
+                self._read_more(array, other)
+        return (slots, values, *extra)

@@ -55,7 +55,7 @@ RELAXATION = 0.5  # share of the way a face moves towards its balanced place at 
 CROWDED = 0.85
 REFRESH_TAG = 11  # a halo refresh's message; the NL halo's two (reals, ints) from SWAP_TAG
 SWAP_TAG = 100    # (one message each way between two neighbours in each: no more tags are needed)
-LEAVING, NEAR, FROM = -1, -2, -3  # what GridDomain.wanted picks: emigrants, a halo to send, ghosts
+LEAVING, SHELL, GHOSTS = -1, -2, -3  # what GridDomain.wanted picks: emigrants, halos to send, ghosts
 
 
 def offsets(counts):
@@ -81,7 +81,8 @@ class GridDomain:
         # the faces per axis, and each neighbour's box (lo, hi per axis), on the device
         self.face_values = ti.field(ti.f64, (self.dim, max(max(plan.grid) - 1, 1)))
         self.neighbour_boxes = ti.field(ti.f64, (max(len(self.neighbours), 1), 2, self.dim))
-        self.target = ti.field(ti.i32, ())  # the neighbour that NEAR and FROM pick for
+        # per slot: bit k set where an owned particle lies within the halo width of neighbour k's box
+        self.near_mask = ti.field(ti.i32, state.capacity)
         self.owner = ti.field(ti.i32, state.capacity)  # an emigrant's new owner at the last NL, else -1
         self.bin_edges = [lattice.bin_edges(plan.lo[a], plan.hi[a], plan.step) for a in range(self.dim)]
         # per cut axis and bin of its lattice: this rank's owned particles, and its owned fluid ones
@@ -98,8 +99,13 @@ class GridDomain:
         offsets = np.cumsum([2 * self.dim + 1 + int(self.sends_mass)] + [f.n for f in state.halo_fields])
         self.halo_layout = tuple(zip(state.halo_fields, offsets[:-1].tolist(), [f.n for f in state.halo_fields]))
         self.motion_columns = int(offsets[-1])
-        self.send_slots = [np.zeros(0, np.int32) for _ in self.neighbours]  # per neighbour, in id order
+        # a refresh's lists: the slots sent (every neighbour's halo once, in id order) and, per
+        # neighbour, the places in it of the particles that neighbour takes; the slots the ghosts
+        # from each neighbour are in (id order), and all of them, one neighbour after another
+        self.send_slots = np.zeros(0, np.int32)
+        self.send_rows = [np.zeros(0, np.int64) for _ in self.neighbours]
         self.ghost_slots = [np.zeros(0, np.int32) for _ in self.neighbours]
+        self.all_ghost_slots = np.zeros(0, np.int32)
         self.fresh = False           # ghosts current for the next PI (set by NL, used by PI)
         self.compute_seconds = 0.0   # this rank's PI time since the last balance (time balancing)
         self.total_compute = 0.0
@@ -220,20 +226,32 @@ class GridDomain:
                 s.excluded[i] = 1
             s.role[i] &= ~SEND
 
+    @ti.kernel
+    def _mark_near(self):
+        """`near_mask` of every live slot: the neighbours whose boxes an owned particle lies within
+        the halo width of (0 for ghosts and the excluded)."""
+        s = self.state
+        for i in range(s.n_live[None]):
+            mask = 0
+            if s.excluded[i] == 0 and (s.role[i] & GHOST) == 0:
+                for k in range(ti.static(len(self.neighbours))):
+                    if self._near(i, k):
+                        mask |= 1 << k
+            self.near_mask[i] = mask
+
     @ti.func
     def wanted(self, i, mode: ti.template()):
         """Whether the compactor takes slot i (compact.py): an emigrant (mode LEAVING, after
-        _classify), an owned particle within the halo width of neighbour `target`'s box (NEAR), or
-        a ghost that neighbour sent (FROM)."""
+        _classify), an owned particle some neighbour needs (SHELL, after _mark_near), or a ghost
+        (GHOSTS)."""
         s = self.state
         take = False
         if ti.static(mode == LEAVING):
             take = self.owner[i] >= 0
-        elif ti.static(mode == NEAR):
-            if s.excluded[i] == 0 and (s.role[i] & GHOST) == 0:
-                take = self._near(i, self.target[None])
+        elif ti.static(mode == SHELL):
+            take = self.near_mask[i] != 0
         else:
-            take = (s.role[i] & GHOST) != 0 and (s.role[i] >> SOURCE_SHIFT) == self.target[None]
+            take = (s.role[i] & GHOST) != 0
         return take
 
     @ti.kernel
@@ -278,7 +296,6 @@ class GridDomain:
         ints = np.empty((len(slots), self._width(self.int_columns)), np.int32)
         if len(slots):
             self._pack(slots, reals, ints)
-        self.bytes_sent += reals.nbytes + ints.nbytes
         return reals, ints
 
     @property
@@ -357,6 +374,7 @@ class GridDomain:
         """All-to-all of the emigrants: `message` (reals, ints) holds counts[r] particles for
         each rank r, in rank order; returns what the others send here, in rank order. Only the
         counts and the two typed buffers cross (MPI's v-variant, no pickles)."""
+        self.bytes_sent += sum(sent.nbytes for sent in message)
         incoming = np.zeros(self.size, np.int64)
         self.comm.Alltoall(np.asarray(counts, np.int64), incoming)
         received = []
@@ -371,15 +389,25 @@ class GridDomain:
     def _exchange_ghosts(self):
         """Send each neighbour the owned particles within the halo width of its box, in id order
         (marked SEND: PI takes them after the others); append what they send as ghosts, each
-        with its neighbour's place."""
-        outgoing = []
-        for k in range(len(self.neighbours)):
-            chosen = self._chosen_by_id(NEAR, k)
-            if len(chosen):
-                self._mark_sent(chosen)
-            outgoing.append(self.pack(chosen))
+        with its neighbour's place. The particles any neighbour needs are chosen and packed once,
+        then each neighbour's message is cut from them on the host."""
+        shell, rows = self._shell()
+        if len(shell):
+            self._mark_sent(shell)
+        reals, ints = self.pack(shell)
+        outgoing = [(reals[r], ints[r]) for r in rows]
+        self.bytes_sent += sum(a.nbytes + b.nbytes for a, b in outgoing)
         for k, message in enumerate(self._swap(outgoing)):
             self.append(message, GHOST | (k << SOURCE_SHIFT))
+
+    def _shell(self):
+        """(the slots of the owned particles some neighbour needs, in id order; per neighbour, the
+        places in that list of those it needs), chosen on the device in one pass."""
+        self._mark_near()
+        slots, pid, mask = self.compactor.selected(self.n_live(), self, SHELL, self.state.pid, self.near_mask)
+        order = np.argsort(pid, kind="stable")
+        slots, mask = slots[order], mask[order]
+        return slots, [np.flatnonzero((mask >> k) & 1) for k in range(len(self.neighbours))]
 
     def _swap(self, outgoing):
         """Each neighbour's message (reals, ints) sent, the neighbour's to us received, as typed
@@ -403,19 +431,15 @@ class GridDomain:
         return received
 
     def _index_halo(self):
-        """After the sort: per neighbour, the slots to send on a refresh (chosen again: the same
-        particles as the exchange's, the positions unchanged since) and to receive into, in id
-        order."""
-        for k in range(len(self.neighbours)):
-            self.send_slots[k] = self._chosen_by_id(NEAR, k)
-            self.ghost_slots[k] = self._chosen_by_id(FROM, k)
-
-    def _chosen_by_id(self, mode, neighbour=0):
-        """The live slots that `wanted(i, mode)` picks for `neighbour` (its place in the list), in
-        particle-id order (how both sides of a halo list it)."""
-        self.target[None] = neighbour
-        slots, pid = self.compactor.selected(self.n_live(), self, mode, self.state.pid)
-        return slots[np.argsort(pid, kind="stable")]
+        """After the sort: the slots to send on a refresh (chosen again: the same particles as the
+        exchange's, the positions unchanged since) and, per neighbour, the slots its ghosts are in,
+        each in id order (how both sides of a halo list it)."""
+        self.send_slots, self.send_rows = self._shell()
+        slots, pid, role = self.compactor.selected(self.n_live(), self, GHOSTS, self.state.pid, self.state.role)
+        order = np.argsort(pid, kind="stable")
+        slots, source = slots[order], role[order] >> SOURCE_SHIFT
+        self.ghost_slots = [slots[source == k] for k in range(len(self.neighbours))]
+        self.all_ghost_slots = np.concatenate(self.ghost_slots) if self.neighbours else slots
 
     def interact(self):
         """PI with current ghosts; the global time-step maxima into forces.stats."""
@@ -456,25 +480,29 @@ class GridDomain:
         self.seconds["halo"] += wallclock.perf_counter() - start
 
     def _post_refresh(self):
-        """Post the halo refresh's sends and receives: (requests, a receive buffer per neighbour)."""
-        requests, received, self._sent = [], [], []
-        for k, other in enumerate(self.neighbours):
-            received.append(np.empty((len(self.ghost_slots[k]), self.motion_columns), self.state.np_real))
-            requests.append(self.comm.Irecv(received[k], source=other, tag=REFRESH_TAG))
-            out = np.empty((len(self.send_slots[k]), self.motion_columns), self.state.np_real)
-            if len(out):
-                self._pack_motion(self.send_slots[k], out)
+        """Post the halo refresh's sends and receives: (requests, one receive buffer for every
+        ghost, a view of it per neighbour). The moving fields of every particle sent are packed
+        once; each neighbour's message is cut from them."""
+        columns, real = self.motion_columns, self.state.np_real
+        received = np.empty((len(self.all_ghost_slots), columns), real)
+        views = np.split(received, np.cumsum([len(g) for g in self.ghost_slots])[:-1]) if self.neighbours else []
+        packed = np.empty((len(self.send_slots), columns), real)
+        if len(packed):
+            self._pack_motion(self.send_slots, packed)
+        requests, self._sent = [], []
+        for other, view, rows in zip(self.neighbours, views, self.send_rows):
+            requests.append(self.comm.Irecv(view, source=other, tag=REFRESH_TAG))
+            out = packed[rows]
             self.bytes_sent += out.nbytes
             self._sent.append(out)  # alive until the send completes
             requests.append(self.comm.Isend(out, dest=other, tag=REFRESH_TAG))
         return requests, received
 
     def _finish_refresh(self, requests, received):
-        """Wait for the refresh and write the ghosts' new values."""
+        """Wait for the refresh and write the ghosts' new values, every neighbour's at once."""
         self.MPI.Request.Waitall(requests)
-        for k, buf in enumerate(received):
-            if len(buf):
-                self._unpack_motion(self.ghost_slots[k], buf)
+        if len(received):
+            self._unpack_motion(self.all_ghost_slots, received)
         self._sent = []
 
     # ------------------------------------------------------------------ balancing
