@@ -42,9 +42,9 @@ def taichisph(*args, timeout=300):
     return taichisph_cli(*args, timeout=timeout)
 
 
-def frames(out_dir):
+def frames(out_dir, name="dambreak2d"):
     """Every HDF5 frame, ordered by id (R ranks' frames join their parts in rank order)."""
-    with h5py.File(os.path.join(out_dir, "dambreak2d.h5")) as f:
+    with h5py.File(os.path.join(out_dir, f"{name}.h5")) as f:
         return [by_id({key: f["frames"][name][key][()] for key in ("pos", "vel", "rho", "mass", "id")})
                 | {"time": f["frames"][name].attrs["time"]} for name in sorted(f["frames"])]
 
@@ -59,6 +59,23 @@ def last_frame(path):
 def by_id(arrays):
     order = np.argsort(arrays["id"], kind="stable")
     return {key: value[order] for key, value in arrays.items()}
+
+
+def run_on(case, args, ranks, out, grid=None):
+    """`taichisph run` of a case on `ranks` ranks (as `grid` boxes per axis, if given) into `out`:
+    its printed output."""
+    cut = ["--set", f"parallel.grid=[{','.join(str(n) for n in grid)}]"] if grid else []
+    result = taichisph("run", case, *args, *cut, *threads(ranks), "--ranks", str(ranks), "--set", f"output.dir={out}")
+    assert result.returncode == 0, result.stderr[-2000:]
+    return result.stdout + result.stderr
+
+
+def assert_frames_of_one(one, frames):
+    """Each of `frames` is one rank's frame at the same time, bit for bit."""
+    by_time = {frame["time"]: frame for frame in one}
+    for frame in frames:
+        for key in ("pos", "vel", "rho", "id"):
+            np.testing.assert_array_equal(frame[key], by_time[frame["time"]][key], err_msg=f"{key} at t = {frame['time']}")
 
 
 def gauges(out_dir):
@@ -231,10 +248,7 @@ def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
     assert all(len(np.unique(balance[f"face_y{k}"])) > 1 for k in (1, 2)), balance
     assert balance["fluid_1"].min() > 0  # the middle slab holds water
     assert len(runs["timed"]) == 3  # t = 0, 0.04, 0.08
-    for a, b in zip(runs["one"], runs["timed"]):
-        assert a["time"] == b["time"]
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+    assert_frames_of_one(runs["one"], runs["timed"])
 
 
 @pytest.mark.slow
@@ -243,10 +257,7 @@ def test_three_ranks_across_the_other_axis_keep_the_bits_of_one(runs):
     particles of one rank."""
     assert "ranks: slabs along x" in runs["across_log"]
     assert len(runs["across"]) == 2  # t = 0, 0.04
-    for a, b in zip(runs["one"], runs["across"]):
-        assert a["time"] == b["time"]
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+    assert_frames_of_one(runs["one"], runs["across"])
 
 
 @pytest.mark.slow
@@ -259,10 +270,7 @@ def test_four_ranks_on_a_2_by_2_grid_keep_the_bits_of_one(runs):
     assert min(balance[f"fluid_{r}"].min() for r in range(4)) > 0
     assert len(np.unique(balance["face_x1"])) > 1 and len(np.unique(balance["face_y1"])) > 1, balance
     assert len(runs["four"]) == 2  # t = 0, 0.04
-    for a, b in zip(runs["one"], runs["four"]):
-        assert a["time"] == b["time"]
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+    assert_frames_of_one(runs["one"], runs["four"])
 
 
 @pytest.mark.slow
@@ -274,20 +282,14 @@ def test_a_2_by_2_grid_resumes_where_it_stopped_with_the_bits_of_one(runs):
     assert saved["faces_x"] == pytest.approx([balance["face_x1"][-1]], rel=1e-5)  # the CSV's 6 digits
     assert saved["faces_y"] == pytest.approx([balance["face_y1"][-1]], rel=1e-5)
     assert "resum" in runs["four_resumed_log"].lower()
-    one = {frame["time"]: frame for frame in runs["one"]}
     assert [frame["time"] for frame in runs["four_resumed"]][-1] == pytest.approx(0.08, abs=0.002)
-    for frame in runs["four_resumed"]:
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(frame[key], one[frame["time"]][key], err_msg=f"{key} at {frame['time']}")
+    assert_frames_of_one(runs["one"], runs["four_resumed"])
 
 
 @pytest.mark.slow
 def test_a_run_resumes_on_one_rank_from_two_ranks_checkpoint(runs):
     """The checkpoint of 2 ranks is the checkpoint of 1: resumed on 1 rank, the same bits."""
-    for a, b in zip(runs["one"], runs["resumed"]):
-        assert a["time"] == b["time"]
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+    assert_frames_of_one(runs["one"], runs["resumed"])
     assert len(runs["resumed"]) == len(runs["one"])
     # the VTK series goes on from the two ranks' .pvtu files to the one rank's .vtu files
     series = runs["resumed_vtk"]
@@ -310,11 +312,8 @@ def test_a_run_resumed_on_as_many_ranks_takes_up_the_faces_where_it_stopped(runs
     np.testing.assert_array_equal(before, balance)
     assert len(after) and after["step"][0] > balance["step"][-1]
     assert after["face_y1"][0] == pytest.approx(runs["saved_faces"][0], abs=0.05)  # the next balance's step
-    one = {frame["time"]: frame for frame in runs["one"]}
     assert len(runs["again"]) == len(runs["two"]) + 1  # 0.32 s
-    for frame in runs["again"]:
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(frame[key], one[frame["time"]][key], err_msg=f"{key} at {frame['time']}")
+    assert_frames_of_one(runs["one"], runs["again"])
 
 
 @pytest.mark.slow
@@ -332,9 +331,7 @@ def test_a_slab_the_water_fills_sheds_particles_before_its_slots_run_out(runs, t
     assert len(faces) >= 2 and np.all(np.diff(faces) < 0), faces  # down with the water
     crowded = frames(out)
     assert len(crowded) == len(runs["one"])
-    for a, b in zip(runs["one"], crowded):
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(a[key], b[key], err_msg=f"{key} at t = {a['time']}")
+    assert_frames_of_one(runs["one"], crowded)
 
 
 def test_a_short_run_on_two_ranks_gives_the_bits_of_one(tmp_path):
@@ -394,8 +391,7 @@ def test_a_moving_paddle_on_two_ranks_gives_the_bits_of_one(tmp_path):
     outs = {}
     for ranks in (1, 2):
         out = str(tmp_path / f"r{ranks}")
-        result = taichisph("run", flume, *sets, *threads(ranks), "--ranks", str(ranks), "--set", f"output.dir={out}")
-        assert result.returncode == 0, result.stderr[-2000:]
+        run_on(flume, sets, ranks, out)
         outs[ranks] = (last_frame(os.path.join(out, "wave_flume2d.h5")),
                        np.genfromtxt(os.path.join(out, "bodies.csv"), delimiter=",", names=True))
     (one, bodies_one), (two, bodies_two) = outs[1], outs[2]
@@ -449,11 +445,10 @@ def test_eight_ranks_on_a_2_by_2_by_2_grid_give_the_bits_of_one_in_3d(tmp_path):
             "--set", "time.gauge_every=0.01", "--set", "output.frames=false", "--set", "output.vtk=false",
             "--set", "output.hdf5=true", "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.03"]
     outs = {}
-    for ranks, grid in ((1, []), (8, ["--set", "parallel.grid=[2,2,2]"])):
+    for ranks, grid in ((1, None), (8, (2, 2, 2))):
         out = str(tmp_path / f"r{ranks}")
-        result = taichisph("run", case, *sets, *grid, *threads(ranks), "--ranks", str(ranks), "--set", f"output.dir={out}")
-        assert result.returncode == 0, result.stderr[-2000:]
-        outs[ranks] = (last_frame(os.path.join(out, "dambreak3d.h5")), gauges(out), result.stdout + result.stderr)
+        log = run_on(case, sets, ranks, out, grid)
+        outs[ranks] = (last_frame(os.path.join(out, "dambreak3d.h5")), gauges(out), log)
     (one, gauges_one, _), (eight, gauges_eight, log) = outs[1], outs[8]
     assert "ranks: a 2 x 2 x 2 grid of boxes" in log
     assert len(one["id"]) == 7377
@@ -477,17 +472,12 @@ def test_periodic_axes_cut_in_two_give_the_bits_of_one(tmp_path):
     sets = ["--set", f"geometry={layers}", "--set", "dp=0.04", "--set", "time.output_every=0.1", "--set", "output.hdf5=true",
             "--set", "output.vtk=false", "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.1"]
     outs = {}
-    for ranks, grid in ((1, []), (4, ["--set", "parallel.grid=[2,2]"])):
+    for ranks, grid in ((1, None), (4, (2, 2))):
         out = str(tmp_path / f"r{ranks}")
-        result = taichisph("run", case, *sets, *grid, *threads(ranks), "--ranks", str(ranks), "--set", f"output.dir={out}")
-        assert result.returncode == 0, result.stderr[-2000:]
-        with h5py.File(os.path.join(out, "taylor_green.h5")) as f:
-            names = sorted(f["frames"])
-            outs[ranks] = [by_id({k: f["frames"][n][k][()] for k in ("pos", "vel", "rho", "id")}) for n in names]
+        run_on(case, sets, ranks, out, grid)
+        outs[ranks] = frames(out, "taylor_green")
     first, last = outs[1][0], outs[1][-1]
     wrapped = np.abs(last["pos"] - first["pos"]).max(axis=1) > 0.5  # moved across a wrap
     assert wrapped.sum() > 0
     assert len(outs[4]) == len(outs[1]) == 2
-    for a, b in zip(outs[1], outs[4]):
-        for key in ("pos", "vel", "rho", "id"):
-            np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+    assert_frames_of_one(outs[1], outs[4])
