@@ -9,6 +9,10 @@ is a sum of per-rank partial sums, equal to the summation order's rounding.
 """
 import os
 import shutil
+import signal
+import subprocess
+import sys
+import time as wallclock
 
 import h5py
 import numpy as np
@@ -61,6 +65,28 @@ def by_id(arrays):
     return {key: value[order] for key, value in arrays.items()}
 
 
+def kill_after(case, args, out, step):
+    """Start `taichisph run` of a case with `args` (checkpoints after every batch of steps) and
+    SIGKILL every process of it (the launcher, mpiexec, the ranks: one session) once a checkpoint
+    past `step` is written: (the newest checkpoint's step then, what the run had printed)."""
+    proc = subprocess.Popen([sys.executable, "-m", "taichisph", "run", case, *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    start = wallclock.time()
+    while newest_step(out) <= step:
+        assert proc.poll() is None, proc.communicate()[0][-2000:]
+        assert wallclock.time() - start < 300, "no checkpoint past the step appeared"
+        wallclock.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)
+    printed, _ = proc.communicate()
+    return newest_step(out), printed
+
+
+def newest_step(out_dir):
+    """The step of the newest checkpoint in a run's folder (-1 without one)."""
+    files = checkpoint.candidates(out_dir)
+    return int(os.path.basename(files[0])[11:21]) if files else -1
+
+
 def run_on(case, args, ranks, out, grid=None):
     """`taichisph run` of a case on `ranks` ranks (as `grid` boxes per axis, if given) into `out`:
     its printed output."""
@@ -87,9 +113,10 @@ def runs(tmp_path_factory):
     """One rank to t = 0.36 s; two ranks (count balancing every 50 steps) to 0.28 s; then two
     ranks and one rank resumed from the two ranks' last checkpoint to 0.32 s and 0.36 s; and three
     ranks with time balancing to 0.08 s (slabs along y: the middle one has halos and migrants on
-    both sides), and three cut along x instead (3 x 1) to 0.04 s; four to 0.04 s (a 2 x 2 grid:
+    both sides), and three cut along x instead (3 x 1) to 0.04 s; four to 0.08 s (a 2 x 2 grid:
     each box has its neighbours across two faces and a corner; their faces move from the 100th
-    step on, some 0.013 s), then resumed on four ranks to 0.08 s."""
+    step on, some 0.013 s), killed (SIGKILL to every process of the run) once a checkpoint past
+    step 150 is written, then resumed on four ranks."""
     base = tmp_path_factory.mktemp("mpi")
     one, two = str(base / "one"), str(base / "two")
     single = taichisph("run", CASE, *SETTINGS, *ONE_RANK, "--end", "0.36", "--set", f"output.dir={one}")
@@ -108,14 +135,17 @@ def runs(tmp_path_factory):
                      "--set", "parallel.grid=[3,1]", "--set", "parallel.balance_every=50")
     assert by_x.returncode == 0, by_x.stderr
     four = str(base / "four")  # the 1.5 m x 3 m domain: 2 x 2 boxes cut as little as 4 slabs along y
-    by_four = taichisph("run", CASE, *SETTINGS, "--end", "0.04", "--ranks", "4", "--set", f"output.dir={four}",
-                        "--set", "parallel.balance_every=50")
-    assert by_four.returncode == 0, by_four.stderr
-    four_frames, four_balance = frames(four), np.genfromtxt(os.path.join(four, "balance.csv"), delimiter=",", names=True)
-    four_saved = dict(np.load(checkpoint.candidates(four)[0]))
-    on_four = taichisph("run", CASE, *SETTINGS, "--end", "0.08", "--ranks", "4", "--resume", "--set",
-                        f"output.dir={four}", "--set", "parallel.balance_every=50")
+    four_args = [*SETTINGS, "--end", "0.08", "--ranks", "4", "--set", f"output.dir={four}",
+                 "--set", "parallel.balance_every=50", "--set", "output.checkpoint_every=1e-6"]
+    killed_step, four_log = kill_after(CASE, four_args, four, 150)
+    left = {}  # what each checkpoint the kill left says of the sharing (the resumed run replaces them)
+    for path in checkpoint.candidates(four):
+        with np.load(path) as saved:
+            left[os.path.basename(path)] = {key: saved[key] for key in ("grid", "faces_x", "faces_y")}
+    on_four = taichisph("run", CASE, *four_args, "--resume")
     assert on_four.returncode == 0, on_four.stderr
+    resumed_from = os.path.basename((on_four.stdout + on_four.stderr).split("resumed from ")[1].split(" at t = ")[0])
+    four_saved = dict(left[resumed_from], step=int(resumed_from[11:21]))
     again = str(base / "again")  # the same checkpoint, resumed on two ranks
     shutil.copytree(two, again)
     saved = np.load(checkpoint.candidates(two)[0])["faces_y"]  # the newest main file
@@ -132,10 +162,10 @@ def runs(tmp_path_factory):
                                                                    names=True),
             "balance": np.genfromtxt(os.path.join(two, "balance.csv"), delimiter=",", names=True),
             "log": double.stdout + double.stderr, "timed": frames(timed), "two_files": two_files,
-            "four": four_frames, "four_balance": four_balance, "four_log": by_four.stdout + by_four.stderr,
-            "four_saved": four_saved, "four_resumed": frames(four),
-            "four_resumed_log": on_four.stdout + on_four.stderr, "across": frames(across),
-            "across_log": by_x.stdout + by_x.stderr,
+            "four": frames(four), "four_balance": np.genfromtxt(os.path.join(four, "balance.csv"), delimiter=",",
+                                                                 names=True),
+            "four_log": four_log + on_four.stdout + on_four.stderr, "four_saved": four_saved,
+            "four_killed_step": killed_step, "across": frames(across), "across_log": by_x.stdout + by_x.stderr,
             "two_vtk": two_vtk,
             "excluded": int(double.stdout.split(" particles excluded")[0].split()[-1]),
             "timed_balance": np.genfromtxt(os.path.join(timed, "balance.csv"), delimiter=",", names=True)}
@@ -253,8 +283,8 @@ def test_three_ranks_with_time_balancing_move_the_faces_and_keep_the_bits(runs):
 
 @pytest.mark.slow
 def test_three_ranks_across_the_other_axis_keep_the_bits_of_one(runs):
-    """parallel.grid [3, 1]: three slabs along x (the column and the dry tank beyond it): the
-    particles of one rank."""
+    """parallel.grid [3, 1]: three slabs along x (the column and the dry tank beyond it), where
+    the three above are 1 x 3: the particles of one rank."""
     assert "ranks: slabs along x" in runs["across_log"]
     assert len(runs["across"]) == 2  # t = 0, 0.04
     assert_frames_of_one(runs["one"], runs["across"])
@@ -269,21 +299,22 @@ def test_four_ranks_on_a_2_by_2_grid_keep_the_bits_of_one(runs):
     balance = runs["four_balance"]
     assert min(balance[f"fluid_{r}"].min() for r in range(4)) > 0
     assert len(np.unique(balance["face_x1"])) > 1 and len(np.unique(balance["face_y1"])) > 1, balance
-    assert len(runs["four"]) == 2  # t = 0, 0.04
+    assert [frame["time"] for frame in runs["four"]] == [frame["time"] for frame in runs["one"][:3]]  # to 0.08 s
     assert_frames_of_one(runs["one"], runs["four"])
 
 
 @pytest.mark.slow
-def test_a_2_by_2_grid_resumes_where_it_stopped_with_the_bits_of_one(runs):
-    """The 2 x 2 run's checkpoint keeps its grid and both axes' faces; four ranks resumed from it
-    take them up and go on to 0.08 s with the particles of one rank."""
+def test_a_2_by_2_grid_killed_resumes_where_it_stopped_with_the_bits_of_one(runs):
+    """The 2 x 2 run killed with SIGKILL past step 150 (its faces moved three times by then): the
+    checkpoint it resumes from keeps the grid and both axes' faces, those of balance.csv's last row
+    before its step (the killed run's rows, which it wrote with its checkpoints); four ranks
+    resumed from it take them up and end at 0.08 s with the particles of one rank
+    (test_four_ranks_on_a_2_by_2_grid_keep_the_bits_of_one)."""
     saved, balance = runs["four_saved"], runs["four_balance"]
-    assert saved["grid"].tolist() == [2, 2]
-    assert saved["faces_x"] == pytest.approx([balance["face_x1"][-1]], rel=1e-5)  # the CSV's 6 digits
-    assert saved["faces_y"] == pytest.approx([balance["face_y1"][-1]], rel=1e-5)
-    assert "resum" in runs["four_resumed_log"].lower()
-    assert [frame["time"] for frame in runs["four_resumed"]][-1] == pytest.approx(0.08, abs=0.002)
-    assert_frames_of_one(runs["one"], runs["four_resumed"])
+    assert saved["grid"].tolist() == [2, 2] and runs["four_killed_step"] > 150 and saved["step"] > 100
+    before = balance[balance["step"] < saved["step"]][-1]  # a rebalance at a step follows its checkpoint
+    assert saved["faces_x"] == pytest.approx([before["face_x1"]], rel=1e-5)  # the CSV's 6 digits
+    assert saved["faces_y"] == pytest.approx([before["face_y1"]], rel=1e-5)
 
 
 @pytest.mark.slow
@@ -419,6 +450,7 @@ def test_a_floating_box_on_a_2_by_2_grid_gives_the_bits_of_one(tmp_path):
         out = tmp_path / f"r{ranks}"
         raw = dropped_box(out)
         raw["parallel"] = {"grid": [2, 2], "balance": "none"}
+        raw["time"]["end"] = 0.2  # falling into the water, rolling
         raw["physics"] = {"boundary": "mdbc"}
         raw["output"]["hdf5"] = True
         path = tmp_path / f"box{ranks}.yaml"

@@ -135,10 +135,8 @@ class Simulation:
             log.info(solver.timers.report(solver.n_initial))
             for line in solver.domain.gather_reports(solver.steps):
                 log.info(line)
-            if self.writes:
-                solver.domain.write_balance_table(self.case.output.dir)
-                if self.case.output.plots:
-                    self._write_plots()
+            if self.writes and self.case.output.plots:
+                self._write_plots()
         except OSError as err:
             if err.errno != errno.ENOSPC:
                 raise
@@ -169,8 +167,11 @@ class Simulation:
         log.info("figures: %s", ", ".join(os.path.basename(p) for p in paths) or "none (no gauges or bodies)")
 
     def write_checkpoint(self):
-        """Save the full state now (Checkpoints.write); returns the file's path."""
+        """Save the full state now (Checkpoints.write), and balance.csv's rows so far (a run killed
+        after it resumes with them); returns the checkpoint's path."""
         path = self.checkpoints.write()
+        if self.writes:
+            self.solver.domain.write_balance_table(self.case.output.dir)
         if self.rank == 0:
             log.info("checkpoint at t = %.6g s, step %d: %s", self.solver.time, self.solver.steps, path)
         return path

@@ -642,15 +642,17 @@ class GridDomain:
                 + [f"fluid_{r}" for r in range(self.size)] + [f"pi_seconds_{r}" for r in range(self.size)])
 
     def resume_balance_table(self, folder, steps):
-        """At a resume from step `steps`: keep the rows of balance.csv up to it, when the run
-        before had as many ranks (another rank count's table starts afresh)."""
+        """At a resume from step `steps`: keep the rows of balance.csv before it, when the run
+        before had the same grid (another grid's table starts afresh). A rebalance at a step
+        comes before that step's NL, after the checkpoint of the step before: the resumed run
+        makes the one at `steps` again (a killed run may have written it with a later checkpoint)."""
         path = os.path.join(folder, "balance.csv")
         if not os.path.exists(path):
             return
         with open(path, newline="") as f:
             rows = list(csv.reader(f))
         if rows and rows[0] == self._balance_header():
-            self.earlier_rows = [row for row in rows[1:] if int(row[0]) <= steps]
+            self.earlier_rows = [row for row in rows[1:] if int(row[0]) < steps]
 
     def write_balance_table(self, folder):
         """balance.csv: at every rebalance, the step, the new faces (face_x1 .. along x, then y, z:
