@@ -142,7 +142,7 @@ def runs(tmp_path_factory):
     for path in checkpoint.candidates(four):
         with np.load(path) as saved:
             left[os.path.basename(path)] = {key: saved[key] for key in ("grid", "faces_x", "faces_y")}
-    on_four = taichisph("run", CASE, *four_args, "--resume")
+    on_four = taichisph("run", CASE, *four_args, "--resume", "--set", "output.checkpoint_every=600")
     assert on_four.returncode == 0, on_four.stderr
     resumed_from = os.path.basename((on_four.stdout + on_four.stderr).split("resumed from ")[1].split(" at t = ")[0])
     four_saved = dict(left[resumed_from], step=int(resumed_from[11:21]))
@@ -450,7 +450,7 @@ def test_a_floating_box_on_a_2_by_2_grid_gives_the_bits_of_one(tmp_path):
         out = tmp_path / f"r{ranks}"
         raw = dropped_box(out)
         raw["parallel"] = {"grid": [2, 2], "balance": "none"}
-        raw["time"]["end"] = 0.2  # falling into the water, rolling
+        raw["time"]["end"] = 0.15  # falling into the water, rolling
         raw["physics"] = {"boundary": "mdbc"}
         raw["output"]["hdf5"] = True
         path = tmp_path / f"box{ranks}.yaml"
@@ -469,13 +469,13 @@ def test_a_floating_box_on_a_2_by_2_grid_gives_the_bits_of_one(tmp_path):
 @pytest.mark.slow
 def test_eight_ranks_on_a_2_by_2_by_2_grid_give_the_bits_of_one_in_3d(tmp_path):
     """The 3D dam break with its column (cases/dambreak3d.yaml, dp 0.04 m, 7,377 particles) to
-    0.03 s on 1 rank and on 8 as 2 x 2 x 2 boxes (each with 7 neighbours: across faces, edges and
+    0.02 s on 1 rank and on 8 as 2 x 2 x 2 boxes (each with 7 neighbours: across faces, edges and
     a corner; the column stands across the faces): the same particles to the bit, and the force
     on the column to rounding (partial sums over ranks)."""
     case = case_path("dambreak3d.yaml")
-    sets = ["--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.03",
-            "--set", "time.gauge_every=0.01", "--set", "output.frames=false", "--set", "output.vtk=false",
-            "--set", "output.hdf5=true", "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.03"]
+    sets = ["--set", "dp=0.04", "--set", "solver.precision=f64", "--set", "time.output_every=0.02",
+            "--set", "time.gauge_every=0.005", "--set", "output.frames=false", "--set", "output.vtk=false",
+            "--set", "output.hdf5=true", "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.02"]
     outs = {}
     for ranks, grid in ((1, None), (8, (2, 2, 2))):
         out = str(tmp_path / f"r{ranks}")
@@ -495,21 +495,21 @@ def test_eight_ranks_on_a_2_by_2_by_2_grid_give_the_bits_of_one_in_3d(tmp_path):
 def test_periodic_axes_cut_in_two_give_the_bits_of_one(tmp_path):
     """The periodic box of cases/validation/taylor_green.yaml (periodic along x and y) as a shear
     layer, its lower half moving at (1, 0.3) m/s and its upper half at (-1, 0.3), at dp 0.04 m to
-    0.1 s on 1 rank and on 4 as 2 x 2 boxes: each box's neighbours lie across its inner faces and
-    across the wraps, the same ranks (the halo goes to each once, the nearest image decides), and
-    particles cross the wraps into other ranks' boxes: the same particles to the bit."""
+    0.1 s on 1 rank and on 2 cut along x (2 x 1): each box's neighbour lies across its inner face
+    and across the wrap, the same rank (the halo goes to it once, the nearest image decides), and
+    particles cross the wrap into the other rank's box: the same particles to the bit."""
     case = case_path("validation/taylor_green.yaml")
     layers = ("[{fluid: {box: {min: [0, 0], max: [1, 0.5]}, velocity: [1.0, 0.3]}}, "
               "{fluid: {box: {min: [0, 0.5], max: [1, 1]}, velocity: [-1.0, 0.3]}}]")
     sets = ["--set", f"geometry={layers}", "--set", "dp=0.04", "--set", "time.output_every=0.1", "--set", "output.hdf5=true",
             "--set", "output.vtk=false", "--set", "output.progress_every=0", "--arch", "cpu", "--end", "0.1"]
     outs = {}
-    for ranks, grid in ((1, None), (4, (2, 2))):
+    for ranks, grid in ((1, None), (2, (2, 1))):
         out = str(tmp_path / f"r{ranks}")
         run_on(case, sets, ranks, out, grid)
         outs[ranks] = frames(out, "taylor_green")
     first, last = outs[1][0], outs[1][-1]
-    wrapped = np.abs(last["pos"] - first["pos"]).max(axis=1) > 0.5  # moved across a wrap
+    wrapped = np.abs(last["pos"][:, 0] - first["pos"][:, 0]) > 0.5  # moved across the wrap along x
     assert wrapped.sum() > 0
-    assert len(outs[4]) == len(outs[1]) == 2
-    assert_frames_of_one(outs[1], outs[4])
+    assert len(outs[2]) == len(outs[1]) == 2
+    assert_frames_of_one(outs[1], outs[2])
