@@ -12,6 +12,13 @@ CASES = os.path.join(ROOT, "cases")
 # dimension, precision, model and body set it tests), so it would drop and recompile its own
 # kernels as it goes. The suite's processes, and the runs they start, keep up to 1 GiB.
 os.environ.setdefault("TI_OFFLINE_CACHE_MAX_SIZE_OF_FILES", str(1 << 30))
+# The multi-process tests start 2 to 8 ranks on two cores beside a second pytest worker. An MPICH
+# rank waiting for a message spins on its core; told to yield at every poll, and to sleep when it
+# does, it leaves the cores to the ranks and tests with work: measured on this 2-core host, an
+# 8-rank run of the 3D dam break took 36 s instead of 64 s, and a one-process run beside it 32 s
+# instead of 62 (2026-12-25). The variables are MPICH's; other MPIs ignore them.
+os.environ.setdefault("MPIR_CVAR_POLLS_BEFORE_YIELD", "1")
+os.environ.setdefault("MPIR_CVAR_ENABLE_HEAVY_YIELD", "1")
 
 
 # The fast tier (pytest -m "not slow") is every test not marked slow. A test not marked slow whose
