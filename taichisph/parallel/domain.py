@@ -357,10 +357,14 @@ class GridDomain:
     def n_live(self):
         return int(self.state.n_live[None])
 
+    @property
+    def faces(self):
+        """The faces per axis now (the plan's: set_faces moves them)."""
+        return self.plan.faces
+
     def set_faces(self, faces):
         """The faces per axis, on the host (the plan) and the device, with the neighbours' boxes."""
         self.plan = self.plan.with_faces(faces)
-        self.faces = self.plan.faces
         padded = np.zeros(self.face_values.shape)
         for a, values in enumerate(self.faces):
             padded[a, :len(values)] = values
